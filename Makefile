@@ -22,18 +22,22 @@ WARN     = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes $(WER
 OPT     ?= -O2 -g
 CFLAGS_ALL = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARN) \
 	-fno-math-errno -ffp-contract=off -fopenmp-simd \
-	-Ireference -Isolvers -Ivalidation -Iinclude \
+	$(addprefix -I,$(SRC_DIRS)) -Iinclude \
 	-DEMAREF_DATADIR='"$(PREFIX)/share/emaref"' \
 	$(shell pkg-config --cflags $(PKGS)) $(CFLAGS)
 LIBS_ALL = $(shell pkg-config --libs $(PKGS)) -lm $(LDLIBS)
 CHECK_LIBS = $(shell pkg-config --libs check)
 
-LIB_SRC  = $(wildcard reference/*.c solvers/*.c validation/*.c)
+# The layout (README, "Architecture"): common <- reference <- solvers <-
+# validation/<job>/ <- validation/cli.
+VAL_DIRS = $(filter-out validation/cli,$(patsubst %/,%,$(wildcard validation/*/)))
+SRC_DIRS = common reference solvers $(VAL_DIRS) validation/cli
+LIB_SRC  = $(wildcard common/*.c reference/*.c solvers/*.c $(addsuffix /*.c,$(VAL_DIRS)))
 CLI_SRC  = $(wildcard validation/cli/*.c)
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_AUX = $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
 BENCH_SRC = $(wildcard scripts/bench_*.c)
-HEADERS  = $(wildcard reference/*.h solvers/*.h validation/*.h include/*.h)
+HEADERS  = $(wildcard $(addsuffix /*.h,$(SRC_DIRS)) include/*.h)
 
 LIB_OBJ  = $(LIB_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ  = $(CLI_SRC:%.c=$(BUILD)/%.o)
@@ -69,7 +73,7 @@ TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR) \
 # the ball loop must stay vectorised (production flags, whatever BUILD)
 vectorcheck:
 	bash scripts/check-vectorized.sh $(CC) -std=c11 -D_POSIX_C_SOURCE=200809L -O2 \
-		-fno-math-errno -ffp-contract=off -fopenmp-simd -Ireference -Isolvers \
+		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
 		$(shell pkg-config --cflags gsl)
 
 check: $(PROG) $(TEST_BIN) vectorcheck

@@ -13,7 +13,7 @@
 #define EMA_MODEL_H
 
 #include "ema_params.h"
-#include "ema_ode.h"
+#include "ema_system.h"
 
 #define EMA_NDOF 8
 #define EMA_NSTATE 16

@@ -7,7 +7,7 @@
  * harmonic whose amplitude exceeds AGREE_FLOOR = 1e-6 of the largest.
  *
  * The tolerances are those of the report's agreement table
- * (EMA_AGREE_RTOL_RK45, EMA_AGREE_RTOL_RADAU5 in validation/ema_report.c;
+ * (EMA_AGREE_RTOL_RK45, EMA_AGREE_RTOL_RADAU5 in validation/report/ema_report.c;
  * keep both in step): rk45 at rtol 1e-12 and radau5 at 1e-11, with the
  * per-coordinate absolute tolerances of ema_model_scales().  At a common
  * rtol the two differ by 5.4e-7 (normal) and 7.0e-7 (faulty) at 1e-10 and
@@ -30,7 +30,7 @@
  * they agree far less well than the step-end values: measured 5.1e-5
  * (normal, z_n) and 1.7e-7 (faulty, whose RMS is larger); SHORT_REL =
  * 1e-4.  That amplification is why the exact harmonics integrate the
- * velocities by parts (validation/ema_run.c).  EMAREF_TEST_VERBOSE=1
+ * velocities by parts (validation/run/ema_run.c).  EMAREF_TEST_VERBOSE=1
  * prints the measured values.
  */
 #include "ema_test.h"

@@ -1,4 +1,4 @@
-/* test_expdata.c - experimental_data/ and its loader (validation/ema_expdata).
+/* test_expdata.c - experimental_data/ and its loader (validation/expdata/ema_expdata).
  *
  * Layer 1 of STYLE.md (unit values against the specification): the files
  * hold Table 2, the rig facts and the simulated values exactly as

@@ -1,5 +1,5 @@
 /* test_harm_methods.c - the two ways of evaluating the exact harmonics
- * (validation/ema_run.c): Gauss-Legendre quadrature of the dense output
+ * (validation/run/ema_run.c): Gauss-Legendre quadrature of the dense output
  * ("dense") and quadrature components integrated with the state
  * ("quadrature"), on the paper case over t_settle = 0.25 s plus one
  * ball-passage period (layer 3 of STYLE.md).

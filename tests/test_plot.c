@@ -1,4 +1,4 @@
-/* test_plot.c - the gnuplot figure writer (validation/ema_plot).
+/* test_plot.c - the gnuplot figure writer (validation/output/ema_plot).
  *
  * Writes one figure of each kind (xy with every series style and markers,
  * stacked panels sharing x, a bar chart with a missing bar) to a temporary

@@ -555,7 +555,7 @@ static int write_dat(const ema_plot *fig, const char *path, const char *name)
 		return rc;
 	fprintf(o.f, "# %s.dat - data of figure '", name);
 	put_comment(o.f, fig->title);
-	fprintf(o.f, "', written by emaref (validation/ema_plot.c).\n"
+	fprintf(o.f, "', written by emaref (validation/output/ema_plot.c).\n"
 		"# Blocks are separated by two blank lines; %s.gp reads "
 		"block k with `index k`.\n# NaN marks a missing value.\n", name);
 	for (size_t i = 0; i < fig->np; i++) {
@@ -770,7 +770,7 @@ static int write_gp(const ema_plot *fig, const char *path, const char *name,
 		"# %s.gp - gnuplot script of figure '", name);
 	put_comment(o.f, fig->title);
 	fprintf(o.f, "', written by emaref\n"
-		"# (validation/ema_plot.c).  Self-contained: restyle and "
+		"# (validation/output/ema_plot.c).  Self-contained: restyle and "
 		"rerun with\n#     gnuplot %s.gp\n"
 		"# in this directory; it reads %s.dat and writes %s.svg.\n"
 		"# (emaref itself runs it with -e \"emaref_output='...'\" to "

@@ -849,7 +849,7 @@ static void section_agreement(report *r, ema_doc *doc, json_t *res)
 		  "estimate, as RADAU5 does. At a common rtol of 1e-10 the two differ by 5e-7 to "
 		  "7e-7 on the smallest harmonics above the floor (x_s, z_s, 2e-5 to 5e-5 of the "
 		  "largest); radau5 gains nothing below 1e-11 (measurements in "
-		  "validation/ema_report.c). "
+		  "validation/report/ema_report.c). "
 		  "Harmonics method: %s (%s). Window: t_settle = %g s plus one period. Largest "
 		  "relative difference of the exact harmonics over channels above 1e-6 of the "
 		  "largest amplitude: %.3g (criterion 1e-7); largest FC difference: %.3g.",
