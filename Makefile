@@ -6,6 +6,9 @@
 #   make sanitize   the suite built with ASan + UBSan
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
+#   make layers     each folder compiled with only the include paths it may use
+#   make installcheck  install into a temporary DESTDIR, build a C program
+#                   against it with the documented pkg-config line, run it
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
 
 PREFIX  ?= /usr/local
@@ -46,10 +49,23 @@ TEST_BIN = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIB      = $(BUILD)/libemaref.a
 PROG     = $(BUILD)/emaref
 
-.PHONY: all vectorcheck check memcheck sanitize bench report install uninstall clean
+# The shared library: the same sources compiled position-independent into
+# their own objects (the program and the tests keep the static objects).
+VERSION := $(shell sed -n 's/^\#define EMAREF_VERSION "\(.*\)"/\1/p' include/emaref.h)
+SOMAJOR  = $(firstword $(subst ., ,$(VERSION)))
+SONAME   = libemaref.so.$(SOMAJOR)
+SHLIB    = $(BUILD)/libemaref.so.$(VERSION)
+PIC_OBJ  = $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
+
+# The public headers: what include/emaref.h includes, and nothing else
+# (report, verify, plot and doc internals stay private).
+PUBLIC_H = $(shell sed -n 's/^\#include "\(.*\)"/\1/p' include/emaref.h)
+PUBLIC_HEADERS = include/emaref.h $(foreach h,$(PUBLIC_H),$(firstword $(wildcard $(addsuffix /$(h),$(SRC_DIRS)))))
+
+.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean
 .SECONDARY:
 
-all: $(PROG) $(LIB)
+all: $(PROG) $(LIB) $(SHLIB)
 
 $(BUILD)/%.o: %.c $(HEADERS) Makefile
 	@mkdir -p $(dir $@)
@@ -58,6 +74,15 @@ $(BUILD)/%.o: %.c $(HEADERS) Makefile
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/pic/%.o: %.c $(HEADERS) Makefile
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -fPIC -c $< -o $@
+
+$(SHLIB): $(PIC_OBJ)
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined -o $@ $^ $(LIBS_ALL)
+	ln -sf $(notdir $@) $(BUILD)/$(SONAME)
+	ln -sf $(SONAME) $(BUILD)/libemaref.so
 
 $(PROG): $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(LIBS_ALL)
@@ -76,7 +101,16 @@ vectorcheck:
 		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
 		$(shell pkg-config --cflags gsl)
 
-check: $(PROG) $(TEST_BIN) vectorcheck
+# The dependency arrows of the layout (scripts/check-layers.sh states them).
+layers:
+	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude,$(CFLAGS_ALL))
+
+# A C user's view: install into a temporary DESTDIR and build a program with
+# exactly the line include/emaref.h documents.
+installcheck: all
+	bash tests/install/check.sh
+
+check: $(PROG) $(TEST_BIN) vectorcheck layers installcheck
 	@fail=0; for t in $(TEST_BIN); do \
 		echo "== $$t"; $(TEST_ENV) $$t || fail=1; \
 	done; test $$fail = 0
@@ -106,21 +140,25 @@ bench: $(PROG) $(BUILD)/bench_emaref
 report: $(PROG)
 	$(PROG) report
 
-install: $(PROG) $(LIB)
+install: $(PROG) $(LIB) $(SHLIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
 		$(DESTDIR)$(PREFIX)/include/emaref
 	install -m 755 $(PROG) $(DESTDIR)$(PREFIX)/bin/emaref
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/libemaref.a
-	install -m 644 $(HEADERS) $(DESTDIR)$(PREFIX)/include/emaref/
+	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/
+	ln -sf $(notdir $(SHLIB)) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libemaref.so
+	install -m 644 $(PUBLIC_HEADERS) $(DESTDIR)$(PREFIX)/include/emaref/
 	install -d $(DESTDIR)$(PREFIX)/share/emaref/experimental_data
 	install -m 644 experimental_data/*.json experimental_data/README.md \
 		$(DESTDIR)$(PREFIX)/share/emaref/experimental_data/
 	install -m 644 reference/paper.ini $(DESTDIR)$(PREFIX)/share/emaref/
-	sed -e 's|@PREFIX@|$(PREFIX)|g' scripts/emaref.pc.in \
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' scripts/emaref.pc.in \
 		> $(DESTDIR)$(PREFIX)/lib/pkgconfig/emaref.pc
 
 uninstall:
 	rm -rf $(DESTDIR)$(PREFIX)/bin/emaref $(DESTDIR)$(PREFIX)/lib/libemaref.a \
+		$(DESTDIR)$(PREFIX)/lib/libemaref.so* \
 		$(DESTDIR)$(PREFIX)/include/emaref $(DESTDIR)$(PREFIX)/lib/pkgconfig/emaref.pc \
 		$(DESTDIR)$(PREFIX)/share/emaref
 

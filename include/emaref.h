@@ -1,37 +1,50 @@
 /* emaref.h - the public interface of libemaref, in one include.
  *
- *   #include <emaref.h>      cc ... $(pkg-config --cflags --libs emaref)
+ *   #include <emaref.h>
+ *   cc prog.c $(pkg-config --cflags --libs emaref)
  *
- * The library is the reference model of the EMA ball screw with a nut
- * spall (MODEL_SPEC.md), its integrators and its validation tools:
+ * links against the shared library (libemaref.so, with its soname); add
+ * --static to pkg-config to link libemaref.a.  The library is the reference
+ * model of the EMA ball screw with a nut spall (MODEL_SPEC.md), its
+ * integrators and the validation tools a C user needs:
+ *   ema_error.h    the error record (every call returns 0 or a negative
+ *                  ema_status, with a message in ema_error_message())
  *   ema_params.h   parameters, derived quantities, configuration files
- *   ema_model.h    the double-precision model as an ODE system
- *   ema_ode.h      the system and stepper interfaces and the driver
+ *   ema_system.h   the system interface a model hands to an integrator
+ *   ema_model.h    the double-precision model as such a system
+ *   ema_ode.h      the stepper type object and the driver
  *   ema_rk45.h     Dormand-Prince 5(4);  ema_radau5.h  Radau IIA (5)
+ *   ema_mp_model.h, ema_mp_gbs.h  the MPFR model and its extrapolation
+ *                  integrator
  *   ema_run.h      one simulation case end to end
  *   ema_results.h  FFT harmonics, run.json, samples.csv
  *   ema_spec.h     spectra, peaks, FC, envelope, wavelet denoising
  *   ema_harm.h     exact steady-state harmonics
  *   ema_record.h   measured records (CSV)
- *   ema_error.h    the error record
- * Every header states who owns what; every function returns 0 or a
- * negative ema_status with a message in ema_error_message().
+ *   ema_compare.h  another implementation's results against a reference
+ * These and only these headers are installed (the Makefile reads the list
+ * below); the report, verification, plot and document writers are the
+ * program's, not the library's interface.
  */
 #ifndef EMAREF_H
 #define EMAREF_H
 
 #include "ema_error.h"
+#include "ema_params.h"
+#include "ema_system.h"
+#include "ema_model.h"
 #include "ema_ode.h"
 #include "ema_rk45.h"
 #include "ema_radau5.h"
-#include "ema_params.h"
-#include "ema_model.h"
+#include "ema_mp_model.h"
+#include "ema_mp_gbs.h"
 #include "ema_run.h"
 #include "ema_results.h"
 #include "ema_spec.h"
 #include "ema_harm.h"
 #include "ema_record.h"
+#include "ema_compare.h"
 
-#define EMAREF_VERSION "0.1.0"
+#define EMAREF_VERSION "0.2.0"
 
 #endif

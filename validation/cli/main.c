@@ -1,5 +1,6 @@
 /* main.c - the emaref program: one command, several subcommands. */
 #include "cli.h"
+#include "emaref.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -22,7 +23,8 @@ static void usage(FILE *f)
 {
 	fprintf(f, "usage: emaref <command> [options]   (emaref <command> --help)\n\n"
 		"EMA ball-screw spall model (Yin et al., Actuators 2022, 11, 226):\n"
-		"a verified numerical reference.\n\ncommands:\n");
+		"a verified numerical reference.  emaref --version: the version.\n\n"
+		"commands:\n");
 	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
 		fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].what);
 }
@@ -32,6 +34,10 @@ int main(int argc, char **argv)
 	if (argc < 2) {
 		usage(stderr);
 		return 2;
+	}
+	if (!strcmp(argv[1], "--version")) {
+		printf("emaref %s\n", EMAREF_VERSION);
+		return 0;
 	}
 	if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") ||
 	    !strcmp(argv[1], "help")) {
