@@ -738,6 +738,71 @@ int ema_params_set(ema_params *p, const char *assignment, const char *origin)
 	return rc;
 }
 
+/* The entry named "section.key", or an error naming origin and name. */
+static int named_entry(const char *name, const char *origin, size_t *i)
+{
+	int k = ema_param_index(name);
+
+	if (k < 0)
+		return EMA_ERROR(EMA_ECONFIG, "%s: '%s': unknown parameter "
+				 "(expected section.key)", origin, name);
+	*i = (size_t)k;
+	return EMA_OK;
+}
+
+int ema_params_set_key(ema_params *p, const char *name, const char *value,
+		       const char *origin)
+{
+	ema_params tmp;
+	size_t i = 0;
+	int rc;
+
+	if (!origin)
+		origin = "--set";
+	if ((rc = named_entry(name, origin, &i)))
+		return rc;
+	tmp = *p;
+	rc = set_value(&tmp, i, value, origin, 0);
+	if (rc == EMA_OK)
+		*p = tmp;
+	return rc;
+}
+
+int ema_params_set_number(ema_params *p, const char *name, double v,
+			  const char *origin)
+{
+	char lead[EMA_ORIGIN_LEN + 512], range[256];
+	const param_row *r;
+	size_t i = 0;
+	int rc;
+
+	if (!origin)
+		origin = "--set";
+	if ((rc = named_entry(name, origin, &i)))
+		return rc;
+	r = &rows[i];
+	lead_in(lead, sizeof lead, origin, 0, r->pub.section, r->pub.key, num(v),
+		r->pub.unit);
+	if (r->kind != EMA_KIND_NUMBER && r->kind != EMA_KIND_AUTO)
+		return EMA_ERROR(EMA_ECONFIG, "%snot a numeric parameter", lead);
+	ema_param_range(i, range, sizeof range);
+	/* the checks of set_value() for a number, in the same order */
+	if (isnan(v))
+		return EMA_ERROR(EMA_ECONFIG, "%sNaN is not allowed; must be in %s",
+				 lead, range);
+	if (isinf(v) && !(r->offset == OFF(h_f) && v > 0))
+		return EMA_ERROR(EMA_ECONFIG, "%smust be finite and in %s", lead, range);
+	if (!in_range(r, v))
+		return EMA_ERROR(EMA_ECONFIG, "%smust be in %s", lead, range);
+	*dbl_at(p, r) = v;
+	p->is_auto[i] = 0;
+	p->prov[i] = (unsigned char)(r->kind == EMA_KIND_NUMBER && v == r->def ?
+				     r->pub.prov : EMA_PROV_USER);
+	p->origin_of[i] = (signed char)origin_slot(p, origin);
+	p->origin_line[i] = 0;
+	return EMA_OK;
+}
+
 /* ---- JSON ----------------------------------------------------------- */
 
 static json_t *num_json(double v)

@@ -178,6 +178,18 @@ int ema_params_load(ema_params *p, const char *path);
  * e.g. "--set"). */
 int ema_params_set(ema_params *p, const char *assignment, const char *origin);
 
+/* Set the entry named "section.key" (e.g. "solver.rtol") from its value
+ * text, as a --set or INI line would; origin (e.g. "--rtol") names it in
+ * messages and in ema_param_where().  p is unchanged on error. */
+int ema_params_set_key(ema_params *p, const char *name, const char *value,
+		       const char *origin);
+/* Set the numeric entry named "section.key" to v directly, with the range
+ * check of the INI path (the message names origin, key, value and range);
+ * provenance user (default provenance when v is the default).  p is
+ * unchanged on error. */
+int ema_params_set_number(ema_params *p, const char *name, double v,
+			  const char *origin);
+
 /* Cross-checks (geometry consistency, spall inside the loaded arc,
  * t_f < T_b, ...) and the derived quantities.  Returns EMA_ECONFIG with a
  * message naming the keys involved. */

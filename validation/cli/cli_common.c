@@ -77,6 +77,17 @@ int cli_config_option(cli_config *c, int argc, char **argv, int *i)
 	return 0;
 }
 
+int cli_config_add(cli_config *c, const char *cmd, const char *key,
+		   const char *value, const char *origin)
+{
+	if (c->nsets >= CLI_MAX_SETS)
+		return cli_usage_error(cmd, "more than %d parameter options", CLI_MAX_SETS);
+	c->keys[c->nsets] = key;
+	c->origins[c->nsets] = origin;
+	c->sets[c->nsets++] = value;
+	return 0;
+}
+
 int cli_config_load(const cli_config *c, struct ema_params *p,
 		    struct ema_derived *d)
 {
@@ -89,7 +100,8 @@ int cli_config_load(const cli_config *c, struct ema_params *p,
 			return rc;
 	}
 	for (k = 0; k < c->nsets; k++) {
-		rc = ema_params_set(p, c->sets[k], "--set");
+		rc = c->keys[k] ? ema_params_set_key(p, c->keys[k], c->sets[k], c->origins[k]) :
+		     ema_params_set(p, c->sets[k], "--set");
 		if (rc != EMA_OK)
 			return rc;
 	}

@@ -41,8 +41,6 @@ static int num_arg(const char *opt, const char *s, double *v)
 {
 	char *e;
 
-	if (!s)
-		return cli_usage_error("compare", "%s needs a value", opt);
 	*v = strtod(s, &e);
 	if (e == s || *e || !isfinite(*v) || *v < 0)
 		return cli_usage_error("compare", "%s %s: must be a finite number >= 0", opt, s);
@@ -77,66 +75,85 @@ static void print_table(const ema_cmp_result *r)
 		printf("  (reference and candidate columns are at the sample of the largest |d|)\n");
 }
 
+enum { OPT_REFERENCE = CLI_OPT_OWN, OPT_CANDIDATE, OPT_JSON, OPT_QUANTITY, OPT_CASE,
+       OPT_TOL, OPT_TOL_REL, OPT_TOL_ABS, OPT_TOL_RMS, OPT_DIGITS_RATIO };
+
+static const cli_option options[] = {
+	{ "reference", OPT_REFERENCE, "a value" },
+	{ "candidate", OPT_CANDIDATE, "a value" },
+	{ "json", OPT_JSON, "a value" },
+	{ "quantity", OPT_QUANTITY, "a value" },
+	{ "case", OPT_CASE, "a value" },
+	{ "tol", OPT_TOL, "a value" },
+	{ "tol-rel", OPT_TOL_REL, "a value" },
+	{ "tol-abs", OPT_TOL_ABS, "a value" },
+	{ "tol-rms", OPT_TOL_RMS, "a value" },
+	{ "digits-ratio", OPT_DIGITS_RATIO, "a value" },
+	{ NULL, 0, NULL }
+};
+
+typedef struct cmp_args {
+	const char *ref, *cand, *json_out;
+	ema_cmp_opts o;
+} cmp_args;
+
+static int option(void *ctx, int id, const char *v)
+{
+	cmp_args *c = ctx;
+	double x = 0;
+
+	switch (id) {
+	case OPT_REFERENCE: c->ref = v; return 0;
+	case OPT_CANDIDATE: c->cand = v; return 0;
+	case OPT_JSON: c->json_out = v; return 0;
+	case OPT_CASE:
+		if (strcmp(v, "normal") && strcmp(v, "faulty"))
+			return cli_usage_error("compare", "--case %s: must be normal or faulty", v);
+		c->o.ref_case = v;
+		return 0;
+	case OPT_QUANTITY:
+		if (ema_cmp_quantity_parse(v, &c->o.quantity))
+			return cli_usage_error("compare", "%s", ema_error_message());
+		return 0;
+	}
+	{	/* the tolerances */
+		char opt[32];
+		snprintf(opt, sizeof opt, "--%s", options[id - OPT_REFERENCE].name);
+		if (num_arg(opt, v, &x))
+			return 2;
+	}
+	if (id == OPT_TOL)
+		c->o.tol_rel = c->o.tol_rms = x;
+	else if (id == OPT_TOL_REL)
+		c->o.tol_rel = x;
+	else if (id == OPT_TOL_ABS)
+		c->o.tol_abs = x;
+	else if (id == OPT_TOL_RMS)
+		c->o.tol_rms = x;
+	else
+		c->o.scd_ratio = x;
+	return 0;
+}
+
 int cli_compare(int argc, char **argv)
 {
-	const char *ref = NULL, *cand = NULL, *json_out = NULL;
-	ema_cmp_opts o;
+	cmp_args c = { 0 };
+	const char *ref, *cand, *json_out;
+	cli_args a;
 	ema_cmp_result *r;
-	int quiet = 0, rc;
+	int quiet, rc;
 
-	ema_cmp_opts_default(&o);
-	for (int i = 1; i < argc; i++) {
-		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-		if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-			fputs(usage_text, stdout);
-			return 0;
-		}
-		if (!strcmp(a, "--quiet")) {
-			quiet = 1;
-			continue;
-		}
-		if (!strcmp(a, "--reference") || !strcmp(a, "--candidate") ||
-		    !strcmp(a, "--json") || !strcmp(a, "--quantity") || !strcmp(a, "--case")) {
-			if (!v)
-				return cli_usage_error("compare", "%s needs a value", a);
-			i++;
-			if (!strcmp(a, "--reference"))
-				ref = v;
-			else if (!strcmp(a, "--candidate"))
-				cand = v;
-			else if (!strcmp(a, "--json"))
-				json_out = v;
-			else if (!strcmp(a, "--case")) {
-				if (strcmp(v, "normal") && strcmp(v, "faulty"))
-					return cli_usage_error("compare", "--case %s: must be normal or faulty", v);
-				o.ref_case = v;
-			} else if (ema_cmp_quantity_parse(v, &o.quantity))
-				return cli_usage_error("compare", "%s", ema_error_message());
-			continue;
-		}
-		if (!strcmp(a, "--tol") || !strcmp(a, "--tol-rel") || !strcmp(a, "--tol-abs") ||
-		    !strcmp(a, "--tol-rms") || !strcmp(a, "--digits-ratio")) {
-			double x = 0;
-			if (num_arg(a, v, &x))
-				return 2;
-			i++;
-			if (!strcmp(a, "--tol"))
-				o.tol_rel = o.tol_rms = x;
-			else if (!strcmp(a, "--tol-rel"))
-				o.tol_rel = x;
-			else if (!strcmp(a, "--tol-abs"))
-				o.tol_abs = x;
-			else if (!strcmp(a, "--tol-rms"))
-				o.tol_rms = x;
-			else
-				o.scd_ratio = x;
-			continue;
-		}
-		return cli_usage_error("compare", "unknown argument '%s' (see --help)", a);
-	}
+	ema_cmp_opts_default(&c.o);
+	if ((rc = cli_parse("compare", usage_text, CLI_USE_QUIET, options, option, &c,
+			    argc, argv, &a)))
+		return rc == 1 ? 0 : 2;
+	ref = c.ref;
+	cand = c.cand;
+	json_out = c.json_out;
+	quiet = a.quiet;
 	if (!ref || !cand)
 		return cli_usage_error("compare", "--reference and --candidate are required");
-	if ((rc = ema_cmp_run(ref, cand, &o, &r)))
+	if ((rc = ema_cmp_run(ref, cand, &c.o, &r)))
 	{
 		cli_fail("compare", rc);
 		return 2;	/* every failure here is unreadable or mismatched input */

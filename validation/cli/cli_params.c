@@ -10,21 +10,18 @@
 #include <stdio.h>
 #include <string.h>
 
-static void usage(FILE *f)
-{
-	fprintf(f,
-		"Usage: emaref params [--config FILE] [--set section.key=value]... [--json]\n"
-		"\n"
-		"Print every parameter (MODEL_SPEC.md §2) and every derived quantity (§3)\n"
-		"with its unit and provenance (paper, assumed, derived, user).\n"
-		"\n"
-		"  --config FILE   read an INI file over the defaults (reference/paper.ini)\n"
-		"  --set S.K=V     override one key (repeatable, applied after the file)\n"
-		"  --json          print JSON (numbers with 17 significant digits)\n"
-		"  --help          print this help\n"
-		"\n"
-		"Exit status: 0 success, 2 usage or configuration error.\n");
-}
+static const char usage_text[] =
+	"Usage: emaref params [--config FILE] [--set section.key=value]... [--json]\n"
+	"\n"
+	"Print every parameter (MODEL_SPEC.md §2) and every derived quantity (§3)\n"
+	"with its unit and provenance (paper, assumed, derived, user).\n"
+	"\n"
+	"  --config FILE   read an INI file over the defaults (reference/paper.ini)\n"
+	"  --set S.K=V     override one key (repeatable, applied after the file)\n"
+	"  --json          print JSON (numbers with 17 significant digits)\n"
+	"  --help          print this help\n"
+	"\n"
+	"Exit status: 0 success, 2 usage or configuration error.\n";
 
 /* Display width of a UTF-8 string (code points; the symbols are Greek). */
 static int width(const char *s)
@@ -82,29 +79,33 @@ static void print_table(const ema_params *p, const ema_derived *d)
 	}
 }
 
+enum { OPT_JSON = CLI_OPT_OWN };
+
+static const cli_option options[] = {
+	{ "json", OPT_JSON, NULL },
+	{ NULL, 0, NULL }
+};
+
+static int option(void *ctx, int id, const char *val)
+{
+	(void)id;	/* OPT_JSON */
+	(void)val;
+	*(int *)ctx = 1;
+	return 0;
+}
+
 int cli_params(int argc, char **argv)
 {
-	cli_config c;
+	cli_args a;
+	const cli_config *c = &a.cfg;
 	ema_params p;
 	ema_derived d;
-	int i, json = 0, rc;
+	int json = 0, rc;
 
-	memset(&c, 0, sizeof c);
-	for (i = 1; i < argc; i++) {
-		int k = cli_config_option(&c, argc, argv, &i);
-		if (k < 0)
-			return 2;	/* cli_config_option() said why */
-		if (k > 0)
-			continue;
-		if (strcmp(argv[i], "--json") == 0)
-			json = 1;
-		else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-			usage(stdout);
-			return 0;
-		} else
-			return cli_usage_error("params", "unknown argument '%s'", argv[i]);
-	}
-	rc = cli_config_load(&c, &p, &d);
+	rc = cli_parse("params", usage_text, CLI_USE_CONFIG, options, option, &json, argc, argv, &a);
+	if (rc)
+		return rc == 1 ? 0 : 2;
+	rc = cli_config_load(c, &p, &d);
 	if (rc != EMA_OK)
 		return cli_fail("params", rc);
 	if (json) {

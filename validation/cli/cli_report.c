@@ -23,9 +23,28 @@ static void say(void *ctx, const char *msg)
 	fprintf(stderr, "emaref report: %s\n", msg);
 }
 
+enum { OPT_QUICK = CLI_OPT_OWN, OPT_EXPDATA };
+
+static const cli_option options[] = {
+	{ "quick", OPT_QUICK, NULL },
+	{ "expdata", OPT_EXPDATA, "a directory" },
+	{ NULL, 0, NULL }
+};
+
+static int option(void *ctx, int id, const char *val)
+{
+	ema_report_opts *o = ctx;
+
+	if (id == OPT_QUICK)
+		o->quick = 1;
+	else
+		o->expdata = val;
+	return 0;
+}
+
 int cli_report(int argc, char **argv)
 {
-	cli_config cfg = { 0 };
+	cli_args a;
 	ema_report_opts o = { .out = "reports/paper-case", .say = say };
 	char command[2048] = "emaref";
 	ema_params p;
@@ -37,32 +56,14 @@ int cli_report(int argc, char **argv)
 		snprintf(command + len, sizeof command - len, " %s", argv[i]);
 	}
 	o.command = command;
-	for (int i = 1; i < argc; i++) {
-		int k = cli_config_option(&cfg, argc, argv, &i);
-		if (k < 0)
-			return 2;
-		if (k > 0)
-			continue;
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			fputs(usage_text, stdout);
-			return 0;
-		}
-		if (!strcmp(argv[i], "--quick")) {
-			o.quick = 1;
-		} else if (!strcmp(argv[i], "--quiet")) {
-			o.say = NULL;
-		} else if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--expdata")) {
-			if (i + 1 >= argc)
-				return cli_usage_error("report", "%s needs a directory", argv[i]);
-			if (argv[i][2] == 'o')
-				o.out = argv[++i];
-			else
-				o.expdata = argv[++i];
-		} else {
-			return cli_usage_error("report", "unknown argument '%s' (see --help)", argv[i]);
-		}
-	}
-	if ((rc = cli_config_load(&cfg, &p, &d)))
+	if ((rc = cli_parse("report", usage_text, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET,
+			    options, option, &o, argc, argv, &a)))
+		return rc == 1 ? 0 : 2;
+	if (a.out)
+		o.out = a.out;
+	if (a.quiet)
+		o.say = NULL;
+	if ((rc = cli_config_load(&a.cfg, &p, &d)))
 		return cli_fail("report", rc);
 	if ((rc = ema_report_run(&p, &o)))
 		return cli_fail("report", rc);

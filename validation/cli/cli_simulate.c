@@ -154,82 +154,67 @@ static void progress(void *ctx, double t, double t_end)
 		fputc('\n', stderr);
 }
 
-/* Map a convenience option to the --set key it stands for. */
-static const char *shorthand(const char *opt)
+enum { OPT_FAULT = CLI_OPT_OWN, OPT_SOLVER, OPT_T_END, OPT_RTOL, OPT_BITS };
+
+/* The shorthands name the parameter they set (cli_config_add); --bits is
+ * the MPFR path's own. */
+static const cli_option options[] = {
+	{ "fault", OPT_FAULT, "a value" },
+	{ "solver", OPT_SOLVER, "a value" },
+	{ "t-end", OPT_T_END, "a value" },
+	{ "rtol", OPT_RTOL, "a value" },
+	{ "bits", OPT_BITS, "a value" },
+	{ NULL, 0, NULL }
+};
+
+typedef struct sim_args {
+	cli_args a;
+	long bits;
+} sim_args;
+
+static int option(void *ctx, int id, const char *val)
 {
-	static const char *const map[][2] = {
-		{ "--fault", "model.fault" }, { "--solver", "solver.method" },
-		{ "--t-end", "simulation.t_end" }, { "--rtol", "solver.rtol" },
+	static const char *const key[][2] = {
+		{ "model.fault", "--fault" }, { "solver.method", "--solver" },
+		{ "simulation.t_end", "--t-end" }, { "solver.rtol", "--rtol" },
 	};
-	for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
-		if (!strcmp(opt, map[i][0]))
-			return map[i][1];
-	return NULL;
+	sim_args *s = ctx;
+	char *end;
+
+	if (id != OPT_BITS)
+		return cli_config_add(&s->a.cfg, "simulate", key[id - OPT_FAULT][0], val,
+				      key[id - OPT_FAULT][1]);
+	s->bits = strtol(val, &end, 10);
+	if (end == val || *end || s->bits < 64 || s->bits > 4096)
+		return cli_usage_error("simulate", "--bits must be a whole number in [64, 4096]");
+	return 0;
 }
 
 int cli_simulate(int argc, char **argv)
 {
-	static char sets[16][512];
-	cli_config cfg = { 0 };
-	const char *out = "reports/simulate";
-	int quiet = 0, nshort = 0, rc;
-	long bits = 128;
+	sim_args s = { .bits = 128 };
+	const char *out;
+	int quiet, rc;
 	ema_params p;
 	ema_derived d;
 	ema_case c;
 	ema_case_opts o = { 0 };
 	ema_fft_opts fo;
 
-	for (int i = 1; i < argc; i++) {
-		const char *key;
-		int k = cli_config_option(&cfg, argc, argv, &i);
-		if (k < 0)
-			return 2;
-		if (k > 0)
-			continue;
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			fputs(usage_text, stdout);
-			return 0;
-		}
-		if (!strcmp(argv[i], "--quiet")) {
-			quiet = 1;
-			continue;
-		}
-		if (!strcmp(argv[i], "--out")) {
-			if (++i >= argc)
-				return cli_usage_error("simulate", "--out needs a directory");
-			out = argv[i];
-			continue;
-		}
-		if (!strcmp(argv[i], "--bits")) {
-			char *end;
-			if (++i >= argc)
-				return cli_usage_error("simulate", "--bits needs a value");
-			bits = strtol(argv[i], &end, 10);
-			if (*end || bits < 64 || bits > 4096)
-				return cli_usage_error("simulate", "--bits must be a whole number "
-						       "in [64, 4096]");
-			continue;
-		}
-		if ((key = shorthand(argv[i]))) {
-			if (i + 1 >= argc)
-				return cli_usage_error("simulate", "%s needs a value", argv[i]);
-			if (nshort >= 16 || cfg.nsets >= CLI_MAX_SETS)
-				return cli_usage_error("simulate", "too many options");
-			snprintf(sets[nshort], sizeof sets[nshort], "%s=%s", key, argv[++i]);
-			cfg.sets[cfg.nsets++] = sets[nshort++];
-			continue;
-		}
-		return cli_usage_error("simulate", "unknown argument '%s' (see --help)", argv[i]);
-	}
-	if ((rc = cli_config_load(&cfg, &p, &d)))
+	/* the table fills s.a; the own options' callback sees s */
+	if ((rc = cli_parse("simulate", usage_text, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET,
+			    options, option, &s, argc, argv, &s.a)))
+		return rc == 1 ? 0 : 2;
+	out = s.a.out ? s.a.out : "reports/simulate";
+	quiet = s.a.quiet;
+	if ((rc = cli_config_load(&s.a.cfg, &p, &d)))
 		return cli_fail("simulate", rc);
 	o.keep_samples = 1;
 	o.harmonics = 1;
 	if (!quiet && isatty(STDERR_FILENO))
 		o.progress = progress;
 	if (!strcmp(p.method, "mpfr"))
-		rc = simulate_mp(&p, &d, bits, &c);
+		rc = simulate_mp(&p, &d, s.bits, &c);
 	else
 		rc = ema_case_run(&p, &o, &c);
 	if (rc) {

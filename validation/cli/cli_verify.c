@@ -29,38 +29,43 @@ static void progress(void *ctx, const char *what)
 	fprintf(stderr, "  verify: %s\n", what);
 }
 
+enum { OPT_QUICK = CLI_OPT_OWN, OPT_REFERENCE, OPT_REPEATS };
+
+static const cli_option options[] = {
+	{ "quick", OPT_QUICK, NULL },
+	{ "reference", OPT_REFERENCE, "a value" },
+	{ "repeats", OPT_REPEATS, "a value" },
+	{ NULL, 0, NULL }
+};
+
+static int option(void *ctx, int id, const char *val)
+{
+	ema_verify_opts *o = ctx;
+
+	if (id == OPT_QUICK)
+		o->quick = 1;
+	else if (id == OPT_REFERENCE)
+		o->reference = val;
+	else if (sscanf(val, "%d", &o->repeats) != 1 || o->repeats < 1 || o->repeats > 15)
+		return cli_usage_error("verify", "--repeats %s: must be 1..15", val);
+	return 0;
+}
+
 int cli_verify(int argc, char **argv)
 {
 	ema_verify_opts o = { 0 };
 	ema_verify_summary s;
-	int quiet = 0, rc;
+	cli_args a;
+	int quiet, rc;
 
-	o.out = "reports/verification";
 	o.reference = "reference/solutions/reference-normal.json";
 	if (access(o.reference, R_OK) != 0)
 		o.reference = EMAREF_DATADIR "/reference-normal.json";
-	for (int i = 1; i < argc; i++) {
-		const char *a = argv[i];
-		if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-			fputs(usage_text, stdout);
-			return 0;
-		}
-		if (!strcmp(a, "--quick"))
-			o.quick = 1;
-		else if (!strcmp(a, "--quiet"))
-			quiet = 1;
-		else if (!strcmp(a, "--out") || !strcmp(a, "--reference") || !strcmp(a, "--repeats")) {
-			if (++i >= argc)
-				return cli_usage_error("verify", "%s needs a value", a);
-			if (!strcmp(a, "--out"))
-				o.out = argv[i];
-			else if (!strcmp(a, "--reference"))
-				o.reference = argv[i];
-			else if (sscanf(argv[i], "%d", &o.repeats) != 1 || o.repeats < 1 || o.repeats > 15)
-				return cli_usage_error("verify", "--repeats %s: must be 1..15", argv[i]);
-		} else
-			return cli_usage_error("verify", "unknown argument '%s' (see --help)", a);
-	}
+	if ((rc = cli_parse("verify", usage_text, CLI_USE_OUT | CLI_USE_QUIET, options, option,
+			    &o, argc, argv, &a)))
+		return rc == 1 ? 0 : 2;
+	o.out = a.out ? a.out : "reports/verification";
+	quiet = a.quiet;
 	if (!quiet && isatty(STDERR_FILENO))
 		o.progress = progress;
 	rc = ema_verify_run(&o, &s);
