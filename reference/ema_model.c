@@ -59,6 +59,10 @@ struct ema_model {
 	unsigned long ball_evals;
 	/* equilibrium residuals */
 	double res_force, res_torque;
+	/* the equilibrium of §9, solved once by set_scales() at create time
+	 * (eq_ok) and handed out by ema_model_initial() */
+	int eq_ok;
+	double eq_q[EMA_NDOF], eq_force, eq_torque;
 };
 
 /* ---- ball forces (§5) ------------------------------------------------ */
@@ -541,6 +545,8 @@ static void build_matrices(ema_model *m)
 
 static void set_scales(ema_model *m);
 
+static int model_init(ema_model **out, ema_model *m);
+
 int ema_model_create(ema_model **out, const ema_params *p)
 {
 	ema_model *m = calloc(1, sizeof *m);
@@ -554,6 +560,29 @@ int ema_model_create(ema_model **out, const ema_params *p)
 		free(m);
 		return rc;
 	}
+	return model_init(out, m);
+}
+
+int ema_model_create_derived(ema_model **out, const ema_params *p,
+			     const ema_derived *d)
+{
+	ema_model *m = calloc(1, sizeof *m);
+
+	*out = NULL;
+	if (!m)
+		return EMA_ERROR(EMA_ENOMEM, "cannot allocate the model");
+	m->p = *p;
+	m->d = *d;
+	return model_init(out, m);
+}
+
+/* Everything of ema_model_create() after the derivation; frees m on
+ * failure. */
+static int model_init(ema_model **out, ema_model *m)
+{
+	const ema_params *p = &m->p;
+	int rc;
+
 	m->nmax = (int)ceil(m->d.loaded_arc / m->d.theta) + 2;
 	m->S = malloc((size_t)m->nmax * sizeof(double));
 	m->C = malloc((size_t)m->nmax * sizeof(double));
@@ -715,7 +744,13 @@ int ema_model_initial(ema_model *m, double *y0)
 	rc = ema_model_segment(m, 0.0, ema_event_next(&m->d, m->p.fault, 0.0, NULL));
 	if (rc || m->p.initial == EMA_INITIAL_REST)
 		return rc;
-	return equilibrium(m, y0);
+	if (!m->eq_ok)		/* solve again for its error message */
+		return equilibrium(m, y0);
+	/* the segment is that of set_scales(): its equilibrium, not solved twice */
+	memcpy(y0, m->eq_q, sizeof m->eq_q);
+	m->res_force = m->eq_force;
+	m->res_torque = m->eq_torque;
+	return EMA_OK;
 }
 
 void ema_model_residual(const ema_model *m, double *force, double *torque)
@@ -767,6 +802,12 @@ static void set_scales(ema_model *m)
 	int ok = equilibrium(m, q) == EMA_OK;
 
 	ema_error_clear();
+	m->eq_ok = ok;
+	if (ok) {	/* kept for ema_model_initial() */
+		memcpy(m->eq_q, q, sizeof m->eq_q);
+		m->eq_force = m->res_force;
+		m->eq_torque = m->res_torque;
+	}
 	if (!ok)
 		for (int i = 0; i < EMA_NDOF; i++)
 			q[i] = (i == EMA_THS || i == EMA_THM) ? m->d.delta_p / m->d.eta :

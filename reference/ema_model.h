@@ -56,6 +56,10 @@ typedef struct ema_forces {
 typedef struct ema_model ema_model;
 
 int ema_model_create(ema_model **m, const ema_params *p);
+/* The same for a parameter set already derived: p and d must come from
+ * ema_params_derive(p, d) (not repeated here). */
+int ema_model_create_derived(ema_model **m, const ema_params *p,
+			     const ema_derived *d);
 void ema_model_free(ema_model *m);
 const ema_params *ema_model_params(const ema_model *m);
 const ema_derived *ema_model_derived(const ema_model *m);

@@ -47,6 +47,7 @@
 #include "ema_ode.h"
 #include "ema_params.h"
 #include "ema_run.h"
+#include "ema_tolerance.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -132,8 +133,7 @@ static int tp_setup(tp_case *tc, const ema_params *p)
 		return rc;
 	ema_model_scales(tc->m, scale);
 	tc->rtol = p->rtol;
-	for (int i = 0; i < EMA_NSTATE; i++)
-		tc->atol[i] = p->atol_scale * p->rtol * scale[i];
+	ema_tolerance_atol(p->atol_scale, p->rtol, scale, EMA_NSTATE, tc->atol);
 	tc->fault = p->fault;
 	tc->t_end = p->t_end;
 	tc->rate = p->sample_rate;
@@ -573,21 +573,14 @@ int main(int argc, char **argv)
 	}
 	gsl_set_error_handler_off();
 	for (int f = 0; f < 2; f++) {
-		char tset[64];
 		int rc;
 		ema_params_default(&p[f]);
-		if (f && (rc = ema_params_set(&p[f], "model.fault=spall", "bench")))
+		if (f && (rc = ema_params_set_key(&p[f], "model.fault", "spall", "bench")))
 			return fail("model.fault=spall", rc);
-		if (t_end > 0) {
-			snprintf(tset, sizeof tset, "simulation.t_end=%.17g", t_end);
-			if ((rc = ema_params_set(&p[f], tset, "-t")))
-				return fail("-t", rc);
-		}
-		if (rtol > 0) {
-			snprintf(tset, sizeof tset, "solver.rtol=%.17g", rtol);
-			if ((rc = ema_params_set(&p[f], tset, "-r")))
-				return fail("-r", rc);
-		}
+		if (t_end > 0 && (rc = ema_params_set_number(&p[f], "simulation.t_end", t_end, "-t")))
+			return fail("-t", rc);
+		if (rtol > 0 && (rc = ema_params_set_number(&p[f], "solver.rtol", rtol, "-r")))
+			return fail("-r", rc);
 	}
 	printf("case: paper, t_end %g s, %s, rtol %g, atol_scale %g, samples at %g Hz; "
 	       "%d repetitions, medians\n\n", p[0].t_end, p[0].method, p[0].rtol,

@@ -216,7 +216,7 @@ int cli_simulate(int argc, char **argv)
 	if (!strcmp(p.method, "mpfr"))
 		rc = simulate_mp(&p, &d, s.bits, &c);
 	else
-		rc = ema_case_run(&p, &o, &c);
+		rc = ema_case_run_derived(&p, &d, &o, &c);
 	if (rc) {
 		if (!quiet && isatty(STDERR_FILENO))
 			fputc('\n', stderr);

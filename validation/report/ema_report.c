@@ -185,7 +185,7 @@ static int run_unum(report *r)
 		ema_case c;
 		ema_case_opts o = { .t_end = r->t_end, .harmonics = 1 };
 		if ((st = set(&p, "model.fault=%s", fault ? "spall" : "none")) ||
-		    (st = set(&p, "solver.rtol=%.17g", r->rtol_fine)))
+		    (st = ema_params_set_number(&p, "solver.rtol", r->rtol_fine, "emaref report")))
 			return st;
 		say(r, "numerical uncertainty: the %s case at rtol %g",
 		    fault ? "faulty" : "normal", r->rtol_fine);
@@ -286,15 +286,16 @@ static int run_agreement(report *r)
 			ema_case_opts o = { .harmonics = 1 };
 			int st;
 			if ((st = set(&p, "solver.method=%s", solver[s])) ||
-			    (st = set(&p, "solver.rtol=%.17g", rtol[s])) ||
-			    (st = set(&p, "simulation.t_settle=%.17g", EMA_AGREE_SETTLE)) ||
+			    (st = ema_params_set_number(&p, "solver.rtol", rtol[s], "emaref report")) ||
+			    (st = ema_params_set_number(&p, "simulation.t_settle", EMA_AGREE_SETTLE,
+							"emaref report")) ||
 			    (st = set(&p, "model.fault=%s", fault ? "spall" : "none")))
 				return st;
 			if ((st = ema_params_derive(&p, &d)))
 				return st;
 			o.t_end = EMA_AGREE_SETTLE + d.T_b;
 			say(r, "solver agreement: %s, %s case", solver[s], fault ? "faulty" : "normal");
-			st = ema_case_run(&p, &o, &c);
+			st = ema_case_run_derived(&p, &d, &o, &c);
 			if (!st && !c.harm_ok)
 				st = EMA_ERROR(EMA_ECONFIG, "no harmonics window");
 			memcpy(r->agree_P[s][fault], c.P, sizeof c.P);

@@ -87,6 +87,7 @@
 #include "ema_run.h"
 #include "ema_error.h"
 #include "ema_harm.h"
+#include "ema_tolerance.h"
 
 #include <float.h>
 #include <math.h>
@@ -446,6 +447,23 @@ static void harm_finish(run_ctx *r, const double *yq)
 
 int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 {
+	ema_params q = *p;
+	ema_derived d;
+	int rc;
+
+	if ((rc = ema_params_derive(&q, &d))) {
+		memset(c, 0, sizeof *c);
+		c->p = *p;
+		c->status = rc;
+		snprintf(c->message, sizeof c->message, "%s", ema_error_message());
+		return rc;
+	}
+	return ema_case_run_derived(&q, &d, o, c);
+}
+
+int ema_case_run_derived(const ema_params *p, const ema_derived *d,
+			 const ema_case_opts *o, ema_case *c)
+{
 	const ema_stepper_type *type;
 	ema_drive_opts dopt;
 	ema_tol tol;
@@ -461,10 +479,9 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	memset(c, 0, sizeof *c);
 	memset(&r, 0, sizeof r);
 	c->p = *p;
-	if ((rc = ema_model_create(&m, p)))
+	c->d = *d;
+	if ((rc = ema_model_create_derived(&m, p, d)))
 		goto fail;
-	c->d = *ema_model_derived(m);
-	c->p = *ema_model_params(m);
 	type = ema_case_stepper(p->method, &c->fixed);
 	if (!type) {
 		rc = EMA_ERROR(EMA_ECONFIG, "solver.method = %s has no double-precision "
@@ -477,8 +494,7 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	c->rtol = p->rtol;
 	c->h_fixed = p->fixed_step;
 	ema_model_scales(m, scale);
-	for (int i = 0; i < EMA_NSTATE; i++)
-		c->atol[i] = p->atol_scale * p->rtol * scale[i];
+	ema_tolerance_atol(p->atol_scale, p->rtol, scale, EMA_NSTATE, c->atol);
 	tol.rtol = c->rtol;
 	tol.atol = c->atol;
 	sys = ema_model_system(m);

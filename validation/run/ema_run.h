@@ -87,6 +87,10 @@ typedef struct ema_case {
  * Returns 0 or the failure status (also in c->status, with c->message);
  * c is usable (and must be freed) in both cases. */
 int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c);
+/* The same for a parameter set already derived (p and d from
+ * ema_params_derive(p, d)): the derivation is not repeated. */
+int ema_case_run_derived(const ema_params *p, const ema_derived *d,
+			 const ema_case_opts *o, ema_case *c);
 void ema_case_free(ema_case *c);
 
 /* The stepper type of a method name, with fixed-step flag; NULL if the
