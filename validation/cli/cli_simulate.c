@@ -200,6 +200,7 @@ int cli_simulate(int argc, char **argv)
 	ema_case c;
 	ema_case_opts o = { 0 };
 	ema_fft_opts fo;
+	ema_case_results res;
 
 	/* the table fills s.a; the own options' callback sees s */
 	if ((rc = cli_parse("simulate", usage_text, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET,
@@ -226,14 +227,14 @@ int cli_simulate(int argc, char **argv)
 	fo.window = EMA_SPEC_RECT;
 	fo.delta = 2.0;
 	fo.t_start = c.p.t_settle;
-	rc = ema_case_write(&c, &fo, out);
+	ema_case_results_compute(&c, &fo, &res);
+	rc = ema_case_write_results(&c, &res, out);
 	if (rc) {
 		ema_case_free(&c);
 		return cli_fail("simulate", rc);
 	}
 	if (!quiet) {
-		double rms[EMA_NDOF];
-		ema_case_rms(&c, fo.t_start, rms);
+		const double *rms = res.rms;
 		printf("%s case, %s, t_end = %g s: f_b = %.10g Hz, %lu steps "
 		       "(%lu rejected), %lu rhs evaluations, %.3f s\n",
 		       ema_fault_name(c.p.fault), c.method, c.t_end, c.d.f_b,

@@ -1,5 +1,5 @@
-/* ema_results.c - FFT harmonics, RMS, run.json and samples.csv of a case
- * (ema_results.h). */
+/* ema_results.c - run.json and samples.csv of a case and its results
+ * (ema_results.h): formatting only. */
 #include "ema_results.h"
 #include "ema_error.h"
 #include "ema_io.h"
@@ -7,62 +7,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-static size_t first_sample(const ema_case *c, double t_start)
-{
-	size_t k = 0;
-
-	while (k < c->ns && c->t[k] < t_start)
-		k++;
-	return k;
-}
-
-double ema_fft_delta(const ema_case *c, const ema_fft_opts *o)
-{
-	size_t n = c->ns - first_sample(c, o->t_start);
-	double df = n ? c->p.sample_rate / (double)n : INFINITY;
-
-	/* at least half a bin (and a hair), so that some bin always qualifies */
-	return fmax(o->delta, 0.5 * df * (1.0 + 1e-9));
-}
-
-int ema_case_fft(const ema_case *c, const ema_fft_opts *o,
-		 double P[EMA_NDOF][EMA_NHARM], double f[EMA_NDOF][EMA_NHARM])
-{
-	size_t k0 = first_sample(c, o->t_start), n = c->ns - k0;
-	ema_spec *s = NULL;
-	int rc;
-
-	if (c->ns < 2 || n < 2)
-		return EMA_ERROR(EMA_ECONFIG, "fewer than two samples after t = %g s: "
-				 "no spectrum (raise simulation.t_end above "
-				 "simulation.t_settle)", o->t_start);
-	if ((rc = ema_spec_alloc(&s, n, o->window, EMA_SPEC_FFT_AUTO)))
-		return rc;
-	for (int ch = 0; ch < EMA_NDOF && !rc; ch++) {
-		double ff[EMA_NHARM];
-		rc = ema_spec_harmonics(s, c->a + 8 * k0 + ch, 8, c->p.sample_rate,
-					c->d.f_b, ema_fft_delta(c, o), EMA_NHARM, P[ch], ff);
-		if (f)
-			memcpy(f[ch], ff, sizeof ff);
-	}
-	ema_spec_free(s);
-	return rc;
-}
-
-void ema_case_rms(const ema_case *c, double t_start, double rms[EMA_NDOF])
-{
-	size_t k0 = first_sample(c, t_start);
-
-	if (k0 >= c->ns)
-		k0 = 0;
-	for (int ch = 0; ch < EMA_NDOF; ch++) {
-		double s = 0.0;
-		for (size_t k = k0; k < c->ns; k++)
-			s += c->a[8 * k + ch] * c->a[8 * k + ch];
-		rms[ch] = c->ns > k0 ? sqrt(s / (double)(c->ns - k0)) : 0.0;
-	}
-}
 
 json_t *ema_json_triple(const double v[EMA_NHARM])
 {
@@ -161,11 +105,11 @@ static json_t *events_json(const ema_case *c)
 	return o;
 }
 
-json_t *ema_case_json(const ema_case *c, const ema_fft_opts *o)
+json_t *ema_case_json(const ema_case *c, const ema_case_results *r)
 {
+	const ema_fft_opts *o = &r->fft;
 	json_t *j = json_object(), *pj = ema_params_json(&c->p, &c->d);
 	json_t *init, *samples, *rms;
-	double r[EMA_NDOF];
 
 	json_object_set_new(j, "schema", json_string(EMA_RUN_SCHEMA));
 	json_object_set_new(j, "case", json_string(ema_fault_name(c->p.fault)));
@@ -185,10 +129,9 @@ json_t *ema_case_json(const ema_case *c, const ema_fft_opts *o)
 			    "count", (json_int_t)c->ns, "rate_hz", c->p.sample_rate,
 			    "t_end_s", c->t_end);
 	json_object_set_new(j, "samples", samples);
-	ema_case_rms(c, o->t_start, r);
 	rms = json_object();
 	for (int ch = 0; ch < EMA_NDOF; ch++)
-		json_object_set_new(rms, ema_channel_names[ch], json_real(r[ch]));
+		json_object_set_new(rms, ema_channel_names[ch], json_real(r->rms[ch]));
 	json_object_set_new(j, "acceleration_rms", rms);
 	json_object_set_new(j, "acceleration_rms_window",
 			    json_pack("{s:f,s:f}", "t_start", o->t_start, "t_end", c->t_end));
@@ -197,20 +140,19 @@ json_t *ema_case_json(const ema_case *c, const ema_fft_opts *o)
 			"status", ema_strerror(c->status), "message", c->message));
 	}
 	if (c->harm_ok) {
-		double P[EMA_NDOF][EMA_NHARM];
 		json_t *h = json_object();
 		json_object_set_new(h, "window", json_pack("{s:f,s:f,s:i,s:s,s:s}",
 			"t_a", c->harm_ta, "t_b", c->harm_tb, "periods", c->harm_K,
 			"method", ema_harm_method_name(c->harm_method),
 			"method_description", ema_harm_method_text(c->harm_method)));
 		json_object_set_new(h, "exact", channel_table(c->P));
-		if (c->ns && ema_case_fft(c, o, P, NULL) == EMA_OK) {
+		if (r->fft_ok) {
 			char key[32];
 			snprintf(key, sizeof key, "fft_%s", ema_spec_window_name(o->window));
-			json_object_set_new(h, key, channel_table(P));
+			json_object_set_new(h, key, channel_table(r->fft_P));
 			json_object_set_new(h, "fft", json_pack("{s:s,s:f,s:f,s:f}",
 				"window", ema_spec_window_name(o->window),
-				"delta_hz", o->delta, "delta_hz_used", ema_fft_delta(c, o),
+				"delta_hz", o->delta, "delta_hz_used", r->delta_used,
 				"t_start", o->t_start));
 		}
 		json_object_set_new(h, "unit", json_string("m/s^2 (theta: rad/s^2)"));
@@ -264,7 +206,8 @@ static int write_samples(const ema_case *c, const char *path)
 	return ema_out_commit(&out);
 }
 
-int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir)
+int ema_case_write_results(const ema_case *c, const ema_case_results *r,
+			   const char *dir)
 {
 	char path[4096];
 	json_t *j;
@@ -277,7 +220,7 @@ int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir)
 		return rc;
 	if ((rc = ema_path_join(path, sizeof path, dir, "run.json")))
 		return rc;
-	j = ema_case_json(c, o);
+	j = ema_case_json(c, r);
 	rc = ema_json_write(j, path);
 	json_decref(j);
 	return rc;
