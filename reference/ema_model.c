@@ -17,6 +17,7 @@
  * the order of the reduction sums.
  */
 #include "ema_model.h"
+#include "ema_columns.h"
 #include "ema_error.h"
 
 #include <float.h>
@@ -25,9 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const ema_channel_names[EMA_NDOF] = {
-	"x_s", "x_n", "y_s", "y_n", "z_s", "z_n", "theta_s", "theta_m"
-};
+const char *const ema_channel_names[EMA_NDOF] = { EMA_CHANNEL_LIST("") };
 
 /* Newton iteration limit for the equilibrium (§9). */
 #define EMA_EQ_MAX_ITER 60

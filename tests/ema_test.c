@@ -1,6 +1,7 @@
 /* ema_test.c - helpers of ema_test.h. */
 #include "ema_test.h"
 
+#include <gsl/gsl_fit.h>
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -96,4 +97,17 @@ char *ema_test_slurp(const char *path)
 		buf[n] = '\0';
 	fclose(f);
 	return buf;
+}
+
+double ema_test_order(const double *h, const double *e, int n)
+{
+	double x[64], y[64], c0, c1, cov00, cov01, cov11, sumsq;
+
+	ck_assert_msg(n >= 2 && n <= 64, "ema_test_order: %d points", n);
+	for (int i = 0; i < n; i++) {
+		x[i] = log(h[i]);
+		y[i] = log(e[i]);
+	}
+	gsl_fit_linear(x, 1, y, 1, (size_t)n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+	return c1;
 }

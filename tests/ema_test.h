@@ -51,6 +51,10 @@ void ema_test_rmdir(char *dir);
 /* Read a whole file (malloc'ed, NUL-terminated) or NULL. */
 char *ema_test_slurp(const char *path);
 
+/* The observed order of a convergence study: the least-squares slope
+ * (gsl_fit_linear) of log e[i] against log h[i], i < n. */
+double ema_test_order(const double *h, const double *e, int n);
+
 Suite *make_suite(void);
 
 #define EMA_TEST_MAIN() \

@@ -64,7 +64,7 @@ START_TEST(test_fixed_order)
 	mpfr_inits2(prec, t, h, (mpfr_ptr)0);
 	ck_assert_int_eq(ema_mp_gbs_create(&w, 3, prec, NULL), 0);
 	for (int k = 2; k <= 5; k++) {
-		double lx[5], ly[5], sx = 0, sy = 0, sxx = 0, sxy = 0, slope;
+		double hs[5], es[5], slope;
 		for (int m = 0; m < 5; m++) {
 			int nsteps = 4 << m;
 			toy_init(y);
@@ -78,14 +78,10 @@ START_TEST(test_fixed_order)
 					mpfr_set(y + i, y1 + i, MPFR_RNDN);
 				mpfr_add(t, t, h, MPFR_RNDN);
 			}
-			lx[m] = log(1.0 / nsteps);
-			ly[m] = log(toy_error(y, t, prec));
+			hs[m] = 1.0 / nsteps;
+			es[m] = toy_error(y, t, prec);
 		}
-		for (int m = 0; m < 5; m++) {
-			sx += lx[m]; sy += ly[m];
-			sxx += lx[m] * lx[m]; sxy += lx[m] * ly[m];
-		}
-		slope = (5 * sxy - sx * sy) / (5 * sxx - sx * sx);
+		slope = ema_test_order(hs, es, 5);
 		fprintf(stderr, "gbs fixed column %d: observed order %.3f (formal %d)\n",
 			k, slope, 2 * k);
 		ck_assert_msg(fabs(slope - 2 * k) <= 0.3,
@@ -274,18 +270,6 @@ static double kink_error(mpfr_srcptr y, mpfr_srcptr t, mpfr_prec_t prec)
 	return r;
 }
 
-/* Least-squares slope of log err against log h over n points. */
-static double ls_slope(const double *lx, const double *ly, int n)
-{
-	double sx = 0, sy = 0, sxx = 0, sxy = 0;
-
-	for (int m = 0; m < n; m++) {
-		sx += lx[m]; sy += ly[m];
-		sxx += lx[m] * lx[m]; sxy += lx[m] * ly[m];
-	}
-	return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 /* Fixed column k = 3 (order 6), N steps over [0, 1]: with the kink inside
  * a step the observed order collapses; with t* a step boundary (N steps
  * on [0, t*] and N on [t*, 1]) the formal order 6 is observed again. */
@@ -297,7 +281,7 @@ START_TEST(test_kink_order)
 	ema_mp_gbs *w;
 	mpfr_ptr y = ema_mp_vec_new(1, prec), y1 = ema_mp_vec_new(1, prec);
 	mpfr_t t, h, ts;
-	double lx[5], lyc[5], lys[5], sc, ss;
+	double hs[5], ec[5], es[5], sc, ss;
 
 	mpfr_inits2(prec, t, h, ts, (mpfr_ptr)0);
 	kink_tstar(ts);
@@ -315,8 +299,8 @@ START_TEST(test_kink_order)
 			mpfr_add(t, t, h, MPFR_RNDN);
 		}
 		mpfr_set_ui(t, 1, MPFR_RNDN);
-		lx[m] = log(1.0 / n);
-		lyc[m] = log(kink_error(y, t, prec));
+		hs[m] = 1.0 / n;
+		ec[m] = kink_error(y, t, prec);
 		/* split at t*: n steps on each side */
 		kink_init(y);
 		mpfr_set_ui(t, 0, MPFR_RNDN);
@@ -335,10 +319,10 @@ START_TEST(test_kink_order)
 			}
 		}
 		mpfr_set_ui(t, 1, MPFR_RNDN);
-		lys[m] = log(kink_error(y, t, prec));
+		es[m] = kink_error(y, t, prec);
 	}
-	sc = ls_slope(lx, lyc, nm);
-	ss = ls_slope(lx, lys, nm);
+	sc = ema_test_order(hs, ec, nm);
+	ss = ema_test_order(hs, es, nm);
 	fprintf(stderr, "gbs column %d on a C^1 kink: observed order %.3f straddling it, "
 		"%.3f with the kink a step boundary (formal %d)\n", k, sc, ss, 2 * k);
 	ck_assert_msg(fabs(ss - 2 * k) <= 0.3, "split at t*: order %.17g, formal %d", ss, 2 * k);

@@ -65,18 +65,6 @@ static double max_err(const double *y, const double *ye, size_t n)
 	return m;
 }
 
-/* least-squares slope of log e against log h */
-static double ls_slope(const double *h, const double *e, int m)
-{
-	double sx = 0, sy = 0, sxx = 0, sxy = 0;
-
-	for (int i = 0; i < m; i++) {
-		double x = log(h[i]), yv = log(e[i]);
-		sx += x; sy += yv; sxx += x * x; sxy += x * yv;
-	}
-	return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-}
-
 /* ---- layer 1: coefficients ------------------------------------------ */
 
 START_TEST(coefficients)
@@ -238,12 +226,12 @@ START_TEST(fixed_order)
 			"newton=%lu lu=%lu jac=%lu\n", N, e[i], enl[i], ed[i],
 			st.newton_iters, st.lu_decomps, st.jac_evals);
 	}
-	p = ls_slope(hs, e, NRUN);
+	p = ema_test_order(hs, e, NRUN);
 	/* the nonlinear component reaches the Newton stopping floor
 	 * (fnewt of the internal tolerance, about 1e-14 per step) at
 	 * N = 128: its slope is taken over N = 4..64, 4 halvings */
-	pnl = ls_slope(hs, enl, NRUN - 1);
-	pd = ls_slope(hs, ed, NRUN);
+	pnl = ema_test_order(hs, enl, NRUN - 1);
+	pd = ema_test_order(hs, ed, NRUN);
 	fprintf(stderr, "radau5 observed order %.3f (y1 alone %.3f), dense output %.3f\n",
 		p, pnl, pd);
 	ck_assert_msg(fabs(p - 5.0) <= 0.3, "observed order %.17g, want 5 +- 0.3", p);

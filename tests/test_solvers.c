@@ -28,18 +28,6 @@ static int rat_rhs(void *p, double t, const double *y, double *f)
 	return 0;
 }
 
-/* least-squares slope of log(err) against log(h) */
-static double slope(const double *h, const double *e, int n)
-{
-	double sx = 0, sy = 0, sxx = 0, sxy = 0;
-
-	for (int i = 0; i < n; i++) {
-		double x = log(h[i]), y = log(e[i]);
-		sx += x; sy += y; sxx += x * x; sxy += x * y;
-	}
-	return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 static const double atol2[2] = { 1e-12, 1e-12 };
 
 /* fixed steps of size h from 0 to T with the stepper itself */
@@ -85,7 +73,7 @@ START_TEST(rk45_order5)
 		h[i] = 4.0 / n;
 		e[i] = fixed_error(&ema_rk45_type, &sys, h[i], n, ex_rat, 0);
 	}
-	double p = slope(h, e, 5);
+	double p = ema_test_order(h, e, 5);
 	ck_assert_msg(fabs(p - 5.0) <= 0.3, "observed order %.17g, want 5 +- 0.3 "
 		      "(errors %.3g ... %.3g)", p, e[0], e[4]);
 }
@@ -102,7 +90,7 @@ START_TEST(rk45_dense_order4)
 		e[i] = fixed_error(&ema_rk45_type, &sys, h[i], n, ex_rat, 1);
 	}
 	/* local dense error O(h^5) on one step, global O(h^4) at least */
-	double p = slope(h, e, 5);
+	double p = ema_test_order(h, e, 5);
 	ck_assert_msg(fabs(p - 4.0) <= 0.3 || p > 4.0, "dense-output order %.17g, "
 		      "want >= 4 - 0.3 (errors %.3g ... %.3g)", p, e[0], e[4]);
 }

@@ -12,7 +12,10 @@
  */
 #include "ema_compare.h"
 
+#include "ema_columns.h"
+#include "ema_csv.h"
 #include "ema_error.h"
+#include "ema_json.h"
 #include "ema_model.h"
 #include "ema_run.h"
 #include "ema_spec.h"
@@ -27,39 +30,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define NQ (3 * EMA_NDOF)	/* positions, velocities, accelerations */
+#define NQ EMA_NCOLUMNS	/* positions, velocities, accelerations */
 #define PATHN 4096
-
-static const char *qname(int q)
-{
-	static char names[NQ][24];
-	static int init;
-
-	if (!init) {
-		for (int i = 0; i < NQ; i++)
-			snprintf(names[i], sizeof names[i], "%s%s",
-				 i < EMA_NDOF ? "" : i < 2 * EMA_NDOF ? "v_" : "a_",
-				 ema_channel_names[i % EMA_NDOF]);
-		init = 1;
-	}
-	return names[q];
-}
-
-static int qfind(const char *s)
-{
-	for (int q = 0; q < NQ; q++)
-		if (!strcmp(s, qname(q)))
-			return q;
-	return -1;
-}
-
-static int chfind(const char *s)
-{
-	for (int c = 0; c < EMA_NDOF; c++)
-		if (!strcmp(s, ema_channel_names[c]))
-			return c;
-	return -1;
-}
 
 const char *ema_cmp_quantity_name(enum ema_cmp_quantity q)
 {
@@ -120,74 +92,6 @@ static int sibling(char *buf, size_t n, const char *file, const char *name)
 
 /* A CSV row callback: fields f[0..nf-1] (trimmed, NUL-terminated) of the
  * line with number line (1-based, comment lines counted). */
-typedef int (*row_fn)(void *ctx, size_t line, int nf, char **f);
-
-static char *trim(char *s)
-{
-	char *e;
-
-	while (*s == ' ' || *s == '\t')
-		s++;
-	e = s + strlen(s);
-	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
-		*--e = '\0';
-	if (e - s >= 2 && *s == '"' && e[-1] == '"') {
-		e[-1] = '\0';
-		s++;
-	}
-	return s;
-}
-
-/* Call fn for every line that is neither empty nor a '#' comment. */
-static int csv_each(const char *path, row_fn fn, void *ctx)
-{
-	FILE *f = fopen(path, "r");
-	char *buf = NULL, **fl = NULL;
-	size_t cap = 0, line = 0;
-	int nfcap = 0, rc = 0;
-	ssize_t len;
-
-	if (!f)
-		return EMA_ERROR(EMA_EIO, "%s: cannot open for reading", path);
-	while ((len = getline(&buf, &cap, f)) >= 0) {
-		char *s = buf, *p;
-		int nf = 0;
-
-		line++;
-		while (*s == ' ' || *s == '\t')
-			s++;
-		if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0')
-			continue;
-		for (p = s;; p++) {
-			if (nf >= nfcap) {
-				int nc = nfcap ? 2 * nfcap : 64;
-				char **t = realloc(fl, (size_t)nc * sizeof *t);
-				if (!t) {
-					rc = EMA_ERROR(EMA_ENOMEM, "%s: out of memory", path);
-					goto out;
-				}
-				fl = t;
-				nfcap = nc;
-			}
-			char *c = strchr(p, ',');
-			if (c)
-				*c = '\0';
-			fl[nf++] = trim(p);
-			if (!c)
-				break;
-			p = c;
-		}
-		if ((rc = fn(ctx, line, nf, fl)))
-			goto out;
-	}
-	if (ferror(f))
-		rc = EMA_ERROR(EMA_EIO, "%s: read error", path);
-out:
-	free(buf);
-	free(fl);
-	fclose(f);
-	return rc;
-}
 
 static int parse_num(const char *path, size_t line, int col, const char *cname,
 		     const char *s, double *v)
@@ -281,7 +185,7 @@ static int read_table(const char *path, const char *what, json_t *obj, int fc,
 	if (!json_is_object(obj))
 		return EMA_ERROR(EMA_EINPUT, "%s: %s is not an object of channels", path, what);
 	json_object_foreach(obj, key, v) {
-		int ch = chfind(key);
+		int ch = ema_channel_index(key);
 		if (ch < 0)
 			return EMA_ERROR(EMA_EINPUT, "%s: %s.%s: unknown channel (channels: x_s x_n y_s y_n z_s z_n theta_s theta_m)",
 					 path, what, key);
@@ -469,9 +373,9 @@ static int ref_row(void *ctx, size_t line, int nf, char **f)
 			if (L > 4 && L < sizeof nm && !strcmp(f[k] + L - 4, "_f64")) {
 				memcpy(nm, f[k], L - 4);
 				nm[L - 4] = '\0';
-				if ((q = qfind(nm)) >= 0)
+				if ((q = ema_column_index(nm)) >= 0)
 					r->qcol[q] = k;	/* nearest doubles win */
-			} else if ((q = qfind(f[k])) >= 0 && r->qcol[q] < 0)
+			} else if ((q = ema_column_index(f[k])) >= 0 && r->qcol[q] < 0)
 				r->qcol[q] = k;
 		}
 		if (r->tcol < 0)
@@ -507,7 +411,7 @@ static int ref_row(void *ctx, size_t line, int nf, char **f)
 		if (r->qcol[q] >= nf)
 			return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, fewer than the header's",
 					 r->samples, line, nf);
-		if ((rc = parse_num(r->samples, line, r->qcol[q] + 1, qname(q), f[r->qcol[q]],
+		if ((rc = parse_num(r->samples, line, r->qcol[q] + 1, ema_column_name(q), f[r->qcol[q]],
 				    &r->col[q][r->n])))
 			return rc;
 	}
@@ -521,7 +425,7 @@ static int ref_samples(cmp_ref *r)
 
 	if (!r->samples[0])
 		return EMA_ERROR(EMA_EINPUT, "%s: the reference has no samples", r->json);
-	if ((rc = csv_each(r->samples, ref_row, r)))
+	if ((rc = ema_csv_each(r->samples, ref_row, r)))
 		return rc;
 	if (r->n == 0)
 		return EMA_ERROR(EMA_EINPUT, "%s: the reference has no samples", r->samples);
@@ -564,7 +468,7 @@ static int cand_row(void *ctx, size_t line, int nf, char **f)
 		for (int q = 0; q < NQ; q++)
 			c->qcol[q] = -1;
 		for (int k = 0; k < nf; k++) {
-			int q = qfind(f[k]);
+			int q = ema_column_index(f[k]);
 			if (!strcmp(f[k], "t") || !strcasecmp(f[k], "time")) {
 				if (c->tcol >= 0)
 					return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d: a second time column '%s'",
@@ -615,7 +519,7 @@ static int cand_row(void *ctx, size_t line, int nf, char **f)
 				 c->path, line, c->tcol + 1, t, c->n, r->t[c->n]);
 	for (int q = 0; q < NQ; q++)
 		if (c->qcol[q] >= 0 &&
-		    (rc = parse_num(c->path, line, c->qcol[q] + 1, qname(q), f[c->qcol[q]],
+		    (rc = parse_num(c->path, line, c->qcol[q] + 1, ema_column_name(q), f[c->qcol[q]],
 				    &c->col[q][c->n])))
 			return rc;
 	c->n++;
@@ -651,7 +555,7 @@ static int table_row(void *ctx, size_t line, int nf, char **f)
 	if (nf != want)
 		return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, but the header has %d",
 				 c->path, line, nf, want);
-	if ((ch = chfind(f[0])) < 0)
+	if ((ch = ema_channel_index(f[0])) < 0)
 		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column 1 (channel): unknown channel '%s' (channels: x_s x_n y_s y_n z_s z_n theta_s theta_m)",
 				 c->path, line, f[0]);
 	if (c->have[ch])
@@ -789,7 +693,7 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 	c.r = r;
 	if ((rc = ref_samples(r)))
 		return rc;
-	if ((rc = csv_each(cand, cand_row, &c)))
+	if ((rc = ema_csv_each(cand, cand_row, &c)))
 		goto out;
 	if (c.nf == 0) {
 		rc = EMA_ERROR(EMA_EINPUT, "%s: empty file (expected a header row and samples)", cand);
@@ -810,7 +714,7 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 		if (c.qcol[q] < 0)
 			continue;
 		it = &(*res)->items[(*res)->n++];
-		snprintf(it->name, sizeof it->name, "%s", qname(q));
+		snprintf(it->name, sizeof it->name, "%s", ema_column_name(q));
 		for (size_t i = 0; i < c.n; i++)
 			s += r->col[q][i] * r->col[q][i];
 		measure(it, r->col[q], c.col[q], r->t, c.n, sqrt(s / (double)c.n), 0, o);
@@ -834,7 +738,7 @@ static int cmp_tables(cmp_ref *r, const char *cand, int fc, const ema_cmp_opts *
 	c.path = cand;
 	c.fc = fc;
 	if (ends_with(cand, ".csv")) {
-		if ((rc = csv_each(cand, table_row, &c)))
+		if ((rc = ema_csv_each(cand, table_row, &c)))
 			return rc;
 		if (!c.header)
 			return EMA_ERROR(EMA_EINPUT, "%s: empty file (expected the header '%s')",
@@ -986,10 +890,6 @@ void ema_cmp_free(ema_cmp_result *r)
 	free(r);
 }
 
-static json_t *num(double x)
-{
-	return isfinite(x) ? json_real(x) : json_null();
-}
 
 json_t *ema_cmp_json(const ema_cmp_result *r)
 {
@@ -1019,15 +919,15 @@ json_t *ema_cmp_json(const ema_cmp_result *r)
 		json_t *o = json_object();
 		json_object_set_new(o, "name", json_string(it->name));
 		json_object_set_new(o, "count", json_integer((json_int_t)it->count));
-		json_object_set_new(o, "reference", num(it->ref));
-		json_object_set_new(o, "candidate", num(it->cand));
+		json_object_set_new(o, "reference", ema_json_finite(it->ref));
+		json_object_set_new(o, "candidate", ema_json_finite(it->cand));
 		if (isfinite(it->t_worst))
 			json_object_set_new(o, "t_worst", json_real(it->t_worst));
-		json_object_set_new(o, "abs_error", num(it->abs_err));
-		json_object_set_new(o, "rel_error", num(it->rel_err));
-		json_object_set_new(o, "rms", num(it->rms));
-		json_object_set_new(o, "rms_error", num(it->rms_err));
-		json_object_set_new(o, "atol_over_rtol", num(it->ratio));
+		json_object_set_new(o, "abs_error", ema_json_finite(it->abs_err));
+		json_object_set_new(o, "rel_error", ema_json_finite(it->rel_err));
+		json_object_set_new(o, "rms", ema_json_finite(it->rms));
+		json_object_set_new(o, "rms_error", ema_json_finite(it->rms_err));
+		json_object_set_new(o, "atol_over_rtol", ema_json_finite(it->ratio));
 		json_object_set_new(o, "digits", json_real(it->digits));
 		json_object_set_new(o, "pass", json_boolean(it->pass));
 		json_array_append_new(items, o);

@@ -9,6 +9,7 @@
  * the printed cells (MODEL_SPEC.md §11).
  */
 #include "ema_expdata.h"
+#include "ema_columns.h"
 #include "ema_error.h"
 #include "ema_io.h"
 
@@ -24,9 +25,6 @@
 #define NCOL 3
 #define NCHAN 8
 
-static const char *const channel_names[NCHAN] = {
-	"x_s", "x_n", "y_s", "y_n", "z_s", "z_n", "theta_s", "theta_m"
-};
 static const char *const file_names[EMA_EXPDATA_NFILES] = {
 	"table2.json", "rig.json", "simulated.json"
 };
@@ -106,12 +104,7 @@ static const char *jtype(const json_t *j)
 
 int ema_expdata_channel_index(const char *name)
 {
-	if (!name)
-		return -1;
-	for (int i = 0; i < NCHAN; i++)
-		if (strcmp(name, channel_names[i]) == 0)
-			return i;
-	return -1;
+	return ema_channel_index(name);
 }
 
 /* A required string member of obj, non-empty; *s points into the tree. */

@@ -1,6 +1,7 @@
 /* ema_results.c - run.json and samples.csv of a case and its results
  * (ema_results.h): formatting only. */
 #include "ema_results.h"
+#include "ema_columns.h"
 #include "ema_error.h"
 #include "ema_io.h"
 
@@ -65,9 +66,7 @@ static json_t *solver_json(const ema_case *c)
 		json_object_set_new(o, "rtol", json_real(c->rtol));
 		json_object_set_new(o, "atol_scale", json_real(c->p.atol_scale));
 		for (int i = 0; i < EMA_NSTATE; i++) {
-			char key[32];
-			snprintf(key, sizeof key, "%s%s", i < 8 ? "" : "v_",
-				 ema_channel_names[i % 8]);
+			const char *key = ema_column_name(i);	/* x_s .., v_x_s .. */
 			json_object_set_new(atol, key, json_pack("{s:f,s:s}",
 				"value", c->atol[i], "unit", kind[i]));
 		}
@@ -188,10 +187,8 @@ static int write_samples(const ema_case *c, const char *path)
 		return rc;
 	f = out.f;
 	fputs("t", f);
-	for (int pass = 0; pass < 3; pass++)
-		for (int ch = 0; ch < EMA_NDOF; ch++)
-			fprintf(f, ",%s%s", pass == 0 ? "" : pass == 1 ? "v_" : "a_",
-				ema_channel_names[ch]);
+	for (int i = 0; i < EMA_NCOLUMNS; i++)
+		fprintf(f, ",%s", ema_column_name(i));
 	fputc('\n', f);
 	for (size_t k = 0; k < c->ns; k++) {
 		fprintf(f, "%.17g", c->t[k]);
