@@ -89,8 +89,13 @@ int cli_parse(const char *cmd, const char *usage, unsigned mask,
 			return cli_usage_error(cmd, "--%s needs %s", r ? r->name : "?",
 					       r ? r->arg : "a value");
 		}
-		if (c == '?')
+		if (c == '?') {
+			/* a known flag given a value (--quiet=1), or unknown */
+			r = optopt ? row_of(rows, n, optopt) : NULL;
+			if (r && !r->arg && strchr(argv[optind - 1], '='))
+				return cli_usage_error(cmd, "--%s takes no value", r->name);
 			return cli_usage_error(cmd, "unknown argument '%s'", argv[optind - 1]);
+		}
 		if (c == CLI_OPT_HELP) {
 			fputs(usage, stdout);
 			return 1;
