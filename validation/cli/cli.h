@@ -89,7 +89,9 @@ int cli_number(const char *cmd, const char *opt, const char *s, double *x);
 
 /* If argv[*i] is --config/--set (value as the next argument or after
  * '='), consume it (advancing *i past the value) and return 1; return 0
- * if it is another argument; return -1 after printing a usage error. */
+ * if it is another argument; return -1 after printing a usage error.
+ * The hand-written form, left for the subcommands not yet on cli_parse()
+ * (reference); the others take --config/--set through CLI_USE_CONFIG. */
 int cli_config_option(cli_config *c, int argc, char **argv, int *i);
 
 struct ema_params;
