@@ -17,7 +17,8 @@
  *   ema_mp_model.h, ema_mp_gbs.h  the MPFR model and its extrapolation
  *                  integrator
  *   ema_run.h      one simulation case end to end
- *   ema_results.h  FFT harmonics, run.json, samples.csv
+ *   ema_case_results.h, ema_results.h  FFT harmonics and RMS of a case;
+ *                  run.json, samples.csv
  *   ema_spec.h     spectra, peaks, FC, envelope, wavelet denoising
  *   ema_harm.h     exact steady-state harmonics
  *   ema_record.h   measured records (CSV)
@@ -39,6 +40,7 @@
 #include "ema_mp_model.h"
 #include "ema_mp_gbs.h"
 #include "ema_run.h"
+#include "ema_case_results.h"
 #include "ema_results.h"
 #include "ema_spec.h"
 #include "ema_harm.h"
