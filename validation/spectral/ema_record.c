@@ -1,15 +1,19 @@
-/* ema_record.c - CSV acceleration records: header row, optional time
- * column, uniform-rate check, channel selection.  Format and error
- * contract: ema_record.h.
+/* ema_record.c - CSV records (time records and amplitude spectra): comments
+ * and metadata, BOM, header or none, abscissa column (time or frequency),
+ * channel selection, value range, the uniform-grid check of the time stamps
+ * with their printed precision (least-squares fit for rounded stamps).
+ * Format and error contract: ema_record.h.
  *
- * The file is slurped and parsed in place: each field is scanned with
- * strtod after skipping blanks by hand (strtod itself would skip a newline
- * and read the next row's number for an empty last field).
+ * The input is held as one NUL-terminated buffer and parsed in place: each
+ * field is scanned with strtod after skipping blanks by hand (strtod itself
+ * would skip a newline and read the next row's number for an empty last
+ * field).
  */
 #include "ema_record.h"
 #include "ema_error.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +21,13 @@
 #include <strings.h>
 
 #define DEFAULT_SPACING_TOL 1e-6
+/* Stamps must resolve the interval: |t| DBL_EPSILON below dt / 100. */
+#define TIME_RESOLVE 100.0
+/* Rounding larger than this fraction of dt (2 Q) cannot be told from
+ * jitter. */
+#define MAX_ROUNDING 0.25
+/* Spacings within this fraction of the mean count as uniform. */
+#define UNIFORM_TOL 1e-6
 
 void ema_record_free(ema_record *r)
 {
@@ -27,8 +38,16 @@ void ema_record_free(ema_record *r)
 	if (r->names)
 		for (c = 0; c < r->nchan; c++)
 			free(r->names[c]);
+	for (c = 0; c < r->nmeta; c++) {
+		free(r->meta_key[c]);
+		free(r->meta_val[c]);
+	}
+	free(r->meta_key);
+	free(r->meta_val);
 	free(r->names);
 	free(r->data);
+	free(r->x);
+	free(r->xname);
 	free(r->path);
 	free(r);
 }
@@ -48,6 +67,16 @@ int ema_record_find(const ema_record *r, const char *name)
 	return -1;
 }
 
+const char *ema_record_meta(const ema_record *r, const char *key)
+{
+	size_t i;
+
+	for (i = 0; i < r->nmeta; i++)
+		if (!strcasecmp(r->meta_key[i], key))
+			return r->meta_val[i];
+	return NULL;
+}
+
 static char *dupn(const char *s, size_t n)
 {
 	char *d = malloc(n + 1);
@@ -59,8 +88,26 @@ static char *dupn(const char *s, size_t n)
 	return d;
 }
 
-/* Whole file, NUL-terminated; *len its size. */
-static int slurp(const char *path, char **buf, size_t *len)
+/* Line number (1-based) of byte offset off in b. */
+static size_t line_of(const char *b, size_t off)
+{
+	size_t i, l = 1;
+
+	for (i = 0; i < off; i++)
+		l += b[i] == '\n';
+	return l;
+}
+
+static int nul_error(const char *name, const char *b, size_t off)
+{
+	return EMA_ERROR(EMA_EINPUT, "%s:%zu: a NUL byte (byte %zu of the "
+			 "file): not a text CSV file", name, line_of(b, off),
+			 off);
+}
+
+/* Whole file, NUL-terminated, at most max bytes; *len its size.  A NUL
+ * byte stops the read at once (so /dev/zero fails on the first block). */
+static int slurp(const char *path, size_t max, char **buf, size_t *len)
 {
 	FILE *f = fopen(path, "rb");
 	size_t cap = 1 << 16, n = 0, got;
@@ -76,7 +123,22 @@ static int slurp(const char *path, char **buf, size_t *len)
 		return EMA_ERROR(EMA_ENOMEM, "no memory to read %s", path);
 	}
 	while ((got = fread(b + n, 1, cap - 1 - n, f)) > 0) {
+		const char *z = memchr(b + n, '\0', got);
+		if (z) {
+			int rc = nul_error(path, b, (size_t)(z - b));
+			free(b);
+			fclose(f);
+			return rc;
+		}
 		n += got;
+		if (n > max) {
+			free(b);
+			fclose(f);
+			return EMA_ERROR(EMA_EINPUT,
+					 "%s is larger than the input limit of "
+					 "%zu bytes (raise it with --max-input-mb)",
+					 path, max);
+		}
 		if (cap - 1 - n == 0) {
 			char *nb = realloc(b, 2 * cap);
 			if (!nb) {
@@ -117,12 +179,56 @@ static const char *line_end(const char *p, const char **content_end)
 	return e;
 }
 
-static int line_is_empty(const char *p, const char *e)
+/* 1 for a line to skip: blank, or a '#' comment. */
+static int line_is_skipped(const char *p, const char *e)
 {
 	for (; p < e; p++)
 		if (!is_blank(*p))
-			return 0;
+			return *p == '#';
 	return 1;
+}
+
+/* A "# key: value" comment into the record's metadata (other comments are
+ * ignored). */
+static int add_meta(ema_record *r, const char *p, const char *e)
+{
+	const char *k, *ke, *v, *ve, *colon;
+	char **nk, **nv;
+
+	while (p < e && (is_blank(*p) || *p == '#'))
+		p++;
+	colon = memchr(p, ':', (size_t)(e - p));
+	if (!colon)
+		return EMA_OK;
+	k = p;
+	ke = colon;
+	while (ke > k && is_blank(ke[-1]))
+		ke--;
+	v = colon + 1;
+	ve = e;
+	while (v < ve && is_blank(*v))
+		v++;
+	while (ve > v && is_blank(ve[-1]))
+		ve--;
+	if (ke == k)
+		return EMA_OK;
+	nk = realloc(r->meta_key, (r->nmeta + 1) * sizeof *nk);
+	if (!nk)
+		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	r->meta_key = nk;
+	nv = realloc(r->meta_val, (r->nmeta + 1) * sizeof *nv);
+	if (!nv)
+		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	r->meta_val = nv;
+	r->meta_key[r->nmeta] = dupn(k, (size_t)(ke - k));
+	r->meta_val[r->nmeta] = dupn(v, (size_t)(ve - v));
+	if (!r->meta_key[r->nmeta] || !r->meta_val[r->nmeta]) {
+		free(r->meta_key[r->nmeta]);
+		free(r->meta_val[r->nmeta]);
+		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	}
+	r->nmeta++;
+	return EMA_OK;
 }
 
 typedef struct header {
@@ -139,8 +245,50 @@ static void header_free(header *h)
 	free(h->name);
 }
 
-static int parse_header(const char *path, const char *p, const char *e,
-			header *h)
+static int header_add(header *h, size_t *cap, char *name)
+{
+	if (!name)
+		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	if (h->ncol == *cap) {
+		char **nn = realloc(h->name, 2 * *cap * sizeof *nn);
+		if (!nn) {
+			free(name);
+			return EMA_ERROR(EMA_ENOMEM, "no memory");
+		}
+		h->name = nn;
+		*cap *= 2;
+	}
+	h->name[h->ncol++] = name;
+	return EMA_OK;
+}
+
+/* 1 when every comma-separated field of [p, e) is a number. */
+static int row_is_numeric(const char *p, const char *e)
+{
+	for (;;) {
+		const char *q = p;
+		char *end;
+		while (q < e && *q != ',')
+			q++;
+		while (p < q && is_blank(*p))
+			p++;
+		if (p == q)
+			return 0;
+		strtod(p, &end);
+		if (end == p || end > q)
+			return 0;
+		while (end < q && is_blank(*end))
+			end++;
+		if (end != q)
+			return 0;
+		if (q >= e)
+			return 1;
+		p = q + 1;
+	}
+}
+
+static int parse_header(const char *path, size_t lineno, const char *p,
+			const char *e, int headerless, header *h)
 {
 	size_t cap = 8;
 
@@ -150,6 +298,7 @@ static int parse_header(const char *path, const char *p, const char *e,
 		return EMA_ERROR(EMA_ENOMEM, "no memory for %s's header", path);
 	for (;;) {
 		const char *q = p, *a, *b;
+		int rc;
 		while (q < e && *q != ',')
 			q++;
 		a = p;
@@ -162,21 +311,19 @@ static int parse_header(const char *path, const char *p, const char *e,
 			a++;
 			b--;
 		}
-		if (a == b)
+		if (headerless) {
+			char nm[32];
+			snprintf(nm, sizeof nm, "col%zu", h->ncol + 1);
+			rc = header_add(h, &cap, dupn(nm, strlen(nm)));
+		} else if (a == b) {
 			return EMA_ERROR(EMA_EINPUT,
-					 "%s:1: column %zu of the header has no "
-					 "name", path, h->ncol + 1);
-		if (h->ncol == cap) {
-			char **nn = realloc(h->name, 2 * cap * sizeof *nn);
-			if (!nn)
-				return EMA_ERROR(EMA_ENOMEM, "no memory");
-			h->name = nn;
-			cap *= 2;
+					 "%s:%zu: column %zu of the header has no "
+					 "name", path, lineno, h->ncol + 1);
+		} else {
+			rc = header_add(h, &cap, dupn(a, (size_t)(b - a)));
 		}
-		h->name[h->ncol] = dupn(a, (size_t)(b - a));
-		if (!h->name[h->ncol])
-			return EMA_ERROR(EMA_ENOMEM, "no memory");
-		h->ncol++;
+		if (rc)
+			return rc;
 		if (q >= e)
 			break;
 		p = q + 1;
@@ -200,13 +347,14 @@ static const char *column_list(const header *h, char *buf, size_t n)
 	return buf;
 }
 
-/* map[col] = channel index, -1 skipped, -2 time.  Fills r->names. */
+/* map[col] = channel index, -1 skipped, -2 abscissa.  Fills r->names. */
 static int select_columns(const char *path, const header *h,
 			  const char *list, int tcol, int *map,
 			  ema_record *r)
 {
 	char cols[1024];
 	size_t i, cnt = 0;
+	const char *what = r->kind == EMA_RECORD_SPECTRUM ? "frequency" : "time";
 
 	for (i = 0; i < h->ncol; i++)
 		map[i] = (int)i == tcol ? -2 : -1;
@@ -225,8 +373,8 @@ static int select_columns(const char *path, const header *h,
 		}
 		if (cnt == 0)
 			return EMA_ERROR(EMA_EINPUT,
-					 "%s:1: no channel columns (only a time "
-					 "column)", path);
+					 "%s: no channel columns (only a %s "
+					 "column)", path, what);
 		return EMA_OK;
 	}
 	while (*list) {
@@ -257,8 +405,8 @@ static int select_columns(const char *path, const header *h,
 					 column_list(h, cols, sizeof cols));
 		if (found == tcol)
 			return EMA_ERROR(EMA_EINPUT,
-					 "%s: '%.*s' is the time column, not a "
-					 "channel", path, (int)(b - a), a);
+					 "%s: '%.*s' is the %s column, not a "
+					 "channel", path, (int)(b - a), a, what);
 		if (map[found] >= 0)
 			return EMA_ERROR(EMA_ECONFIG,
 					 "channel '%.*s' is listed twice",
@@ -283,18 +431,92 @@ static int field_len(const char *p, const char *e)
 	return (int)(q - p > 40 ? 40 : q - p);
 }
 
+/* Unit of the last printed digit of the decimal number [p, e) (strtod
+ * syntax already checked): "0.000083" -> 1e-6, "8.3e-05" -> 1e-6,
+ * "12" -> 1.  0 for hexadecimal and other forms without digits to count. */
+static double decimal_quantum(const char *p, const char *e)
+{
+	long frac = 0, ex = 0;
+	int seen = 0;
+
+	if (p < e && (*p == '+' || *p == '-'))
+		p++;
+	if (e - p >= 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X'))
+		return 0;
+	while (p < e && *p >= '0' && *p <= '9') {
+		p++;
+		seen = 1;
+	}
+	if (p < e && *p == '.')
+		for (p++; p < e && *p >= '0' && *p <= '9'; p++) {
+			frac++;
+			seen = 1;
+		}
+	if (!seen)
+		return 0;
+	if (p < e && (*p == 'e' || *p == 'E')) {
+		char *end;
+		ex = strtol(p + 1, &end, 10);
+		if (ex > 400 || ex < -400)
+			return 0;
+	}
+	return pow(10.0, (double)(ex - frac));
+}
+
+/* Printed units are powers of ten 10^e, e in -QEXP..QEXP; the column's
+ * unit is the median over its values: a value printed shorter than the
+ * rest ("0.0", "0.25" in a shortest-round-trip column, "0.00025" among
+ * 6-decimal values with the trailing zero dropped) is an exact or rounded
+ * value whose short form says nothing about the others. */
+#define QEXP 400
+
+typedef struct xinfo {		/* the abscissa column while parsing */
+	double qmax;		/* the column's printed unit (median) */
+	int f32;		/* every value a float32 printed to its digits */
+	size_t count[2 * QEXP + 1];	/* values per printed unit 10^(i-QEXP) */
+} xinfo;
+
+static double median_unit(const xinfo *xi)
+{
+	size_t i, tot = 0, acc = 0;
+
+	for (i = 0; i <= 2 * QEXP; i++)
+		tot += xi->count[i];
+	for (i = 0; i <= 2 * QEXP; i++) {
+		acc += xi->count[i];
+		if (tot && 2 * acc >= tot)
+			return i == 0 ? 0 : pow(10.0, (double)i - QEXP);
+	}
+	return 0;
+}
+
+static void count_unit(xinfo *xi, double q)
+{
+	int e = q > 0 ? (int)lround(log10(q)) : -QEXP;
+
+	if (e < -QEXP)
+		e = -QEXP;
+	if (e > QEXP)
+		e = QEXP;
+	xi->count[e + QEXP]++;
+}
+
 static int parse_rows(const char *path, const char *p, const header *h,
-		      const int *map, size_t cap, ema_record *r,
-		      double *tcolv, size_t *lines, size_t lineno)
+		      const int *map, size_t cap, double max_abs,
+		      ema_record *r, double *tcolv, size_t *lines,
+		      size_t lineno, xinfo *xi, xinfo *q0)
 {
 	size_t n = 0, ncol = h->ncol;
+	int spec = r->kind == EMA_RECORD_SPECTRUM;
 
+	memset(xi, 0, sizeof *xi);
+	xi->f32 = 1;
 	while (*p) {
 		const char *ce, *e = line_end(p, &ce), *q = p;
 		size_t col;
 
 		lineno++;
-		if (line_is_empty(p, ce)) {
+		if (line_is_skipped(p, ce)) {
 			p = *e ? e + 1 : e;
 			continue;
 		}
@@ -344,17 +566,47 @@ static int parse_rows(const char *path, const char *p, const header *h,
 						 "has %zu (ragged row)", path,
 						 lineno, ncol + extra - 1, ncol);
 			}
-			if (map[col] >= 0)
+			if (map[col] >= 0) {
+				if (fabs(v) > max_abs)
+					return EMA_ERROR(EMA_EINPUT,
+							 "%s:%zu: column %zu ('%s'): "
+							 "%.17g is beyond the plausible "
+							 "range |value| <= %g (a logging "
+							 "fault? the limit is set by "
+							 "--max-abs)", path, lineno,
+							 col + 1, h->name[col], v,
+							 max_abs);
+				if (spec && v < 0)
+					return EMA_ERROR(EMA_EINPUT,
+							 "%s:%zu: column %zu ('%s'): "
+							 "amplitude %.17g is negative",
+							 path, lineno, col + 1,
+							 h->name[col], v);
 				r->data[(size_t)map[col] * cap + n] = v;
-			else if (map[col] == -2) {
+				if (col == 0 && q0)	/* headerless col1 */
+					count_unit(q0, decimal_quantum(fs, end));
+			} else if (map[col] == -2) {
+				double qq = decimal_quantum(fs, end);
+				const char *what = spec ? "frequency" : "time";
+				if (spec && v < 0)
+					return EMA_ERROR(EMA_EINPUT,
+							 "%s:%zu: column %zu ('%s'): "
+							 "frequency %.17g Hz is "
+							 "negative", path, lineno,
+							 col + 1, h->name[col], v);
 				if (n > 0 && !(v > tcolv[n - 1]))
 					return EMA_ERROR(EMA_EINPUT,
 							 "%s:%zu: column %zu ('%s'): "
-							 "time %.17g s does not "
-							 "increase (previous %.17g s)",
+							 "%s %.17g %s does not "
+							 "increase (previous %.17g)",
 							 path, lineno, col + 1,
-							 h->name[col], v,
+							 h->name[col], what, v,
+							 spec ? "Hz" : "s",
 							 tcolv[n - 1]);
+				count_unit(xi, qq);
+				if (!(fabs(v) <= FLT_MAX) ||
+				    fabs((double)(float)v - v) > 0.5 * qq)
+					xi->f32 = 0;
 				tcolv[n] = v;
 			}
 		}
@@ -362,14 +614,34 @@ static int parse_rows(const char *path, const char *p, const header *h,
 		p = *e ? e + 1 : e;
 	}
 	r->n = n;
+	xi->qmax = median_unit(xi);
+	if (q0)
+		q0->qmax = median_unit(q0);
 	return EMA_OK;
 }
 
-/* Rate from the time column and the uniform-spacing check. */
-static int check_time(const char *path, const double *t, const size_t *lines,
-		      size_t n, double tol, const char *tname, double *rate)
+/* The rounding Q a stamp of the column may carry: half its printed unit,
+ * plus half a float32 ulp when the digits are finer than float32 and every
+ * value is a float32 value. */
+static double rounding_of(const xinfo *xi, double tmax)
 {
-	double dt, span;
+	double Q = 0.5 * xi->qmax;
+
+	if (xi->f32 && tmax <= FLT_MAX) {
+		float f = (float)tmax;
+		double ulp = (double)nextafterf(f, INFINITY) - (double)f;
+		if (xi->qmax < ulp)
+			Q += 0.5 * ulp;
+	}
+	return Q;
+}
+
+/* Rate from the time column and the uniform-grid check (ema_record.h). */
+static int check_time(const char *path, const double *t, const size_t *lines,
+		      size_t n, double tol, const char *tname,
+		      const xinfo *xi, ema_record *r)
+{
+	double dt, span, rate, tmax, Q, slack, lim, worst = 0;
 	size_t i;
 
 	if (n < 2)
@@ -377,53 +649,219 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 				 "%s: one sample is not enough to infer a rate "
 				 "from '%s'", path, tname);
 	span = t[n - 1] - t[0];
+	if (!isfinite(span))
+		return EMA_ERROR(EMA_EINPUT,
+				 "%s:%zu: the time column '%s' spans %.17g .. "
+				 "%.17g s, a span that overflows", path,
+				 lines[n - 1], tname, t[0], t[n - 1]);
 	dt = span / (double)(n - 1);
+	rate = (double)(n - 1) / span;
+	if (!isfinite(rate) || rate > EMA_RECORD_MAX_RATE)
+		return EMA_ERROR(EMA_EINPUT,
+				 "%s: the time column '%s' gives a sample "
+				 "interval of %.17g s (rate %g Hz): beyond the "
+				 "plausible %g Hz", path, tname, dt, rate,
+				 EMA_RECORD_MAX_RATE);
+	tmax = fmax(fabs(t[0]), fabs(t[n - 1]));
+	if (tmax * DBL_EPSILON * TIME_RESOLVE >= dt)
+		return EMA_ERROR(EMA_EINPUT,
+				 "%s: time stamps of magnitude %.17g s cannot "
+				 "resolve the sample interval %.17g s in double "
+				 "precision", path, tmax, dt);
+	Q = rounding_of(xi, tmax);
+	if (2 * Q >= MAX_ROUNDING * dt)
+		return EMA_ERROR(EMA_EINPUT,
+				 "%s: the time column '%s' is printed to %g s, "
+				 "too coarse to check a sample interval of %.6g "
+				 "s (drop the column and state the rate)", path,
+				 tname, xi->qmax, dt);
+	slack = 8 * DBL_EPSILON * tmax;
+	/* increments first: a gap or a repeated stamp is named where it is */
+	lim = 2 * Q + tol * dt + slack;
 	for (i = 1; i < n; i++) {
-		double want = t[0] + (double)i * dt;
-		if (fabs(t[i] - want) > tol * dt)
+		double d = t[i] - t[i - 1];
+		if (fabs(d - dt) > lim)
 			return EMA_ERROR(EMA_EINPUT,
-					 "%s:%zu: time %.17g s is off the uniform "
-					 "grid t0 + i/rate (%.17g s, rate %.10g Hz) "
-					 "by %.3g sample intervals (tolerance %g)",
-					 path, lines[i], t[i], want, 1 / dt,
-					 fabs(t[i] - want) / dt, tol);
+					 "%s:%zu: time %.17g s follows %.17g s "
+					 "(line %zu) after %.6g sample intervals "
+					 "instead of 1 (interval %.10g s, "
+					 "tolerance %.3g): dropped samples or a "
+					 "jump in the time stamps", path,
+					 lines[i], t[i], t[i - 1], lines[i - 1],
+					 d / dt, dt, lim / dt);
 	}
-	*rate = (double)(n - 1) / span;
+	r->time_quantum = Q;
+	if (Q <= tol * dt) {
+		/* exact stamps: the endpoint grid */
+		for (i = 1; i < n; i++) {
+			double want = t[0] + (double)i * dt;
+			double dev = fabs(t[i] - want);
+			if (dev > tol * dt)
+				return EMA_ERROR(EMA_EINPUT,
+						 "%s:%zu: time %.17g s is off the "
+						 "uniform grid t0 + i/rate (%.17g s, "
+						 "rate %.10g Hz) by %.3g sample "
+						 "intervals (tolerance %g)", path,
+						 lines[i], t[i], want, 1 / dt,
+						 dev / dt, tol);
+			worst = fmax(worst, dev / dt);
+		}
+		r->rate = rate;
+		r->t0 = t[0];
+	} else {
+		/* rounded stamps: least-squares line t0 + i dt through
+		 * t_i - t_0 (centred in i, so the normal equations are
+		 * diagonal) */
+		double ibar = 0.5 * (double)(n - 1), sxx, sxy = 0, sy = 0;
+		double a, b;
+		for (i = 0; i < n; i++)
+			sy += t[i] - t[0];
+		sy /= (double)n;
+		for (i = 0; i < n; i++)
+			sxy += ((double)i - ibar) * (t[i] - t[0] - sy);
+		sxx = (double)n * ((double)n * (double)n - 1) / 12.0;
+		b = sxy / sxx;
+		a = t[0] + sy - b * ibar;
+		if (!(b > 0) || !isfinite(1 / b))
+			return EMA_ERROR(EMA_EINPUT,
+					 "%s: no positive sample interval fits "
+					 "the time column '%s'", path, tname);
+		lim = Q + tol * b + slack;
+		for (i = 0; i < n; i++) {
+			double want = a + (double)i * b;
+			double dev = fabs(t[i] - want);
+			if (dev > lim)
+				return EMA_ERROR(EMA_EINPUT,
+						 "%s:%zu: time %.17g s is off the "
+						 "least-squares grid (%.17g s, rate "
+						 "%.10g Hz) by %.3g sample intervals, "
+						 "more than its printed precision "
+						 "allows (%.3g)", path, lines[i],
+						 t[i], want, 1 / b, dev / b,
+						 lim / b);
+			worst = fmax(worst, dev / b);
+		}
+		r->rate = 1 / b;
+		r->t0 = a;
+		r->rate_fitted = 1;
+	}
+	r->max_dev = worst;
 	return EMA_OK;
 }
 
-int ema_record_read(const char *path, const ema_record_opts *o,
-		    ema_record **out)
+/* Frequency column checks: spacing statistics (ema_record.h). */
+static int check_freq(const char *path, const double *f, size_t n,
+		      const xinfo *xi, ema_record *r)
 {
-	ema_record_opts def = { 0, NULL, 0 };
-	char *buf = NULL;
+	double span, df, dmax = 0, lim;
+	size_t i;
+
+	if (n < 2)
+		return EMA_ERROR(EMA_EINPUT,
+				 "%s: a spectrum needs at least 2 frequencies",
+				 path);
+	span = f[n - 1] - f[0];
+	if (!isfinite(span) || !(span > 0))
+		return EMA_ERROR(EMA_EINPUT, "%s: the frequencies span %.17g .. "
+				 "%.17g Hz", path, f[0], f[n - 1]);
+	df = span / (double)(n - 1);
+	lim = UNIFORM_TOL * df + xi->qmax + 8 * DBL_EPSILON * f[n - 1];
+	r->uniform = 1;
+	for (i = 1; i < n; i++) {
+		double d = f[i] - f[i - 1];
+		dmax = fmax(dmax, d);
+		if (fabs(d - df) > lim)
+			r->uniform = 0;
+	}
+	r->df = df;
+	r->df_max = dmax;
+	return EMA_OK;
+}
+
+static int is_xname(int kind, const char *s)
+{
+	static const char *const tn[] = { "t", "time", NULL };
+	static const char *const fn[] = { "f", "freq", "frequency", "f_hz",
+					  "frequency_hz", "freq_hz", NULL };
+	const char *const *l = kind == EMA_RECORD_SPECTRUM ? fn : tn;
+
+	for (; *l; l++)
+		if (!strcasecmp(s, *l))
+			return 1;
+	return 0;
+}
+
+/* A headerless time record whose first column increases on every row:
+ * that column is the time.  Moves channel 0 into tv. */
+static int take_time_column(ema_record *r, double *tv)
+{
+	size_t i, c;
+	const double *c0 = r->data;
+
+	if (r->nchan < 2 || r->n < 2)
+		return 0;
+	for (i = 1; i < r->n; i++)
+		if (!(c0[i] > c0[i - 1]))
+			return 0;
+	memcpy(tv, c0, r->n * sizeof *tv);
+	memmove(r->data, r->data + r->n, (r->nchan - 1) * r->n * sizeof *r->data);
+	r->xname = r->names[0];
+	for (c = 1; c < r->nchan; c++)
+		r->names[c - 1] = r->names[c];
+	r->nchan--;
+	return 1;
+}
+
+/* Parse the NUL-terminated text buf of len bytes (owned by the caller). */
+static int parse(const char *path, const char *buf, size_t len,
+		 const ema_record_opts *o, ema_record **out)
+{
 	const char *p, *ce, *e;
-	size_t len, cap = 1, c, lineno = 0, *lines = NULL;
+	size_t cap = 1, c, lineno = 0, hline, *lines = NULL;
 	header h = { 0, NULL };
 	ema_record *r;
-	int *map = NULL, tcol = -1, rc;
-	double *tv = NULL, tol;
+	int *map = NULL, tcol = -1, rc, spec, hdrless;
+	double *tv = NULL, tol, max_abs;
+	xinfo xi, q0;		/* 13 kB of counters */
 
 	*out = NULL;
-	if (!o)
-		o = &def;
+	memset(&xi, 0, sizeof xi);
+	memset(&q0, 0, sizeof q0);
+	spec = o->kind == EMA_RECORD_SPECTRUM;
 	tol = o->spacing_tol > 0 ? o->spacing_tol : DEFAULT_SPACING_TOL;
-	if (o->rate < 0 || !isfinite(o->rate))
-		return EMA_ERROR(EMA_ECONFIG, "sample rate %g Hz must be positive",
-				 o->rate);
+	max_abs = o->max_abs > 0 ? o->max_abs : EMA_RECORD_MAX_ABS;
+	if (o->rate < 0 || !isfinite(o->rate) || !(tol < 1) ||
+	    !(max_abs <= EMA_RECORD_MAX_ABS_LIMIT) ||
+	    (o->kind != EMA_RECORD_TIME && !spec))
+		return EMA_ERROR(EMA_ECONFIG, "record options: rate %g Hz must "
+				 "be >= 0, spacing tolerance %g below 1, value "
+				 "limit %g at most %g, kind %d 0 or 1", o->rate,
+				 tol, max_abs, EMA_RECORD_MAX_ABS_LIMIT, o->kind);
 	r = calloc(1, sizeof *r);
 	if (!r)
 		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	r->kind = o->kind;
 	r->path = dupn(path, strlen(path));
 	if (!r->path) {
 		rc = EMA_ERROR(EMA_ENOMEM, "no memory");
 		goto fail;
 	}
-	rc = slurp(path, &buf, &len);
-	if (rc)
-		goto fail;
-	/* the header: first non-empty line */
 	p = buf;
+	if (len >= 2 && ((unsigned char)p[0] == 0xFF && (unsigned char)p[1] == 0xFE)) {
+		rc = EMA_ERROR(EMA_EINPUT, "%s:1: UTF-16 text (byte-order mark FF "
+			       "FE); save the file as UTF-8 or ASCII", path);
+		goto fail;
+	}
+	if (len >= 2 && ((unsigned char)p[0] == 0xFE && (unsigned char)p[1] == 0xFF)) {
+		rc = EMA_ERROR(EMA_EINPUT, "%s:1: UTF-16 text (byte-order mark FE "
+			       "FF); save the file as UTF-8 or ASCII", path);
+		goto fail;
+	}
+	if (len >= 3 && !memcmp(p, "\xEF\xBB\xBF", 3)) {
+		p += 3;
+		r->bom = 1;
+	}
+	/* the header: first line that is neither blank nor a comment */
 	for (;;) {
 		if (!*p) {
 			rc = EMA_ERROR(EMA_EINPUT,
@@ -432,25 +870,52 @@ int ema_record_read(const char *path, const ema_record_opts *o,
 		}
 		e = line_end(p, &ce);
 		lineno++;
-		if (!line_is_empty(p, ce))
+		if (!line_is_skipped(p, ce))
 			break;
+		rc = add_meta(r, p, ce);
+		if (rc)
+			goto fail;
 		p = *e ? e + 1 : e;
 	}
-	rc = parse_header(path, p, ce, &h);
+	hline = lineno;
+	hdrless = row_is_numeric(p, ce);
+	r->headerless = hdrless;
+	rc = parse_header(path, hline, p, ce, hdrless, &h);
 	if (rc)
 		goto fail;
-	p = *e ? e + 1 : e;
-	for (c = 0; c < h.ncol; c++)
-		if (!strcasecmp(h.name[c], "t") || !strcasecmp(h.name[c], "time")) {
-			if (tcol >= 0) {
-				rc = EMA_ERROR(EMA_EINPUT,
-					       "%s:1: two time columns ('%s' and "
-					       "'%s')", path, h.name[tcol],
-					       h.name[c]);
-				goto fail;
-			}
-			tcol = (int)c;
+	if (!hdrless) {
+		p = *e ? e + 1 : e;
+	} else {
+		lineno--;	/* the row is data */
+		if (!spec && !(o->rate > 0)) {
+			char cols[256];
+			rc = EMA_ERROR(EMA_EINPUT,
+				       "%s:%zu: the first row holds numbers, not "
+				       "column names: the file has no header row "
+				       "(columns would be %s); state the sample "
+				       "rate (--rate)", path, hline,
+				       column_list(&h, cols, sizeof cols));
+			goto fail;
 		}
+	}
+	if (spec && hdrless) {
+		tcol = 0;
+	} else if (!hdrless) {
+		for (c = 0; c < h.ncol; c++)
+			if (is_xname(o->kind, h.name[c])) {
+				if (tcol >= 0) {
+					rc = EMA_ERROR(EMA_EINPUT,
+						       "%s:%zu: two %s columns ('%s' "
+						       "and '%s')", path, hline,
+						       spec ? "frequency" : "time",
+						       h.name[tcol], h.name[c]);
+					goto fail;
+				}
+				tcol = (int)c;
+			}
+		if (spec && tcol < 0)
+			tcol = 0;	/* the first column is the frequency */
+	}
 	map = malloc(h.ncol * sizeof *map);
 	if (!map) {
 		rc = EMA_ERROR(EMA_ENOMEM, "no memory");
@@ -459,23 +924,33 @@ int ema_record_read(const char *path, const ema_record_opts *o,
 	rc = select_columns(path, &h, o->channels, tcol, map, r);
 	if (rc)
 		goto fail;
-	if (tcol < 0 && !(o->rate > 0)) {
+	if (!spec && tcol < 0 && !(o->rate > 0)) {
+		char cols[512];
 		rc = EMA_ERROR(EMA_EINPUT,
-			       "%s has no time column ('t' or 'time'); state "
-			       "the sample rate", path);
+			       "%s has no time column ('t' or 'time'; columns "
+			       "found: %s); state the sample rate", path,
+			       column_list(&h, cols, sizeof cols));
 		goto fail;
+	}
+	if (tcol >= 0) {
+		r->xname = dupn(h.name[tcol], strlen(h.name[tcol]));
+		if (!r->xname) {
+			rc = EMA_ERROR(EMA_ENOMEM, "no memory");
+			goto fail;
+		}
 	}
 	for (e = p; *e; e++)	/* rows <= newlines + 1 */
 		cap += *e == '\n';
 	r->data = malloc(r->nchan * cap * sizeof *r->data);
 	lines = malloc(cap * sizeof *lines);
-	tv = tcol >= 0 ? malloc(cap * sizeof *tv) : NULL;
-	if (!r->data || !lines || (tcol >= 0 && !tv)) {
+	tv = malloc(cap * sizeof *tv);
+	if (!r->data || !lines || !tv) {
 		rc = EMA_ERROR(EMA_ENOMEM, "no memory for %zu rows of %s", cap,
 			       path);
 		goto fail;
 	}
-	rc = parse_rows(path, p, &h, map, cap, r, tv, lines, lineno);
+	rc = parse_rows(path, p, &h, map, cap, max_abs, r, tv, lines, lineno,
+			&xi, hdrless && !spec && map[0] == 0 ? &q0 : NULL);
 	if (rc)
 		goto fail;
 	if (r->n == 0) {
@@ -487,20 +962,31 @@ int ema_record_read(const char *path, const ema_record_opts *o,
 		for (c = 1; c < r->nchan; c++)
 			memmove(r->data + c * r->n, r->data + c * cap,
 				r->n * sizeof *r->data);
-	if (tcol >= 0) {
-		double rt = 0;
-		rc = check_time(path, tv, lines, r->n, tol, h.name[tcol], &rt);
+	if (hdrless && !spec && map[0] == 0 && take_time_column(r, tv)) {
+		tcol = 0;
+		xi = q0;
+		xi.f32 = 0;
+	}
+	if (spec) {
+		rc = check_freq(path, tv, r->n, &xi, r);
 		if (rc)
 			goto fail;
-		if (o->rate > 0 && fabs(o->rate - rt) > tol * rt) {
+		r->x = tv;
+		tv = NULL;
+	} else if (tcol >= 0) {
+		double allow;
+		rc = check_time(path, tv, lines, r->n, tol, r->xname, &xi, r);
+		if (rc)
+			goto fail;
+		allow = (tol + 4 * r->time_quantum * r->rate /
+			 (double)(r->n - 1)) * r->rate;
+		if (o->rate > 0 && fabs(o->rate - r->rate) > allow) {
 			rc = EMA_ERROR(EMA_EINPUT,
 				       "%s: stated rate %.10g Hz disagrees with "
 				       "the time column '%s' (%.10g Hz)", path,
-				       o->rate, h.name[tcol], rt);
+				       o->rate, r->xname, r->rate);
 			goto fail;
 		}
-		r->rate = rt;
-		r->t0 = tv[0];
 		r->has_time = 1;
 	} else {
 		r->rate = o->rate;
@@ -510,7 +996,6 @@ int ema_record_read(const char *path, const ema_record_opts *o,
 	free(map);
 	free(tv);
 	free(lines);
-	free(buf);
 	*out = r;
 	return EMA_OK;
 fail:
@@ -518,7 +1003,59 @@ fail:
 	free(map);
 	free(tv);
 	free(lines);
-	free(buf);
 	ema_record_free(r);
+	return rc;
+}
+
+static const ema_record_opts default_opts = { 0, NULL, 0, 0, 0, 0 };
+
+int ema_record_read(const char *path, const ema_record_opts *o,
+		    ema_record **out)
+{
+	char *buf;
+	size_t len = 0;
+	int rc;
+
+	*out = NULL;
+	if (!o)
+		o = &default_opts;
+	rc = slurp(path, o->max_bytes ? o->max_bytes : EMA_RECORD_MAX_BYTES,
+		   &buf, &len);
+	if (rc)
+		return rc;
+	rc = parse(path, buf, len, o, out);
+	free(buf);
+	return rc;
+}
+
+int ema_record_read_buffer(const char *buf, size_t len, const char *name,
+			   const ema_record_opts *o, ema_record **out)
+{
+	size_t max;
+	const char *z;
+	char *copy;
+	int rc;
+
+	*out = NULL;
+	if (!o)
+		o = &default_opts;
+	if (!name)
+		name = "(buffer)";
+	max = o->max_bytes ? o->max_bytes : EMA_RECORD_MAX_BYTES;
+	if (len > max)
+		return EMA_ERROR(EMA_EINPUT, "%s is larger than the input limit "
+				 "of %zu bytes (raise it with --max-input-mb)",
+				 name, max);
+	z = len ? memchr(buf, '\0', len) : NULL;
+	if (z)
+		return nul_error(name, buf, (size_t)(z - buf));
+	copy = malloc(len + 1);
+	if (!copy)
+		return EMA_ERROR(EMA_ENOMEM, "no memory for %s", name);
+	if (len)
+		memcpy(copy, buf, len);
+	copy[len] = '\0';
+	rc = parse(name, copy, len, o, out);
+	free(copy);
 	return rc;
 }

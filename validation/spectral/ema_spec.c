@@ -22,7 +22,8 @@
 #include <gsl/gsl_wavelet.h>
 
 struct ema_spec {
-	size_t n, nbins;
+	size_t n, nbins;	/* n: transform length */
+	size_t nd;		/* data length (n unless zero-padded) */
 	ema_spec_window win;
 	int blue;		/* Bluestein path */
 	double *w;		/* window, n */
@@ -112,7 +113,7 @@ void ema_spec_free(ema_spec *s)
 
 static void make_window(ema_spec *s)
 {
-	size_t j, n = s->n;
+	size_t j, n = s->nd;
 	double sum = 0;
 
 	for (j = 0; j < n; j++) {
@@ -165,13 +166,23 @@ static void make_bluestein(ema_spec *s)
 int ema_spec_alloc(ema_spec **out, size_t n, ema_spec_window win,
 		   ema_spec_fft fft)
 {
+	return ema_spec_alloc_padded(out, n, n, win, fft);
+}
+
+int ema_spec_alloc_padded(ema_spec **out, size_t nd, size_t n,
+			  ema_spec_window win, ema_spec_fft fft)
+{
 	ema_spec *s;
 
 	*out = NULL;
-	if (n < 2)
+	if (nd < 2)
 		return EMA_ERROR(EMA_ECONFIG,
 				 "a spectrum needs at least 2 samples (got %zu)",
-				 n);
+				 nd);
+	if (n < nd || n > ((size_t)1 << 40))
+		return EMA_ERROR(EMA_ECONFIG,
+				 "transform length %zu must be at least the "
+				 "record length %zu and at most 2^40", n, nd);
 	if (win != EMA_SPEC_RECT && win != EMA_SPEC_HANN &&
 	    win != EMA_SPEC_FLATTOP)
 		return EMA_ERROR(EMA_ECONFIG, "unknown window %d", (int)win);
@@ -180,6 +191,7 @@ int ema_spec_alloc(ema_spec **out, size_t n, ema_spec_window win,
 		return EMA_ERROR(EMA_ENOMEM, "no memory for a spectrum of %zu",
 				 n);
 	s->n = n;
+	s->nd = nd;
 	s->nbins = n / 2 + 1;
 	s->win = win;
 	if (fft == EMA_SPEC_FFT_BLUESTEIN)
@@ -188,7 +200,7 @@ int ema_spec_alloc(ema_spec **out, size_t n, ema_spec_window win,
 		s->blue = 0;
 	else
 		s->blue = largest_prime_factor(n) > EMA_SPEC_MAX_RADIX;
-	s->w = malloc(n * sizeof *s->w);
+	s->w = malloc(nd * sizeof *s->w);
 	s->y = malloc(n * sizeof *s->y);
 	s->X = malloc(2 * s->nbins * sizeof *s->X);
 	s->z = malloc(2 * n * sizeof *s->z);
@@ -223,6 +235,7 @@ nomem:
 }
 
 size_t ema_spec_length(const ema_spec *s) { return s->n; }
+size_t ema_spec_data_length(const ema_spec *s) { return s->nd; }
 size_t ema_spec_nbins(const ema_spec *s) { return s->nbins; }
 ema_spec_window ema_spec_get_window(const ema_spec *s) { return s->win; }
 double ema_spec_window_sum(const ema_spec *s) { return s->wsum; }
@@ -317,7 +330,7 @@ static void idft_complex(ema_spec *s)
  * pass's rounding), EMA_EINPUT if x is not finite. */
 static int load_centred(ema_spec *s, const double *x, size_t stride)
 {
-	size_t j, n = s->n;
+	size_t j, n = s->nd;
 	double sum = 0, mean, corr = 0;
 
 	for (j = 0; j < n; j++) {
@@ -334,6 +347,8 @@ static int load_centred(ema_spec *s, const double *x, size_t stride)
 	mean += corr / (double)n;
 	for (j = 0; j < n; j++)
 		s->y[j] = x[j * stride] - mean;
+	for (j = n; j < s->n; j++)	/* zero padding */
+		s->y[j] = 0;
 	return EMA_OK;
 }
 
@@ -346,7 +361,7 @@ int ema_spec_amplitude(ema_spec *s, const double *x, size_t stride,
 	if (rc)
 		return rc;
 	if (s->win != EMA_SPEC_RECT)
-		for (j = 0; j < n; j++)
+		for (j = 0; j < s->nd; j++)
 			s->y[j] *= s->w[j];
 	dft_real(s);
 	for (k = 0; k < s->nbins; k++) {
@@ -372,6 +387,10 @@ int ema_spec_envelope(ema_spec *s, const double *x, size_t stride,
 		return EMA_ERROR(EMA_ECONFIG,
 				 "envelope band %g:%g Hz needs 0 <= lo < hi",
 				 lo, hi);
+	if (s->nd != n)
+		return EMA_ERROR(EMA_ECONFIG,
+				 "the envelope needs an unpadded workspace "
+				 "(record %zu, transform %zu)", s->nd, n);
 	rc = load_centred(s, x, stride);
 	if (rc)
 		return rc;
@@ -412,10 +431,16 @@ int ema_spec_harmonic_peak(const double *amp, size_t nbins, double df,
 {
 	size_t k, k0, k1, best = SIZE_MAX;
 
-	if (!(df > 0) || !(delta > 0) || !isfinite(f) || f < 0)
+	if (!(df > 0) || !(delta > 0) || !isfinite(f) || f < 0 ||
+	    !isfinite(delta) || nbins == 0)
 		return EMA_ERROR(EMA_ECONFIG,
 				 "harmonic peak needs df > 0, delta > 0, f >= 0 "
 				 "(df %g, delta %g, f %g)", df, delta, f);
+	if (f - delta > (double)(nbins - 1) * df * (1 + 4 * DBL_EPSILON))
+		return EMA_ERROR(EMA_ECONFIG,
+				 "no spectral bin within %g Hz of %g Hz "
+				 "(resolution %g Hz, last bin %g Hz)",
+				 delta, f, df, (double)(nbins - 1) * df);
 	/* candidate bins, then the exact inclusive test */
 	k0 = (f - delta) / df > 1 ? (size_t)floor((f - delta) / df) - 1 : 0;
 	k1 = (size_t)fmin(ceil((f + delta) / df) + 1, (double)(nbins - 1));
@@ -486,9 +511,13 @@ int ema_spec_background(const double *amp, size_t nbins, double df,
 	size_t k, cnt = 0, k0, k1;
 	double *tmp;
 
-	if (!(df > 0) || !(halfwidth > 0))
+	if (!(df > 0) || !(halfwidth > 0) || !isfinite(f) || f < 0 ||
+	    !isfinite(halfwidth) || nbins == 0)
 		return EMA_ERROR(EMA_ECONFIG,
 				 "background needs df > 0 and halfwidth > 0");
+	if (f - halfwidth > (double)(nbins - 1) * df)
+		return EMA_ERROR(EMA_ECONFIG,
+				 "no bin within %g Hz of %g Hz", halfwidth, f);
 	k0 = f - halfwidth > 0 ? (size_t)ceil((f - halfwidth) / df) : 0;
 	k1 = (size_t)fmin(floor((f + halfwidth) / df), (double)(nbins - 1));
 	if (k1 < k0 || k0 >= nbins)

@@ -94,9 +94,20 @@ typedef struct ema_spec ema_spec;
  * Returns 0, EMA_ECONFIG (n < 2, unknown window) or EMA_ENOMEM. */
 int ema_spec_alloc(ema_spec **s, size_t n, ema_spec_window w,
 		   ema_spec_fft fft);
+/* A zero-padded workspace: records of nd >= 2 samples, mean removed and
+ * windowed over those nd samples (S = sum of the nd window values), then
+ * padded with zeros to the transform length n >= nd; bin k is at
+ * k f_s / n, nbins = floor(n/2) + 1.  Padding interpolates the spectrum of
+ * the same record (it adds no resolution), so a line between two bins of
+ * the unpadded spectrum is read closer to its height.  ema_spec_alloc(s, n,
+ * ...) is ema_spec_alloc_padded(s, n, n, ...).  ema_spec_envelope needs
+ * nd = n.  Returns as ema_spec_alloc, EMA_ECONFIG also for n < nd. */
+int ema_spec_alloc_padded(ema_spec **s, size_t nd, size_t n,
+			  ema_spec_window w, ema_spec_fft fft);
 void ema_spec_free(ema_spec *s);
 
-size_t ema_spec_length(const ema_spec *s);
+size_t ema_spec_length(const ema_spec *s);	/* transform length */
+size_t ema_spec_data_length(const ema_spec *s);	/* record length */
 /* floor(n/2) + 1 amplitude bins. */
 size_t ema_spec_nbins(const ema_spec *s);
 ema_spec_window ema_spec_get_window(const ema_spec *s);
