@@ -621,8 +621,9 @@ static int parse_rows(const char *path, const char *p, const header *h,
 }
 
 /* The rounding Q a stamp of the column may carry: half its printed unit,
- * plus half a float32 ulp when the digits are finer than float32 and every
- * value is a float32 value. */
+ * plus a float32 ulp (half for the conversion to float32, half for a value
+ * rounded before it) when the digits are finer than float32 and every value
+ * is a float32 value. */
 static double rounding_of(const xinfo *xi, double tmax)
 {
 	double Q = 0.5 * xi->qmax;
@@ -631,9 +632,31 @@ static double rounding_of(const xinfo *xi, double tmax)
 		float f = (float)tmax;
 		double ulp = (double)nextafterf(f, INFINITY) - (double)f;
 		if (xi->qmax < ulp)
-			Q += 0.5 * ulp;
+			Q += ulp;
 	}
 	return Q;
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+	double a = *(const double *)pa, b = *(const double *)pb;
+	return (a > b) - (a < b);
+}
+
+/* Median of t[i] - t[i-1] (n >= 2). */
+static int median_increment(const double *t, size_t n, double *med)
+{
+	double *d = malloc((n - 1) * sizeof *d);
+	size_t i, m = n - 1;
+
+	if (!d)
+		return EMA_ERROR(EMA_ENOMEM, "no memory for %zu time steps", m);
+	for (i = 0; i < m; i++)
+		d[i] = t[i + 1] - t[i];
+	qsort(d, m, sizeof *d, cmp_double);
+	*med = m % 2 ? d[m / 2] : 0.5 * (d[m / 2 - 1] + d[m / 2]);
+	free(d);
+	return EMA_OK;
 }
 
 /* Rate from the time column and the uniform-grid check (ema_record.h). */
@@ -641,8 +664,9 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 		      size_t n, double tol, const char *tname,
 		      const xinfo *xi, ema_record *r)
 {
-	double dt, span, rate, tmax, Q, slack, lim, worst = 0;
+	double dt, span, rate, tmax, Q, slack, lim, worst = 0, dmed = 0;
 	size_t i;
+	int rc;
 
 	if (n < 2)
 		return EMA_ERROR(EMA_EINPUT,
@@ -676,11 +700,15 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 				 "s (drop the column and state the rate)", path,
 				 tname, xi->qmax, dt);
 	slack = 8 * DBL_EPSILON * tmax;
-	/* increments first: a gap or a repeated stamp is named where it is */
-	lim = 2 * Q + tol * dt + slack;
+	/* increments first, against their median (which one gap does not
+	 * move): a gap or a repeated stamp is named where it is */
+	rc = median_increment(t, n, &dmed);
+	if (rc)
+		return rc;
+	lim = 2 * Q + tol * dmed + slack;
 	for (i = 1; i < n; i++) {
 		double d = t[i] - t[i - 1];
-		if (fabs(d - dt) > lim)
+		if (fabs(d - dmed) > lim)
 			return EMA_ERROR(EMA_EINPUT,
 					 "%s:%zu: time %.17g s follows %.17g s "
 					 "(line %zu) after %.6g sample intervals "
@@ -688,7 +716,7 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 					 "tolerance %.3g): dropped samples or a "
 					 "jump in the time stamps", path,
 					 lines[i], t[i], t[i - 1], lines[i - 1],
-					 d / dt, dt, lim / dt);
+					 d / dmed, dmed, lim / dmed);
 	}
 	r->time_quantum = Q;
 	if (Q <= tol * dt) {

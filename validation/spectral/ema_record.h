@@ -19,12 +19,14 @@
  * (case-insensitive) is the time in seconds; every other column is a
  * channel.  With a time column the stamps must strictly increase and lie on
  * a uniform grid:
- *   - the printed precision q of the column is the coarsest unit of the
- *     last printed digit over its fields (6 decimals: q = 1e-6 s; float32
+ *   - the printed precision q of the column (6 decimals: q = 1e-6 s; float32
  *     values, detected when every stamp is a float32 value printed to its
- *     digits, add half a float32 ulp of the largest |t|); Q = q/2 is the
- *     rounding every stamp may carry;
- *   - each increment t_i - t_{i-1} must equal dt = span / (n - 1) within
+ *     digits, add a float32 ulp of the largest |t|, for a value rounded
+ *     before its conversion); Q = q/2 (+ that ulp) is the rounding every
+ *     stamp may carry.  q is the median over the column's values of the
+ *     unit of the last printed digit (a short "0.0" or "0.25" among full
+ *     digits is an exact value, not the column's precision);
+ *   - each increment t_i - t_{i-1} must equal the median increment within
  *     2 Q + spacing_tol dt (a dropped or repeated sample is reported at
  *     the line where the jump is);
  *   - when Q <= spacing_tol dt the stamps are exact (the CWRU files'
