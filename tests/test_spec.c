@@ -644,7 +644,7 @@ START_TEST(test_record_ok)
 {
 	const char *p = write_tmp("ok.csv",
 		"\"t\", a ,b,c\r\n0.0,1,2,3\r\n0.001,4,5,6\r\n0.002,7,8,9\r\n\r\n");
-	ema_record_opts o = { 0, "c, a", 0 };
+	ema_record_opts o = { 0, "c, a", 0, 0, 0, 0 };
 	ema_record *r;
 
 	ck_assert_int_eq(ema_record_read(p, &o, &r), 0);
@@ -681,7 +681,7 @@ static void expect_bad(const char *name, const char *text, double rate,
 		       const char *channels, int status, const char *msg)
 {
 	const char *p = write_tmp(name, text);
-	ema_record_opts o = { rate, channels, 0 };
+	ema_record_opts o = { rate, channels, 0, 0, 0, 0 };
 	ema_record *r = (ema_record *)1;
 	int rc = ema_record_read(p, &o, &r);
 

@@ -213,7 +213,7 @@ START_TEST(test_search_synthetic)
 	ck_assert_ptr_nonnull(strstr(out, "f_b = 41.3"));
 	snprintf(args, sizeof args, "%s/o", tmp);
 	j = load_json(args);
-	ck_assert_abs(jnum(j, "schema_version"), 1, 0);
+	ck_assert_abs(jnum(j, "schema_version"), 2, 0);
 	ck_assert_str_eq(jstr(j, "schema"), "emaref-spectrum");
 	ck_assert_str_eq(jstr(j, "options.window"), "hann");
 	ck_assert_abs(jnum(j, "options.delta_hz"), 2.0, 0);
@@ -241,10 +241,11 @@ START_TEST(test_search_synthetic)
 	snprintf(args, sizeof args, "%s/o/spectrum.csv", tmp);
 	csv = ema_test_slurp(args);
 	ck_assert_ptr_nonnull(csv);
-	ck_assert(strncmp(csv, "record,channel,f_hz,amplitude\n", 30) == 0);
-	for (p = csv; *p; p++)
-		lines += *p == '\n';
-	ck_assert_uint_eq(lines, 1 + 2 * (10240 / 2 + 1));
+	ck_assert_ptr_nonnull(strstr(csv, "\nf_hz,a,b\n"));
+	for (p = csv; *p; p++)	/* lines not starting with '#' */
+		lines += (p == csv || p[-1] == '\n') && *p != '#';
+	/* the column names and one row per bin */
+	ck_assert_uint_eq(lines, 1 + 10240 / 2 + 1);
 	free(csv);
 }
 END_TEST
@@ -351,7 +352,7 @@ START_TEST(test_cwru_faulty)
 		ck_assert_msg(r > BG_THRESHOLD,
 			      "outer-race harmonic %d: background ratio %.6g <= %g", h + 1, r,
 			      BG_THRESHOLD);
-		snprintf(key, sizeof key, "records.input.channels.de_accel.harmonics.%d.peak_hz", h);
+		snprintf(key, sizeof key, "records.input.channels.de_accel.harmonics.%d.peak_bin_hz", h);
 		ck_assert_abs(jnum(j, key), (h + 1) * fb, 2.0);
 	}
 	json_decref(j);

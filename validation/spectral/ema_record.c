@@ -605,7 +605,8 @@ static int parse_rows(const char *path, const char *p, const header *h,
 							 tcolv[n - 1]);
 				count_unit(xi, qq);
 				if (!(fabs(v) <= FLT_MAX) ||
-				    fabs((double)(float)v - v) > 0.5 * qq)
+				    fabs((double)(float)v - v) >
+				    0.5 * qq * (1 + 1e-6) + 4 * DBL_EPSILON * fabs(v))
 					xi->f32 = 0;
 				tcolv[n] = v;
 			}
@@ -665,7 +666,7 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 		      const xinfo *xi, ema_record *r)
 {
 	double dt, span, rate, tmax, Q, slack, lim, worst = 0, dmed = 0;
-	size_t i;
+	size_t i, bad = 0;
 	int rc;
 
 	if (n < 2)
@@ -693,19 +694,13 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 				 "resolve the sample interval %.17g s in double "
 				 "precision", path, tmax, dt);
 	Q = rounding_of(xi, tmax);
-	if (2 * Q >= MAX_ROUNDING * dt)
-		return EMA_ERROR(EMA_EINPUT,
-				 "%s: the time column '%s' is printed to %g s, "
-				 "too coarse to check a sample interval of %.6g "
-				 "s (drop the column and state the rate)", path,
-				 tname, xi->qmax, dt);
 	slack = 8 * DBL_EPSILON * tmax;
 	/* increments first, against their median (which one gap does not
 	 * move): a gap or a repeated stamp is named where it is */
 	rc = median_increment(t, n, &dmed);
 	if (rc)
 		return rc;
-	lim = 2 * Q + tol * dmed + slack;
+	lim = fmin(2 * Q, MAX_ROUNDING * dmed) + tol * dmed + slack;
 	for (i = 1; i < n; i++) {
 		double d = t[i] - t[i - 1];
 		if (fabs(d - dmed) > lim)
@@ -718,24 +713,30 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 					 lines[i], t[i], t[i - 1], lines[i - 1],
 					 d / dmed, dmed, lim / dmed);
 	}
-	r->time_quantum = Q;
-	if (Q <= tol * dt) {
-		/* exact stamps: the endpoint grid */
-		for (i = 1; i < n; i++) {
-			double want = t[0] + (double)i * dt;
-			double dev = fabs(t[i] - want);
-			if (dev > tol * dt)
-				return EMA_ERROR(EMA_EINPUT,
-						 "%s:%zu: time %.17g s is off the "
-						 "uniform grid t0 + i/rate (%.17g s, "
-						 "rate %.10g Hz) by %.3g sample "
-						 "intervals (tolerance %g)", path,
-						 lines[i], t[i], want, 1 / dt,
-						 dev / dt, tol);
-			worst = fmax(worst, dev / dt);
+	/* exact stamps: the endpoint grid */
+	for (i = 1; i < n; i++) {
+		double dev = fabs(t[i] - (t[0] + (double)i * dt));
+		if (dev > tol * dt && !bad)
+			bad = i;
+		worst = fmax(worst, dev / dt);
+	}
+	if (!bad || Q <= tol * dt || 2 * Q >= MAX_ROUNDING * dt) {
+		if (bad) {
+			double want = t[0] + (double)bad * dt;
+			return EMA_ERROR(EMA_EINPUT,
+					 "%s:%zu: time %.17g s is off the "
+					 "uniform grid t0 + i/rate (%.17g s, "
+					 "rate %.10g Hz) by %.3g sample "
+					 "intervals (tolerance %g%s)", path,
+					 lines[bad], t[bad], want, 1 / dt,
+					 fabs(t[bad] - want) / dt, tol,
+					 Q > tol * dt ? "; the column's printed "
+					 "digits are too coarse to tell rounding "
+					 "from jitter" : "");
 		}
 		r->rate = rate;
 		r->t0 = t[0];
+		r->time_quantum = 0;
 	} else {
 		/* rounded stamps: least-squares line t0 + i dt through
 		 * t_i - t_0 (centred in i, so the normal equations are
@@ -755,6 +756,7 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 					 "%s: no positive sample interval fits "
 					 "the time column '%s'", path, tname);
 		lim = Q + tol * b + slack;
+		worst = 0;
 		for (i = 0; i < n; i++) {
 			double want = a + (double)i * b;
 			double dev = fabs(t[i] - want);
@@ -772,6 +774,7 @@ static int check_time(const char *path, const double *t, const size_t *lines,
 		r->rate = 1 / b;
 		r->t0 = a;
 		r->rate_fitted = 1;
+		r->time_quantum = Q;
 	}
 	r->max_dev = worst;
 	return EMA_OK;
@@ -793,7 +796,10 @@ static int check_freq(const char *path, const double *f, size_t n,
 		return EMA_ERROR(EMA_EINPUT, "%s: the frequencies span %.17g .. "
 				 "%.17g Hz", path, f[0], f[n - 1]);
 	df = span / (double)(n - 1);
-	lim = UNIFORM_TOL * df + xi->qmax + 8 * DBL_EPSILON * f[n - 1];
+	/* rounding of the printed values counts when it is fine against the
+	 * spacing (short exact values such as "0.5" say nothing) */
+	lim = UNIFORM_TOL * df + 8 * DBL_EPSILON * f[n - 1] +
+	      (xi->qmax < 0.01 * df ? xi->qmax : 0);
 	r->uniform = 1;
 	for (i = 1; i < n; i++) {
 		double d = f[i] - f[i - 1];
