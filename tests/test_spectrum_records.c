@@ -578,9 +578,10 @@ END_TEST
 START_TEST(test_zero_pad_reads_between_bins)
 {
 	/* a tone of amplitude 1 exactly half-way between two bins (df = 0.25
-	 * Hz, f = 40.125 Hz), Hann: unpadded the peak reads 1 - 15.1 %
-	 * (the Hann scalloping loss 0.8488); padded x8 it reads within 0.3 %
-	 * (the worst case for a 1/16-bin offset is 1 - sinc-type loss 0.25 %) */
+	 * Hz, f = 40.125 Hz), Hann: unpadded the peak reads 8 / (3 pi) =
+	 * 0.8488 (the Hann scalloping loss, 15.1 %); padded x8 the tone falls
+	 * on a padded bin and reads 1 up to the leakage of its negative-
+	 * frequency twin (measured 1.000000; asserted within 1e-4) */
 	char args[4096];
 	json_t *j;
 	FILE *f = fopen(tpath("mid.csv"), "w");
@@ -609,7 +610,7 @@ START_TEST(test_zero_pad_reads_between_bins)
 	ck_assert_abs(jnum(j, "records.input.resolution_hz"), 0.25, 1e-12);
 	json_decref(j);
 	ck_assert_abs(p1, 8 / (3 * M_PI), 2e-3);
-	ck_assert_abs(p8, 1.0, 3e-3);
+	ck_assert_abs(p8, 1.0, 1e-4);
 }
 END_TEST
 

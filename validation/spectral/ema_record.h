@@ -27,14 +27,16 @@
  *     unit of the last printed digit (a short "0.0" or "0.25" among full
  *     digits is an exact value, not the column's precision);
  *   - each increment t_i - t_{i-1} must equal the median increment within
- *     2 Q + spacing_tol dt (a dropped or repeated sample is reported at
- *     the line where the jump is);
- *   - when Q <= spacing_tol dt the stamps are exact (the CWRU files'
- *     t = n / f_s in full precision deviate by ~1e-11 of a sample
- *     interval) and the rate is (n - 1) / span, every t_i within
- *     spacing_tol dt of t_0 + i dt; otherwise t_0 and dt are fitted by
+ *     min(2 Q, dt / 4) + spacing_tol dt (a dropped or repeated sample is
+ *     reported at the line where the jump is);
+ *   - when every t_i lies within spacing_tol dt of t_0 + i dt, dt =
+ *     span / (n - 1), the stamps are exact whatever their printed digits
+ *     (the CWRU files' t = n / f_s in full precision deviate by ~1e-11 of
+ *     a sample interval; "0.001, 0.002" at 1 kHz) and the rate is 1 / dt;
+ *   - otherwise, when spacing_tol dt < Q < dt / 8, t_0 and dt are fitted by
  *     least squares, every residual must be within Q + spacing_tol dt, and
- *     r->rate_fitted is set.
+ *     r->rate_fitted is set; any other deviation is an error at the first
+ *     line off the grid.
  *   spacing_tol defaults to 1e-6 (a fraction of a sample interval).  The
  *   span must be finite, the rate finite and at most EMA_RECORD_MAX_RATE,
  *   and the stamps must resolve the interval (|t| DBL_EPSILON < dt / 100).
