@@ -756,6 +756,75 @@ START_TEST(test_peak_rule_matches_spec)
 }
 END_TEST
 
+/* ---- the pipeline on records in memory (what simulate could use) ---- */
+
+static char *record_text(double fs, size_t n, double fb, const double amp[3],
+			 const char *names)
+{
+	size_t cap = 64 + n * 64, len = 0, j;
+	char *t = malloc(cap);
+	int h;
+
+	ck_assert_ptr_nonnull(t);
+	len += (size_t)snprintf(t, cap, "t,%s\n", names);
+	for (j = 0; j < n; j++) {
+		double x = (double)j / fs, a = 0;
+		for (h = 1; h <= 3; h++)
+			a += amp[h - 1] * sin(2 * M_PI * h * fb * x + h);
+		len += (size_t)snprintf(t + len, cap - len, "%.17g,%.17g,%.17g\n",
+					x, a, 0.5 * a);
+	}
+	return t;
+}
+
+START_TEST(test_pipeline_in_memory)
+{
+	static const double af[3] = { 0.8, 0.3, 0.4 };
+	char *tn = record_text(1000, 2000, 40, AMP, "a,b");
+	char *tf = record_text(1000, 2000, 40, af, "a,b");
+	char *tx = record_text(1000, 2000, 40, af, "b,a");
+	ema_spectrum_opts o;
+	ema_spectrum_result *r1, *r2;
+	ema_record *rn, *rf;
+	FILE *f;
+	int h;
+
+	ema_spectrum_opts_init(&o);
+	o.fb_given = 1;
+	o.fb = 40;
+	ck_assert_int_eq(ema_record_read_buffer(tn, strlen(tn), "n", NULL, &rn), 0);
+	ck_assert_int_eq(ema_record_read_buffer(tf, strlen(tf), "f", NULL, &rf), 0);
+	ck_assert_int_eq(ema_spectrum_run_records(&o, rn, rf, &r1), 0);
+	/* the same through files */
+	f = fopen(tpath("n.csv"), "w");
+	fputs(tn, f);
+	fclose(f);
+	f = fopen(tpath("f.csv"), "w");
+	fputs(tf, f);
+	fclose(f);
+	o.input = tpath("n.csv");
+	o.faulty = tpath("f.csv");
+	ck_assert_int_eq(ema_spectrum_run(&o, &r2), 0);
+	for (h = 0; h < 3; h++) {
+		ck_assert_abs(r1->rec[0].harm[h].amp, r2->rec[0].harm[h].amp, 0);
+		ck_assert_abs(r1->rec[1].harm[h].amp, af[h], 1e-12);	/* on-bin, rect */
+	}
+	ck_assert_abs(r1->fc[0], r2->fc[0], 0);
+	ck_assert_abs(r1->fc[0], 0.2 + 0.4 + 0.6, 1e-9);
+	ema_spectrum_free(r1);
+	ema_spectrum_free(r2);
+	/* channels in another order: refused, both records freed */
+	ck_assert_int_eq(ema_record_read_buffer(tn, strlen(tn), "n", NULL, &rn), 0);
+	ck_assert_int_eq(ema_record_read_buffer(tx, strlen(tx), "x", NULL, &rf), 0);
+	ck_assert_int_eq(ema_spectrum_run_records(&o, rn, rf, &r1), EMA_ECONFIG);
+	ck_assert_ptr_null(r1);
+	ck_assert_ptr_nonnull(strstr(ema_error_message(), "same channels"));
+	free(tn);
+	free(tf);
+	free(tx);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("spectrum_records");
@@ -775,6 +844,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_d14_rate_span_and_casts);
 	tcase_add_test(tc, test_d16_reader_bom_and_comments);
 	tcase_add_test(tc, test_peak_rule_matches_spec);
+	tcase_add_test(tc, test_pipeline_in_memory);
 	tc = ema_tcase(s, "outputs", 0, 120);
 	tcase_add_checked_fixture(tc, setup, teardown);
 	tcase_add_test(tc, test_figures_and_csv_header);

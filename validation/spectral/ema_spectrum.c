@@ -483,12 +483,14 @@ static int spectra_of_file(const ema_spectrum_opts *o, ema_spectrum_rec *r,
 }
 
 /* Read one record and compute its spectra. */
+static int prepare(const ema_spectrum_opts *o, ema_spectrum_rec *r,
+		   ema_spectrum_result *res);
+
 static int load(const ema_spectrum_opts *o, const char *path,
 		const char *channels, ema_spectrum_rec *r,
 		ema_spectrum_result *res)
 {
 	ema_record_opts ro;
-	size_t c, ndead = 0;
 	int rc;
 
 	memset(&ro, 0, sizeof ro);
@@ -500,8 +502,22 @@ static int load(const ema_spectrum_opts *o, const char *path,
 	rc = ema_record_read(path, &ro, &r->rec);
 	if (rc)
 		return rc;
-	if (!o->unit)
-		r->unit = NULL;
+	return prepare(o, r, res);
+}
+
+/* Spectra, f_b channel and dead channels of the record held by r. */
+static int prepare(const ema_spectrum_opts *o, ema_spectrum_rec *r,
+		   ema_spectrum_result *res)
+{
+	const char *path = r->rec->path;
+	size_t c, ndead = 0;
+	int rc;
+
+	if (r->rec->kind != o->input_kind)
+		return EMA_ERROR(EMA_ECONFIG, "%s is a %s, the options are for a "
+				 "%s", path, r->rec->kind == EMA_RECORD_SPECTRUM ?
+				 "spectrum" : "time record", o->input_kind ==
+				 EMA_RECORD_SPECTRUM ? "spectrum" : "time record");
 	rc = o->input_kind == EMA_RECORD_SPECTRUM ? spectra_of_file(o, r, res)
 						  : spectra_of_time(o, r, res);
 	if (rc)
@@ -609,15 +625,13 @@ static int harmonics(const ema_spectrum_opts *o, ema_spectrum_rec *r,
 	return EMA_OK;
 }
 
-static int check_opts(const ema_spectrum_opts *o)
+static int check_opts(const ema_spectrum_opts *o, int two)
 {
-	if (!o->input)
-		return EMA_ERROR(EMA_ECONFIG, "no input record");
 	if (o->fb_given ? !(o->fb > 0) || !isfinite(o->fb)
 			: !(o->lo >= 0) || !(o->hi > o->lo) || !isfinite(o->hi))
 		return EMA_ERROR(EMA_ECONFIG, "f_b must be given (> 0) or "
 				 "searched in 0 <= lo < hi");
-	if (o->nharm < 1 || (o->faulty && o->nharm < 3))
+	if (o->nharm < 1 || o->nharm > 1000 || (two && o->nharm < 3))
 		return EMA_ERROR(EMA_ECONFIG, "%d harmonics: at least 1, and 3 "
 				 "for FC", o->nharm);
 	if (!(o->delta > 0) || !isfinite(o->delta) || !(o->bg > 0) ||
@@ -634,41 +648,30 @@ static int check_opts(const ema_spectrum_opts *o)
 	return EMA_OK;
 }
 
-int ema_spectrum_run(const ema_spectrum_opts *o, ema_spectrum_result **out)
+static ema_spectrum_result *result_new(void)
 {
-	ema_spectrum_result *res;
-	ema_spectrum_rec *ri, *rf;
+	ema_spectrum_result *res = calloc(1, sizeof *res);
+
+	if (!res)
+		return NULL;
+	res->rec[0].label = "input";
+	res->rec[1].label = "faulty";
+	res->nrec = 1;
+	return res;
+}
+
+/* Everything after the records are read and their spectra taken. */
+static int analyse(const ema_spectrum_opts *o, ema_spectrum_result *res)
+{
+	ema_spectrum_rec *ri = &res->rec[0], *rf = &res->rec[1];
 	double fb;
 	size_t c;
 	int rc;
 
-	*out = NULL;
-	if ((rc = check_opts(o)))
-		return rc;
-	res = calloc(1, sizeof *res);
-	if (!res)
-		return EMA_ERROR(EMA_ENOMEM, "no memory");
-	ri = &res->rec[0];
-	rf = &res->rec[1];
-	ri->label = "input";
-	rf->label = "faulty";
-	res->nrec = 1;
-	if ((rc = load(o, o->input, o->channels, ri, res)))
-		goto fail;
-	if (o->faulty) {
-		char *names = join_names(ri->rec);
-		if (!names) {
-			rc = EMA_ERROR(EMA_ENOMEM, "no memory");
-			goto fail;
-		}
-		res->nrec = 2;
-		rc = load(o, o->faulty, names, rf, res);
-		free(names);
-		if (rc)
-			goto fail;
+	if (res->nrec == 2) {
 		if (o->envelope && (ri->env_lo != rf->env_lo ||
-				    ri->env_hi != rf->env_hi)) {
-			rc = EMA_ERROR(EMA_ECONFIG,
+				    ri->env_hi != rf->env_hi))
+			return EMA_ERROR(EMA_ECONFIG,
 				       "--envelope %g:%g Hz: the band used would be "
 				       "%g:%g Hz for the input record but %g:%g Hz "
 				       "for the faulty one (Nyquist %g and %g Hz); "
@@ -678,22 +681,18 @@ int ema_spectrum_run(const ema_spectrum_opts *o, ema_spectrum_result **out)
 				       rf->env_hi, ri->rec->rate / 2,
 				       rf->rec->rate / 2,
 				       fmin(ri->env_hi, rf->env_hi));
-			goto fail;
-		}
 		if (o->input_kind == EMA_RECORD_SPECTRUM &&
-		    strcmp(ri->unit, rf->unit)) {
-			rc = EMA_ERROR(EMA_ECONFIG, "the two spectra have different "
+		    strcmp(ri->unit, rf->unit))
+			return EMA_ERROR(EMA_ECONFIG, "the two spectra have different "
 				       "units ('%s' and '%s'): FC compares "
 				       "amplitudes", ri->unit, rf->unit);
-			goto fail;
-		}
 	}
 	if (o->fb_given) {
 		fb = o->fb;
 		res->fb_source = "given";
-	} else if (o->faulty) {
+	} else if (res->nrec == 2) {
 		if ((rc = search_fb(o, rf, res)))
-			goto fail;
+			return rc;
 		fb = rf->fb;
 		ri->fb_bin = rf->fb_bin;
 		ri->fb_bin_amp = NAN;
@@ -701,39 +700,104 @@ int ema_spectrum_run(const ema_spectrum_opts *o, ema_spectrum_result **out)
 		res->fb_source = "search on faulty";
 	} else {
 		if ((rc = search_fb(o, ri, res)))
-			goto fail;
+			return rc;
 		fb = ri->fb;
 		res->fb_source = "search on input";
 	}
 	if ((rc = harmonics(o, ri, fb, res)))
-		goto fail;
-	if (o->faulty) {
-		if ((rc = harmonics(o, rf, fb, res)))
-			goto fail;
-		res->fc = malloc(ri->rec->nchan * sizeof *res->fc);
-		if (!res->fc) {
-			rc = EMA_ERROR(EMA_ENOMEM, "no memory");
-			goto fail;
+		return rc;
+	if (res->nrec < 2)
+		return EMA_OK;
+	if ((rc = harmonics(o, rf, fb, res)))
+		return rc;
+	res->fc = malloc(ri->rec->nchan * sizeof *res->fc);
+	if (!res->fc)
+		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	for (c = 0; c < ri->rec->nchan; c++) {
+		double pn[3], pf[3];
+		int h;
+		res->fc[c] = NAN;
+		if (ri->dead[c] || rf->dead[c])
+			continue;
+		for (h = 0; h < 3; h++) {
+			pn[h] = ri->harm[c * (size_t)o->nharm + (size_t)h].amp;
+			pf[h] = rf->harm[c * (size_t)o->nharm + (size_t)h].amp;
 		}
-		for (c = 0; c < ri->rec->nchan; c++) {
-			double pn[3], pf[3];
-			int h;
+		if (ema_spec_fc(pn, pf, &res->fc[c])) {
 			res->fc[c] = NAN;
-			if (ri->dead[c] || rf->dead[c])
-				continue;
-			for (h = 0; h < 3; h++) {
-				pn[h] = ri->harm[c * (size_t)o->nharm + (size_t)h].amp;
-				pf[h] = rf->harm[c * (size_t)o->nharm + (size_t)h].amp;
-			}
-			if (ema_spec_fc(pn, pf, &res->fc[c])) {
-				res->fc[c] = NAN;
-				if ((rc = warn(res, "channel '%s': no FC (%s)",
-					       ri->rec->names[c],
-					       ema_error_message())))
-					goto fail;
-			}
+			if ((rc = warn(res, "channel '%s': no FC (%s)",
+				       ri->rec->names[c], ema_error_message())))
+				return rc;
 		}
 	}
+	return EMA_OK;
+}
+
+int ema_spectrum_run(const ema_spectrum_opts *o, ema_spectrum_result **out)
+{
+	ema_spectrum_result *res;
+	int rc;
+
+	*out = NULL;
+	if ((rc = check_opts(o, o->faulty != NULL)))
+		return rc;
+	if (!o->input)
+		return EMA_ERROR(EMA_ECONFIG, "no input record");
+	if (!(res = result_new()))
+		return EMA_ERROR(EMA_ENOMEM, "no memory");
+	rc = load(o, o->input, o->channels, &res->rec[0], res);
+	if (!rc && o->faulty) {
+		char *names = join_names(res->rec[0].rec);
+		res->nrec = 2;
+		rc = names ? load(o, o->faulty, names, &res->rec[1], res)
+			   : EMA_ERROR(EMA_ENOMEM, "no memory");
+		free(names);
+	}
+	if (!rc)
+		rc = analyse(o, res);
+	if (rc) {
+		ema_spectrum_free(res);
+		return rc;
+	}
+	*out = res;
+	return EMA_OK;
+}
+
+int ema_spectrum_run_records(const ema_spectrum_opts *o, ema_record *input,
+			     ema_record *faulty, ema_spectrum_result **out)
+{
+	ema_spectrum_result *res = NULL;
+	size_t c;
+	int rc;
+
+	*out = NULL;
+	if (!input || !(res = result_new())) {
+		ema_record_free(input);
+		ema_record_free(faulty);
+		return input ? EMA_ERROR(EMA_ENOMEM, "no memory")
+			     : EMA_ERROR(EMA_ECONFIG, "no input record");
+	}
+	res->rec[0].rec = input;
+	res->rec[1].rec = faulty;
+	res->nrec = faulty ? 2 : 1;
+	if ((rc = check_opts(o, faulty != NULL)))
+		goto fail;
+	if (faulty) {
+		rc = faulty->nchan == input->nchan ? EMA_OK : EMA_ECONFIG;
+		for (c = 0; !rc && c < input->nchan; c++)
+			if (strcmp(input->names[c], faulty->names[c]))
+				rc = EMA_ECONFIG;
+		if (rc) {
+			rc = EMA_ERROR(EMA_ECONFIG, "%s and %s do not hold the same "
+				       "channels in the same order", input->path,
+				       faulty->path);
+			goto fail;
+		}
+	}
+	if ((rc = prepare(o, &res->rec[0], res)) ||
+	    (faulty && (rc = prepare(o, &res->rec[1], res))) ||
+	    (rc = analyse(o, res)))
+		goto fail;
 	*out = res;
 	return EMA_OK;
 fail:

@@ -145,8 +145,17 @@ typedef struct ema_spectrum_result {
 	char **warnings;
 } ema_spectrum_result;
 
-/* Run the pipeline.  Returns 0 and *res, or an error with *res = NULL. */
+/* Run the pipeline on the files o->input (and o->faulty).  Returns 0 and
+ * *res, or an error with *res = NULL. */
 int ema_spectrum_run(const ema_spectrum_opts *o, ema_spectrum_result **res);
+/* The same on records already in memory (a simulation's samples put into
+ * an ema_record of kind o->input_kind; faulty may be NULL, else it holds
+ * the input's channels in the same order; o->input, o->faulty,
+ * o->channels, o->rate, o->max_abs, o->max_bytes are not used).  Takes
+ * ownership of both records: they are freed with *res, or before
+ * returning an error. */
+int ema_spectrum_run_records(const ema_spectrum_opts *o, ema_record *input,
+			     ema_record *faulty, ema_spectrum_result **res);
 void ema_spectrum_free(ema_spectrum_result *res);
 
 /* The peak rule on an arbitrary increasing grid f[0..n-1] (ema_spec's

@@ -166,7 +166,8 @@ static json_t *jband(double lo, double hi)
 	return a;
 }
 
-static json_t *json_options(const ema_spectrum_opts *o)
+static json_t *json_options(const ema_spectrum_opts *o,
+			    const ema_spectrum_result *r)
 {
 	json_t *j = json_object(), *fb = json_object();
 
@@ -188,7 +189,7 @@ static json_t *json_options(const ema_spectrum_opts *o)
 		json_object_set_new(fb, "channel", o->fb_channel ?
 				    json_string(o->fb_channel) : json_null());
 		json_object_set_new(fb, "record", json_string(
-			o->faulty ? "faulty" : "input"));
+			r->nrec == 2 ? "faulty" : "input"));
 	}
 	json_object_set_new(j, "fb", fb);
 	if (o->denoise) {
@@ -215,8 +216,9 @@ static json_t *json_options(const ema_spectrum_opts *o)
 	json_object_set_new(j, "max_input_bytes", json_integer((json_int_t)(
 		o->max_bytes ? o->max_bytes : EMA_RECORD_MAX_BYTES)));
 	json_object_set_new(j, "channels", o->channels ? json_string(o->channels) : json_null());
-	json_object_set_new(j, "input", json_string(o->input));
-	json_object_set_new(j, "faulty", o->faulty ? json_string(o->faulty) : json_null());
+	json_object_set_new(j, "input", json_string(r->rec[0].rec->path));
+	json_object_set_new(j, "faulty", r->nrec == 2 ?
+			    json_string(r->rec[1].rec->path) : json_null());
 	return j;
 }
 
@@ -316,7 +318,7 @@ static int write_json(const char *path, const ema_spectrum_opts *o,
 	json_object_set_new(units, "background_ratio", json_string("1"));
 	json_object_set_new(units, "fc", json_string("1"));
 	json_object_set_new(root, "units", units);
-	json_object_set_new(root, "options", json_options(o));
+	json_object_set_new(root, "options", json_options(o, r));
 	for (i = 0; i < (size_t)r->nrec; i++)
 		json_object_set_new(rj, r->rec[i].label, json_rec(o, r, &r->rec[i]));
 	json_object_set_new(root, "records", rj);
