@@ -520,8 +520,10 @@ static int parse_rows(const char *path, const char *p, const header *h,
 			p = *e ? e + 1 : e;
 			continue;
 		}
-		if (n == cap)	/* cannot happen: cap counts the lines */
-			return EMA_ERROR(EMA_EINPUT, "%s: too many rows", path);
+		if (n == cap)	/* only when a row is shorter than ncol fields */
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: more rows than %zu "
+					 "fields each fit in the file (a short "
+					 "row)", path, lineno, ncol);
 		for (col = 0; col < ncol; col++) {
 			char *end;
 			const char *fs;
@@ -975,6 +977,10 @@ static int parse(const char *path, const char *buf, size_t len,
 	}
 	for (e = p; *e; e++)	/* rows <= newlines + 1 */
 		cap += *e == '\n';
+	/* and a row of ncol fields takes at least 2 ncol bytes: storage is
+	 * bounded by the input's size whatever its shape */
+	if (cap > len / (2 * h.ncol) + 1)
+		cap = len / (2 * h.ncol) + 1;
 	r->data = malloc(r->nchan * cap * sizeof *r->data);
 	lines = malloc(cap * sizeof *lines);
 	tv = malloc(cap * sizeof *tv);
