@@ -1,4 +1,11 @@
-/* ema_doc.c - Markdown and HTML rendering of a report document. */
+/* ema_doc.c - Markdown and HTML rendering of a report document.
+ *
+ * Tables are checked for shape as they are built: a row holds exactly
+ * ncol cells and is closed by ema_table_end_row(); a table with a row of
+ * another width, a row left open or no header is refused by both writers
+ * (issue 11: a 13-column table given 11-cell rows rendered every value
+ * under the wrong heading).  Rendering is row by row, never by wrapping a
+ * flat list of cells. */
 #include "ema_doc.h"
 #include "ema_error.h"
 #include "ema_io.h"
@@ -8,13 +15,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum block_kind { B_H2, B_H3, B_P, B_LI, B_FIG, B_TABLE };
+enum block_kind { B_H2, B_H3, B_P, B_LI, B_FIG, B_TABLE, B_LINK };
 
 struct ema_table {
+	ema_doc *doc;
 	int ncol;
 	size_t ncell, cap;
+	size_t row_start;	/* first cell of the open row */
+	size_t nrow;		/* closed rows, the header included */
 	char **cell;
 	char *caption, *note;
+	char shape[256];	/* first shape error, "" if none */
 };
 
 typedef struct block {
@@ -137,10 +148,27 @@ ema_table *ema_doc_table(ema_doc *d, int ncol, const char *caption)
 		d->failed = 1;
 		return NULL;
 	}
+	t->doc = d;
 	t->ncol = ncol;
-	t->caption = strdup(caption);
 	b->table = t;
+	if (!(t->caption = strdup(caption)))
+		d->failed = 1;
+	if (ncol < 1)
+		snprintf(t->shape, sizeof t->shape, "%d columns (at least 1 needed)", ncol);
 	return t;
+}
+
+static void shape_error(ema_table *t, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+static void shape_error(ema_table *t, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (t->shape[0])
+		return;		/* keep the first */
+	va_start(ap, fmt);
+	vsnprintf(t->shape, sizeof t->shape, fmt, ap);
+	va_end(ap);
 }
 
 void ema_table_cell(ema_table *t, const char *fmt, ...)
@@ -150,11 +178,16 @@ void ema_table_cell(ema_table *t, const char *fmt, ...)
 
 	if (!t)
 		return;
+	if (t->ncell - t->row_start == (size_t)t->ncol)
+		shape_error(t, "row %zu has more than %d cells (ema_table_end_row missing?)",
+			    t->nrow + 1, t->ncol);
 	if (t->ncell == t->cap) {
 		size_t cap = t->cap ? 2 * t->cap : 64;
 		char **nc = realloc(t->cell, cap * sizeof *nc);
-		if (!nc)
+		if (!nc) {
+			t->doc->failed = 1;
 			return;
+		}
 		t->cell = nc;
 		t->cap = cap;
 	}
@@ -163,6 +196,51 @@ void ema_table_cell(ema_table *t, const char *fmt, ...)
 	va_end(ap);
 	if (s)
 		t->cell[t->ncell++] = s;
+	else
+		t->doc->failed = 1;
+}
+
+void ema_table_end_row(ema_table *t)
+{
+	size_t n;
+
+	if (!t)
+		return;
+	n = t->ncell - t->row_start;
+	if (n != (size_t)t->ncol)
+		shape_error(t, "row %zu has %zu cells, the table has %d columns%s",
+			    t->nrow + 1, n, t->ncol, t->nrow == 0 ? " (header row)" : "");
+	t->nrow++;
+	t->row_start = t->ncell;
+}
+
+int ema_table_check(const ema_table *t)
+{
+	const char *cap = t->caption ? t->caption : "";
+
+	if (t->shape[0])
+		return EMA_ERROR(EMA_EINPUT, "table \"%s\": %s", cap, t->shape);
+	if (t->ncell != t->row_start)
+		return EMA_ERROR(EMA_EINPUT, "table \"%s\": row %zu has %zu cells and was "
+				 "not closed by ema_table_end_row", cap, t->nrow + 1,
+				 t->ncell - t->row_start);
+	if (t->nrow == 0)
+		return EMA_ERROR(EMA_EINPUT, "table \"%s\": no header row", cap);
+	if (t->ncell != t->nrow * (size_t)t->ncol)
+		return EMA_ERROR(EMA_EINPUT, "table \"%s\": %zu cells in %zu rows of %d",
+				 cap, t->ncell, t->nrow, t->ncol);
+	return EMA_OK;
+}
+
+/* First shape error of any table of d (message recorded), or EMA_OK. */
+static int check_tables(const ema_doc *d)
+{
+	for (size_t i = 0; i < d->n; i++) {
+		int rc;
+		if (d->b[i].kind == B_TABLE && (rc = ema_table_check(d->b[i].table)))
+			return rc;
+	}
+	return EMA_OK;
 }
 
 void ema_table_note(ema_table *t, const char *fmt, ...)
@@ -175,6 +253,20 @@ void ema_table_note(ema_table *t, const char *fmt, ...)
 	free(t->note);
 	t->note = vfmt(fmt, ap);
 	va_end(ap);
+}
+
+void ema_doc_link(ema_doc *d, const char *href, const char *fmt, ...)
+{
+	block *b = push(d, B_LINK);
+	va_list ap;
+
+	if (!b)
+		return;
+	va_start(ap, fmt);
+	b->text = vfmt(fmt, ap);
+	va_end(ap);
+	if (!b->text || !(b->src = strdup(href)))
+		d->failed = 1;
 }
 
 int ema_doc_failed(const ema_doc *d)
@@ -200,21 +292,18 @@ static void md_table(FILE *f, const ema_table *t)
 {
 	if (t->caption && *t->caption)
 		fprintf(f, "**%s**\n\n", t->caption);
-	for (size_t i = 0; i < t->ncell; i++) {
-		int c = (int)(i % (size_t)t->ncol);
-		fputs(c == 0 ? "| " : " | ", f);
-		md_cell(f, t->cell[i]);
-		if (c == t->ncol - 1) {
-			fputs(" |\n", f);
-			if (i == (size_t)t->ncol - 1) {
-				for (int k = 0; k < t->ncol; k++)
-					fputs(k == 0 ? "|---" : "|---", f);
-				fputs("|\n", f);
-			}
+	for (size_t r = 0; r < t->nrow; r++) {
+		for (int c = 0; c < t->ncol; c++) {
+			fputs(c == 0 ? "| " : " | ", f);
+			md_cell(f, t->cell[r * (size_t)t->ncol + (size_t)c]);
+		}
+		fputs(" |\n", f);
+		if (r == 0) {
+			for (int k = 0; k < t->ncol; k++)
+				fputs("|---", f);
+			fputs("|\n", f);
 		}
 	}
-	if (t->ncell % (size_t)t->ncol)
-		fputs(" |\n", f);
 	if (t->note)
 		fprintf(f, "\n%s\n", t->note);
 	fputc('\n', f);
@@ -223,9 +312,9 @@ static void md_table(FILE *f, const ema_table *t)
 int ema_doc_write_md(const ema_doc *d, const char *path)
 {
 	ema_out o;
-	int rc = ema_out_open(&o, path);
+	int rc = check_tables(d);
 
-	if (rc)
+	if (rc || (rc = ema_out_open(&o, path)))
 		return rc;
 	fprintf(o.f, "# %s\n\n", d->title);
 	for (size_t i = 0; i < d->n; i++) {
@@ -241,6 +330,7 @@ int ema_doc_write_md(const ema_doc *d, const char *path)
 			break;
 		case B_FIG: fprintf(o.f, "![%s](%s)\n\n*%s*\n\n", b->text, b->src, b->text); break;
 		case B_TABLE: md_table(o.f, b->table); break;
+		case B_LINK: fprintf(o.f, "[%s](%s)\n\n", b->text, b->src); break;
 		}
 	}
 	if (d->failed) {
@@ -273,23 +363,31 @@ static void html_text(FILE *f, const char *s)
 
 static void html_table(FILE *f, const ema_table *t)
 {
-	fputs("<table>\n", f);
+	/* the wrapper scrolls a table wider than the page (screen only) */
+	fputs("<div class=\"table-wrap\">\n<table>\n", f);
 	if (t->caption && *t->caption) {
 		fputs("<caption>", f);
 		html_text(f, t->caption);
 		fputs("</caption>\n", f);
 	}
-	for (size_t i = 0; i < t->ncell; i++) {
-		int c = (int)(i % (size_t)t->ncol), head = i < (size_t)t->ncol;
-		if (c == 0)
-			fputs("<tr>", f);
-		fputs(head ? "<th>" : "<td>", f);
-		html_text(f, t->cell[i]);
-		fputs(head ? "</th>" : "</td>", f);
-		if (c == t->ncol - 1 || i + 1 == t->ncell)
-			fputs("</tr>\n", f);
+	for (size_t r = 0; r < t->nrow; r++) {
+		if (r == 0)
+			fputs("<thead>\n", f);
+		else if (r == 1)
+			fputs("<tbody>\n", f);
+		fputs("<tr>", f);
+		for (int c = 0; c < t->ncol; c++) {
+			fputs(r == 0 ? "<th>" : "<td>", f);
+			html_text(f, t->cell[r * (size_t)t->ncol + (size_t)c]);
+			fputs(r == 0 ? "</th>" : "</td>", f);
+		}
+		fputs("</tr>\n", f);
+		if (r == 0)
+			fputs("</thead>\n", f);
 	}
-	fputs("</table>\n", f);
+	if (t->nrow > 1)
+		fputs("</tbody>\n", f);
+	fputs("</table>\n</div>\n", f);
 	if (t->note) {
 		fputs("<p class=\"note\">", f);
 		html_text(f, t->note);
@@ -304,17 +402,29 @@ static const char css[] =
 	"th,td{border:1px solid #bbb;padding:0.2em 0.5em;text-align:right}"
 	"th{background:#eee}td:first-child,th:first-child{text-align:left}"
 	"caption{font-weight:bold;text-align:left;padding:0.3em 0}"
-	"figure{margin:1.5em 0}img{max-width:100%}"
+	"figure{margin:1.5em 0}img{max-width:100%;height:auto}"
 	"figcaption{font-style:italic}.note{font-size:85%;color:#555}"
-	"code{background:#f4f4f4;padding:0 0.2em}";
+	"code{background:#f4f4f4;padding:0 0.2em}"
+	".table-wrap{overflow-x:auto;max-width:100%}"
+	"p,li,figcaption{overflow-wrap:anywhere}"
+	/* print: no row split across pages, the header repeated, figures
+	 * scaled to the page and kept whole, wide tables shrunk to fit */
+	"@page{size:A4;margin:14mm}"
+	"@media print{body{max-width:none;margin:0;padding:0;font-size:10pt}"
+	".table-wrap{overflow:visible}table{font-size:7.5pt;width:100%}"
+	"thead{display:table-header-group}tr,th,td{break-inside:avoid;page-break-inside:avoid}"
+	"figure{break-inside:avoid;page-break-inside:avoid}"
+	"img{max-width:100%;max-height:240mm;height:auto}"
+	"h2,h3{break-after:avoid;page-break-after:avoid}"
+	"caption{break-after:avoid}a{color:inherit}}";
 
 int ema_doc_write_html(const ema_doc *d, const char *path)
 {
 	ema_out o;
-	int rc = ema_out_open(&o, path);
+	int rc = check_tables(d);
 	FILE *f;
 
-	if (rc)
+	if (rc || (rc = ema_out_open(&o, path)))
 		return rc;
 	f = o.f;
 	fputs("<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n"
@@ -356,6 +466,13 @@ int ema_doc_write_html(const ema_doc *d, const char *path)
 			break;
 		case B_TABLE:
 			html_table(f, b->table);
+			break;
+		case B_LINK:
+			fputs("<p><a href=\"", f);
+			html_text(f, b->src);
+			fputs("\">", f);
+			html_text(f, b->text);
+			fputs("</a></p>\n", f);
 			break;
 		}
 	}

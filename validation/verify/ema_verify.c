@@ -438,6 +438,7 @@ static int section_order(vctx *v, json_t *out)
 		ema_table_cell(tb, "problem"); ema_table_cell(tb, "integrator"); ema_table_cell(tb, "h range (s)");
 		ema_table_cell(tb, "e range"); ema_table_cell(tb, "formal"); ema_table_cell(tb, "observed");
 		ema_table_cell(tb, "check");
+		ema_table_end_row(tb);
 		for (int i = 0; i < nr; i++) {
 			order_row *r = &rows[i];
 			json_t *o;
@@ -456,6 +457,7 @@ static int section_order(vctx *v, json_t *out)
 			ema_table_cell(tb, "%d", r->formal);
 			ema_table_cell(tb, r->n ? "%.2f" : "-", r->slope);
 			ema_table_cell(tb, "%s", r->asserted ? (pass ? "pass" : "FAIL") : (r->n ? "not asserted" : "skipped"));
+			ema_table_end_row(tb);
 			if (r->note[0])
 				ema_table_note(tb, "%s, %s: %s", r->problem, r->method, r->note);
 			snprintf(nm, sizeof nm, "order %s / %s", r->method, r->problem);
@@ -692,6 +694,7 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 	tb = ema_doc_table(v->doc, 6, "Error against rtol (work: median of repeated runs)");
 	ema_table_cell(tb, "integrator"); ema_table_cell(tb, "rtol"); ema_table_cell(tb, "error (|d|/RMS)");
 	ema_table_cell(tb, "digits (min)"); ema_table_cell(tb, "rhs evaluations"); ema_table_cell(tb, "wall time (s)");
+	ema_table_end_row(tb);
 	for (int s = 0; s < 3; s++) {
 		for (int k = 0; k < nt; k++) {
 			ema_case c;
@@ -745,6 +748,7 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 			ema_table_cell(tb, "%s", methods[s]); ema_table_cell(tb, "%.0e", rt[k]);
 			ema_table_cell(tb, "%.3e", E[s][k]); ema_table_cell(tb, "%.2f", dig);
 			ema_table_cell(tb, "%.0f", R[s][k]); ema_table_cell(tb, "%.4f", Wt[s][k]);
+			ema_table_end_row(tb);
 		}
 		int mono = 1;
 		for (int k = 1; k < nt; k++)
@@ -1029,6 +1033,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 	ema_table_cell(tb, "quantity"); ema_table_cell(tb, "coarsest"); ema_table_cell(tb, "finest");
 	ema_table_cell(tb, "p observed"); ema_table_cell(tb, "Richardson"); ema_table_cell(tb, "u_num (GCI)");
 	ema_table_cell(tb, "FFT peak"); ema_table_cell(tb, "FFT u_num + |FFT - exact|");
+	ema_table_end_row(tb);
 	for (int q = 0; q < NQ_ALL; q++) {
 		double seq[4], sqf[4];
 		qname(q, nm, sizeof nm);
@@ -1044,6 +1049,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 			ema_table_cell(tb, "(%s)", gci_how[obs[q]]);
 		ema_table_cell(tb, "%.12g", fext[q]); ema_table_cell(tb, "%.2e", u[q]);
 		ema_table_cell(tb, "%.8g", sqf[nl - 1]); ema_table_cell(tb, "%.2e + %.2e", uf[q], ufs[q]);
+		ema_table_end_row(tb);
 		json_array_append_new(jsv, json_pack("{s:s,s:o,s:o,s:o,s:b,s:s,s:o,s:o,s:o,s:o,s:o}", "quantity", nm,
 			"rtol", jarr(rt, nl), "exact", jarr(seq, nl), "p_observed", jnum(pobs[q]),
 			"p_is_observed", obs[q] == GCI_OBSERVED, "gci_rule", gci_how[obs[q]], "richardson", jnum(fext[q]), "u_num", jnum(u[q]),
@@ -1081,6 +1087,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 	tb = ema_doc_table(v->doc, 6, "Error of the paper's setup");
 	ema_table_cell(tb, "quantity"); ema_table_cell(tb, "converged"); ema_table_cell(tb, "rk45-fixed");
 	ema_table_cell(tb, "abs. error"); ema_table_cell(tb, "rel. error"); ema_table_cell(tb, "FFT rel. error");
+	ema_table_end_row(tb);
 	double worst = 0;
 	for (int q = 0; q < NQ_ALL; q++) {
 		double a = L[nl - 1].exact[q], b = fx.exact[q];
@@ -1090,6 +1097,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		ema_table_cell(tb, "%s", nm); ema_table_cell(tb, "%.10g", a); ema_table_cell(tb, "%.10g", b);
 		ema_table_cell(tb, "%.3e", fabs(b - a)); ema_table_cell(tb, "%.3e", fabs(b - a) / fabs(a));
 		ema_table_cell(tb, "%.3e", rf);
+		ema_table_end_row(tb);
 		json_array_append_new(jpaper, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:o}", "quantity", nm,
 			"converged", jnum(a), "rk45_fixed", jnum(b), "abs_error", jnum(fabs(b - a)),
 			"rel_error", jnum(fabs(b - a) / fabs(a)), "fft_converged", jnum(L[nl - 1].fft[q]),
@@ -1162,6 +1170,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		ema_table_cell(tb, " ");
 		for (int b = 0; b < na; b++)
 			ema_table_cell(tb, "%s", names[b]);
+		ema_table_end_row(tb);
 		for (int a = 0; a < na; a++) {
 			ema_table_cell(tb, "%s", names[a]);
 			for (int b = 0; b < na; b++) {
@@ -1192,6 +1201,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 					ncells++;
 				}
 			}
+			ema_table_end_row(tb);
 		}
 		ema_table_note(tb, "%d of %d pairs pass; %s", ncells - nfail, ncells,
 			       allpass ? "every pair agrees within its stated uncertainty" : "a FAIL means a stated u is too small for that pair (see the worst quantity)");
@@ -1208,6 +1218,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 	tb = ema_doc_table(v->doc, 4, "Published quantities");
 	ema_table_cell(tb, "quantity"); ema_table_cell(tb, "exact method"); ema_table_cell(tb, "FFT peak (paper method)");
 	ema_table_cell(tb, "u_num / |value|");
+	ema_table_end_row(tb);
 	for (int q = 0; q < NQ_ALL; q++) {
 		double x = L[nl - 1].exact[q], y = L[nl - 1].fft[q];
 		if (have_mp && isfinite(MP.exact[q]) && isfinite(ump[q]))
@@ -1217,6 +1228,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		ema_table_cell(tb, "%.10g +- %.2g", x, u[q]);
 		ema_table_cell(tb, "%.8g +- %.2g (bias %.2g)", y, uf[q], ufs[q]);
 		ema_table_cell(tb, "%.2g", u[q] / fabs(x));
+		ema_table_end_row(tb);
 		json_array_append_new(jsum, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o}", "quantity", nm,
 			"value", jnum(x), "u_num", jnum(u[q]), "fft_value", jnum(y),
 			"fft_u_num", jnum(uf[q]), "fft_spectral_bias", jnum(ufs[q])));

@@ -1,0 +1,175 @@
+/* ema_report_figs.c - the figures of the paper-case report: acceleration
+ * spectra (decimated for plotting, peaks kept), the y_n time history with
+ * the event times of MODEL_SPEC §7, and FC per channel (gnuplot through
+ * ema_plot). */
+#include "ema_report_priv.h"
+#include "ema_error.h"
+#include "ema_plot.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int note_fig(report *r, int rc, const char *name)
+{
+	if (rc == EMA_OK) {
+		snprintf(r->fig[r->nfig++], sizeof r->fig[0], "%s", name);
+		return EMA_OK;
+	}
+	/* a missing gnuplot leaves .dat and .gp: say so, do not fail */
+	snprintf(r->fig_error, sizeof r->fig_error, "%s", ema_error_message());
+	return rc == EMA_EIO ? EMA_OK : rc;
+}
+
+int ema_report_fig_spectra(report *r, const char *dir)
+{
+	static const int chans[] = { EMA_YN, EMA_YS, EMA_ZN, EMA_ZS, EMA_THM };
+	const ema_case *cn = &r->run[0].c, *cf = &r->run[1].c;
+	const double fb = cn->d.f_b, fs = cn->p.sample_rate;
+	size_t k0 = 0, n;
+	ema_spec *s = NULL;
+	ema_plot *fig = NULL;
+	double *amp = NULL, *fr = NULL, marks[3] = { fb, 2 * fb, 3 * fb };
+	const char *labels[3] = { "f_b", "2f_b", "3f_b" };
+	int rc;
+
+	while (k0 < cn->ns && cn->t[k0] < cn->p.t_settle)
+		k0++;
+	n = cn->ns - k0;
+	if (n < 16 || cf->ns != cn->ns)
+		return EMA_OK;
+	if ((rc = ema_spec_alloc(&s, n, EMA_SPEC_RECT, EMA_SPEC_FFT_AUTO)))
+		return rc;
+	size_t nb = ema_spec_nbins(s), nshow = (size_t)(EMA_FIG_FMAX_FB * fb * n / fs) + 1;
+	if (nshow > nb)
+		nshow = nb;
+	amp = malloc(nb * sizeof(double));
+	fr = malloc(nb * sizeof(double));
+	if (!amp || !fr) {
+		rc = EMA_ERROR(EMA_ENOMEM, "spectra figure: out of memory");
+		goto out;
+	}
+	for (size_t k = 0; k < nb; k++)
+		fr[k] = k * fs / n;
+	for (size_t i = 0; i < sizeof chans / sizeof chans[0]; i++) {
+		char ylab[64];
+		int ch = chans[i], pnl = 0;
+		snprintf(ylab, sizeof ylab, "%s (%s)", ema_channel_names[ch], ema_report_unit(ch));
+		if (i == 0)
+			rc = ema_plot_create(&fig, "Acceleration spectra, normal and faulty "
+					     "(rectangular window)", "frequency (Hz)", ylab, 900, 1100);
+		else
+			rc = pnl = ema_plot_add_panel(fig, NULL, ylab);
+		if (rc < 0)
+			goto out;
+		for (int fault = 0; fault < 2; fault++) {
+			const ema_case *c = fault ? cf : cn;
+			if ((rc = ema_spec_amplitude(s, c->a + 8 * k0 + ch, 8, amp)))
+				goto out;
+			if ((rc = ema_plot_add_series(fig, pnl, fault ? "faulty" : "normal",
+						      fr + 1, amp + 1, nshow - 1, EMA_PLOT_LINES)))
+				goto out;
+		}
+		ema_plot_set_log(fig, pnl, 0, 1);
+		ema_plot_add_command(fig, pnl, "set format y '10^{%L}'");
+		ema_plot_add_command(fig, pnl, "set lmargin 14");
+		ema_plot_add_vlines(fig, pnl, marks, labels, 3);
+	}
+	ema_plot_set_xrange(fig, 0, EMA_FIG_FMAX_FB * fb);
+	rc = note_fig(r, ema_plot_write(fig, dir, "spectra"), "spectra");
+out:
+	ema_plot_free(fig);
+	ema_spec_free(s);
+	free(amp);
+	free(fr);
+	return rc;
+}
+
+int ema_report_fig_time(report *r, const char *dir)
+{
+	const ema_case *cn = &r->run[0].c, *cf = &r->run[1].c;
+	const double T = cn->d.T_b, ta = cn->p.t_settle;
+	double *t = NULL, *a = NULL, ev[64];
+	const char *evl[64];
+	size_t k0 = 0, n = 0, nev = 0;
+	ema_plot *fig = NULL;
+	int rc;
+
+	while (k0 < cn->ns && cn->t[k0] < ta)
+		k0++;
+	while (k0 + n < cn->ns && cn->t[k0 + n] < ta + 3 * T)
+		n++;
+	if (n < 4 || cf->ns != cn->ns)
+		return EMA_OK;
+	t = malloc(n * sizeof(double));
+	a = malloc(n * sizeof(double));
+	if (!t || !a) {
+		rc = EMA_ERROR(EMA_ENOMEM, "time figure: out of memory");
+		goto out;
+	}
+	if ((rc = ema_plot_create(&fig, "y_n acceleration over three ball-passage periods",
+				  "t (s)", "a_{y_n} (m/s^2)", 900, 500)))
+		goto out;
+	for (int fault = 0; fault < 2; fault++) {
+		const ema_case *c = fault ? cf : cn;
+		for (size_t k = 0; k < n; k++) {
+			t[k] = c->t[k0 + k];
+			a[k] = c->a[8 * (k0 + k) + EMA_YN];
+		}
+		if ((rc = ema_plot_add_series(fig, 0, fault ? "faulty" : "normal",
+					      t, a, n, EMA_PLOT_LINES)))
+			goto out;
+	}
+	/* §7 events: balls entering and leaving (both cases), impacts (faulty) */
+	for (double te = ta; nev < 64;) {
+		enum ema_event_kind kind;
+		te = ema_event_next(&cf->d, EMA_FAULT_SPALL, te, &kind);
+		if (te >= ta + 3 * T)
+			break;
+		if (kind != EMA_EV_IMPACT_END) {	/* t_f after the impact */
+			static const char *const lab[EMA_EV_NKIND] = {
+				"in", "out", "spall in", "impact", "", "spall out" };
+			ev[nev] = te;
+			evl[nev++] = lab[kind];
+		}
+	}
+	ema_plot_add_vlines(fig, -1, ev, evl, nev);
+	ema_plot_set_xrange(fig, ta, ta + 3 * T);
+	rc = note_fig(r, ema_plot_write(fig, dir, "yn_time"), "yn_time");
+out:
+	ema_plot_free(fig);
+	free(t);
+	free(a);
+	return rc;
+}
+
+int ema_report_fig_fc(report *r, const char *dir)
+{
+	const char *cats[EMA_NDOF], *groups[4] = {
+		"model (exact)", "model (FFT rect.)", "paper (simulated)",
+		"rig (Table 2, increase-rate reading)" };
+	double v[EMA_NDOF * 4];
+	ema_plot *fig = NULL;
+	int rc;
+
+	for (int ch = 0; ch < EMA_NDOF; ch++) {
+		const char *name = ema_channel_names[ch];
+		double x;
+		cats[ch] = name;
+		v[ch * 4 + 0] = r->fc[W_EXACT][ch];
+		v[ch * 4 + 1] = r->fc[W_RECT][ch];
+		v[ch * 4 + 2] = ema_expdata_sim_fc(r->x, name, &x, NULL) == EMA_OK ? x : NAN;
+		v[ch * 4 + 3] = ema_expdata_table2_fc(r->x, name, EMA_EXPDATA_INCREASE_RATE,
+						      &x) == EMA_OK ? x : NAN;
+	}
+	ema_error_clear();
+	if ((rc = ema_plot_create(&fig, "Fault characteristic FC (Eq. 34)", "channel",
+				  "FC", 900, 500)))
+		return rc;
+	ema_plot_add_command(fig, 0, "set key bottom right opaque box");
+	if (!(rc = ema_plot_set_bars(fig, 0, cats, EMA_NDOF, groups, 4, v)))
+		rc = note_fig(r, ema_plot_write(fig, dir, "fc"), "fc");
+	ema_plot_free(fig);
+	return rc;
+}
