@@ -20,6 +20,7 @@
 #include "ema_report_priv.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_runinfo.h"
 #include "ema_results.h"
 
 #include <float.h>
@@ -254,7 +255,10 @@ static int write_all(report *r)
 	char figdir[4096], path[4096];
 	ema_doc *doc = ema_doc_new("emaref: paper-case validation report");
 	json_t *res = json_object(), *pj;
+	ema_runinfo prov;
 	int rc;
+
+	ema_runinfo_get(&prov, r->o->command);
 
 	r->findings = json_array();
 	if (!doc || !res || !r->findings) {
@@ -269,6 +273,9 @@ static int write_all(report *r)
 	if ((rc = ema_report_fig_spectra(r, figdir)) || (rc = ema_report_fig_time(r, figdir)) || (rc = ema_report_fig_fc(r, figdir)))
 		goto out;
 
+	ema_report_section_summary(r, doc, res);
+	ema_runinfo_doc(&prov, doc);
+	ema_doc_h2(doc, "Model and sources");
 	ema_doc_p(doc, "Model: Yin et al., \"Eight-DOF Dynamic Modeling of EMA Mechanical "
 		  "Transmission and Spalling Fault Characteristic Analysis\", Actuators 2022, 11(8), "
 		  "226, as defined by MODEL_SPEC.md (which rules over the paper; its errata are listed "
@@ -276,8 +283,8 @@ static int write_all(report *r)
 		  "number is computed by this run%s%s.", ema_expdata_dir(r->x),
 		  r->o->command ? ": " : "", r->o->command ? r->o->command : "");
 	if (r->o->quick)
-		ema_doc_p(doc, "QUICK MODE: each case runs %g s instead of the paper's 10 s; spectral "
-			  "resolution and the number of periods are reduced accordingly.", r->t_end);
+		ema_doc_p(doc, "QUICK MODE: spectral resolution and the number of periods are "
+			  "reduced accordingly.");
 	ema_report_section_findings(r, doc);
 	ema_report_section_setup(r, doc);
 	ema_report_section_fb(r, doc, res);
@@ -311,7 +318,7 @@ static int write_all(report *r)
 
 	/* results.json */
 	json_object_set_new(res, "schema", json_string(EMA_REPORT_SCHEMA));
-	json_object_set_new(res, "command", json_string(r->o->command ? r->o->command : ""));
+	ema_runinfo_json(&prov, res);
 	json_object_set_new(res, "quick", json_boolean(r->o->quick));
 	pj = ema_params_json(&r->run[0].c.p, &r->run[0].c.d);
 	json_object_set_new(res, "configuration", json_pack("{s:s,s:f,s:f,s:f,s:f,s:{s:[s,s],s:f,s:s}}",

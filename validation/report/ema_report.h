@@ -20,6 +20,9 @@ typedef struct ema_report_opts {
 	int quick;		/* 2 s runs instead of simulation.t_end */
 	const char *expdata;	/* experimental_data directory (NULL: default) */
 	const char *command;	/* the command line, recorded in the outputs */
+	/* the verification report whose u_num the summary uses (NULL:
+	 * OUT/../verification/verification.json, when readable) */
+	const char *verification;
 	/* progress lines (may be NULL) */
 	void (*say)(void *ctx, const char *msg);
 	void *say_ctx;

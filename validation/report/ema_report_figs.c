@@ -22,6 +22,43 @@ static int note_fig(report *r, int rc, const char *name)
 	return rc == EMA_EIO ? EMA_OK : rc;
 }
 
+/* Plotted spectra are decimated to EMA_FIG_BUCKETS buckets of equal width,
+ * each drawn by its smallest and its largest bin in frequency order (their
+ * true frequencies and amplitudes): every peak, h f_b's included, and the
+ * floor between peaks survive, at a fraction of the data (issue 11: the
+ * full-resolution spectra.dat was 0.6 MB).  The harmonics themselves are
+ * computed from the full spectrum, never from this. */
+#define EMA_FIG_BUCKETS 200
+
+/* f, a: n points; out: at most 2 EMA_FIG_BUCKETS points; returns their count. */
+static size_t decimate_minmax(const double *f, const double *a, size_t n,
+			      double *fo, double *ao)
+{
+	size_t m = (n + EMA_FIG_BUCKETS - 1) / EMA_FIG_BUCKETS, no = 0;
+
+	if (n <= 2 * EMA_FIG_BUCKETS) {
+		memcpy(fo, f, n * sizeof *f);
+		memcpy(ao, a, n * sizeof *a);
+		return n;
+	}
+	for (size_t b = 0; b < n; b += m) {
+		size_t e = b + m < n ? b + m : n, lo = b, hi = b;
+		for (size_t k = b; k < e; k++) {
+			if (a[k] < a[lo])
+				lo = k;
+			if (a[k] > a[hi])
+				hi = k;
+		}
+		fo[no] = f[lo < hi ? lo : hi];
+		ao[no++] = a[lo < hi ? lo : hi];
+		if (lo != hi) {
+			fo[no] = f[lo < hi ? hi : lo];
+			ao[no++] = a[lo < hi ? hi : lo];
+		}
+	}
+	return no;
+}
+
 int ema_report_fig_spectra(report *r, const char *dir)
 {
 	static const int chans[] = { EMA_YN, EMA_YS, EMA_ZN, EMA_ZS, EMA_THM };
@@ -30,7 +67,7 @@ int ema_report_fig_spectra(report *r, const char *dir)
 	size_t k0 = 0, n;
 	ema_spec *s = NULL;
 	ema_plot *fig = NULL;
-	double *amp = NULL, *fr = NULL, marks[3] = { fb, 2 * fb, 3 * fb };
+	double *amp = NULL, *fr = NULL, *fd = NULL, *ad = NULL, marks[3] = { fb, 2 * fb, 3 * fb };
 	const char *labels[3] = { "f_b", "2f_b", "3f_b" };
 	int rc;
 
@@ -46,7 +83,9 @@ int ema_report_fig_spectra(report *r, const char *dir)
 		nshow = nb;
 	amp = malloc(nb * sizeof(double));
 	fr = malloc(nb * sizeof(double));
-	if (!amp || !fr) {
+	fd = malloc(nb * sizeof(double));
+	ad = malloc(nb * sizeof(double));
+	if (!amp || !fr || !fd || !ad) {
 		rc = EMA_ERROR(EMA_ENOMEM, "spectra figure: out of memory");
 		goto out;
 	}
@@ -67,8 +106,9 @@ int ema_report_fig_spectra(report *r, const char *dir)
 			const ema_case *c = fault ? cf : cn;
 			if ((rc = ema_spec_amplitude(s, c->a + 8 * k0 + ch, 8, amp)))
 				goto out;
+			size_t nd = decimate_minmax(fr + 1, amp + 1, nshow - 1, fd, ad);
 			if ((rc = ema_plot_add_series(fig, pnl, fault ? "faulty" : "normal",
-						      fr + 1, amp + 1, nshow - 1, EMA_PLOT_LINES)))
+						      fd, ad, nd, EMA_PLOT_LINES)))
 				goto out;
 		}
 		ema_plot_set_log(fig, pnl, 0, 1);
@@ -83,6 +123,8 @@ out:
 	ema_spec_free(s);
 	free(amp);
 	free(fr);
+	free(fd);
+	free(ad);
 	return rc;
 }
 
