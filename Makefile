@@ -6,6 +6,7 @@
 #   make sanitize   the suite built with ASan + UBSan
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
+#   make reports    the reports of record in reports/ (full settings, PDFs)
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
 
 PREFIX  ?= /usr/local
@@ -46,7 +47,7 @@ TEST_BIN = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIB      = $(BUILD)/libemaref.a
 PROG     = $(BUILD)/emaref
 
-.PHONY: all vectorcheck check memcheck sanitize bench report install uninstall clean
+.PHONY: all vectorcheck check memcheck sanitize bench report reports browsertest install uninstall clean
 .SECONDARY:
 
 all: $(PROG) $(LIB)
@@ -105,6 +106,14 @@ bench: $(PROG) $(BUILD)/bench_emaref
 
 report: $(PROG)
 	$(PROG) report
+
+# the reports of record (reports/README.md); scripts/reports.sh says what
+reports: $(PROG)
+	bash scripts/reports.sh $(PROG)
+
+# the reports opened in headless Chromium (tests/browser/README.md)
+browsertest: $(PROG)
+	bash tests/browser/run.sh $(PROG)
 
 install: $(PROG) $(LIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \

@@ -32,6 +32,7 @@
 #include "ema_doc.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_runinfo.h"
 #include "ema_model.h"
 #include "ema_mp_gbs.h"
 #include "ema_mp_model.h"
@@ -1264,6 +1265,12 @@ int ema_verify_run(const ema_verify_opts *o, ema_verify_summary *s)
 	ema_doc_p(v.doc, "How accurate is every number emaref publishes: code verification (order of accuracy), tolerance proportionality, work-precision, "
 		  "solution verification of the exact and FFT harmonics and FC (Richardson, GCI), the paper's numerical setup, and cross-solver agreement.%s",
 		  o->quick ? " This is the reduced --quick set (CI); run `emaref verify` for the full report." : "");
+	{	/* command, revision, date, machine (issue 11) */
+		ema_runinfo ri;
+		ema_runinfo_get(&ri, NULL);
+		ema_runinfo_json(&ri, v.j);
+		ema_runinfo_doc(&ri, v.doc);
+	}
 
 	sec = json_array();
 	json_object_set_new(v.j, "order", sec);

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The reports of record (issue 11), regenerated with the full settings:
+#   bash scripts/reports.sh [EMAREF]          (make reports)
+#   reports/verification/   emaref verify   (first: the paper-case report
+#                                            takes its u_num from it)
+#   reports/paper-case/     emaref report
+# each records the command, the git revision (EMAREF_REVISION: HEAD, with
+# "-dirty" when the source outside reports/ differs from it), the date and
+# the machine.  With Chromium installed, also report.pdf and
+# verification.pdf (headless print-to-PDF, the print stylesheet).
+# REPORTS_QUICK=1 runs the quick variants (CI), REPORTS_DIR another root.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${1:-build/emaref}
+root=${REPORTS_DIR:-reports}
+quick=()
+[ "${REPORTS_QUICK:-0}" = 1 ] && quick=(--quick)
+
+rev=$(git rev-parse HEAD 2>/dev/null || echo unknown)
+if [ "$rev" != unknown ] && ! git diff --quiet HEAD -- . ':(exclude)reports' 2>/dev/null; then
+	rev="$rev-dirty"
+fi
+export EMAREF_REVISION=$rev
+
+status=0
+"$bin" verify "${quick[@]}" --out "$root/verification" || status=$?
+# verify exits 1 when one of its checks failed: the report says which; go on
+[ "$status" -le 1 ] || exit "$status"
+"$bin" report "${quick[@]}" --quiet --out "$root/paper-case"
+
+chromium=$(command -v chromium || command -v chromium-browser || true)
+if [ -n "$chromium" ]; then
+	for f in "$root/paper-case/report" "$root/verification/verification"; do
+		ud=$(mktemp -d)
+		timeout 300 "$chromium" --headless --no-sandbox --disable-gpu --disable-quic \
+			--no-first-run --disable-background-networking --disable-component-update \
+			--disable-sync --user-data-dir="$ud" --no-pdf-header-footer \
+			--print-to-pdf="$f.pdf.tmp" "file://$(realpath "$f.html")" >/dev/null 2>&1 ||
+			{ rm -rf "$ud"; echo "reports: Chromium failed on $f.html" >&2; exit 1; }
+		rm -rf "$ud"
+		mv "$f.pdf.tmp" "$f.pdf"
+		echo "written: $f.pdf"
+	done
+else
+	echo "reports: Chromium not installed: no PDF (apt-get install chromium)" >&2
+fi
+exit "$status"
