@@ -8,7 +8,8 @@
 # "-dirty" when the source outside reports/ differs from it), the date and
 # the machine.  With Chromium installed, also report.pdf and
 # verification.pdf (headless print-to-PDF, the print stylesheet).
-# REPORTS_QUICK=1 runs the quick variants (CI), REPORTS_DIR another root.
+# REPORTS_QUICK=1 runs the quick variants (CI), REPORTS_DIR another root,
+# REPORTS_PDF=0 writes no PDF.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/emaref}
@@ -29,6 +30,7 @@ status=0
 "$bin" report "${quick[@]}" --quiet --out "$root/paper-case"
 
 chromium=$(command -v chromium || command -v chromium-browser || true)
+[ "${REPORTS_PDF:-1}" = 0 ] && chromium=
 if [ -n "$chromium" ]; then
 	for f in "$root/paper-case/report" "$root/verification/verification"; do
 		ud=$(mktemp -d)
@@ -41,7 +43,7 @@ if [ -n "$chromium" ]; then
 		mv "$f.pdf.tmp" "$f.pdf"
 		echo "written: $f.pdf"
 	done
-else
+elif [ "${REPORTS_PDF:-1}" != 0 ]; then
 	echo "reports: Chromium not installed: no PDF (apt-get install chromium)" >&2
 fi
 exit "$status"
