@@ -138,10 +138,10 @@ async function main() {
 			if (bad.length) {
 				failed++;
 				console.log(`FAIL ${file} (${bad.length} problem(s); screenshot ${shot})`);
-				for (const b of bad.slice(0, 40))
+				for (const b of bad.slice(0, 12))
 					console.log('  ' + b);
-				if (bad.length > 40)
-					console.log(`  ... and ${bad.length - 40} more`);
+				if (bad.length > 12)
+					console.log(`  ... and ${bad.length - 12} more`);
 			} else {
 				console.log(`ok   ${file} (screenshot ${shot})`);
 			}
