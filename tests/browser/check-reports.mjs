@@ -9,6 +9,8 @@
 //     except inside a horizontally scrolling table wrapper;
 //   - the page has a title, exactly one h1, and headings in order (each at
 //     most one level below the one before);
+//   - printed (print media, the width of an A4 page less the stylesheet's
+//     14 mm margins), no table and no figure is wider than the page;
 // and saves a full-page screenshot of each under OUTDIR.
 //
 //   node check-reports.mjs OUTDIR REPORT.html...
@@ -22,6 +24,7 @@ import { pathToFileURL } from 'node:url';
 import puppeteer from 'puppeteer-core';
 
 const WIDTH = 1280;
+const PRINT_WIDTH = Math.floor((210 - 2 * 14) / 25.4 * 96);	// A4 less margins, CSS px
 
 function usage() {
 	console.error('usage: node check-reports.mjs [--expect-fail] OUTDIR REPORT.html...');
@@ -103,6 +106,19 @@ function inspect(width) {
 	return bad;
 }
 
+// Runs in the page under print media; returns a list of failures.
+function inspectPrint() {
+	const bad = [], w = document.documentElement.clientWidth;
+	for (const el of document.querySelectorAll('table, figure, img')) {
+		const r = el.getBoundingClientRect();
+		if (r.right > w + 0.5) {
+			const c = el.tagName === 'TABLE' && el.caption ? ` "${el.caption.textContent.trim()}"` : '';
+			bad.push(`printed, <${el.tagName.toLowerCase()}>${c} is ${Math.round(r.right)} px wide, the page ${w}`);
+		}
+	}
+	return bad;
+}
+
 async function main() {
 	const args = process.argv.slice(2);
 	const expectFail = args[0] === '--expect-fail';
@@ -130,6 +146,13 @@ async function main() {
 			const resp = await page.goto(url, { waitUntil: 'load', timeout: 60000 });
 			const bad = resp && !resp.ok() ? [`load failed: ${resp.status()}`] :
 				await page.evaluate(inspect, WIDTH);
+			if (!bad.length) {
+				await page.emulateMediaType('print');
+				await page.setViewport({ width: PRINT_WIDTH, height: 1100 });
+				bad.push(...await page.evaluate(inspectPrint));
+				await page.emulateMediaType('screen');
+				await page.setViewport({ width: WIDTH, height: 900 });
+			}
 			const base = path.basename(path.dirname(path.resolve(file))) + '-' +
 				path.basename(file, '.html');
 			const shot = path.join(outdir, base + '.png');

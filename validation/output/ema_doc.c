@@ -411,7 +411,8 @@ static const char css[] =
 	 * scaled to the page and kept whole, wide tables shrunk to fit */
 	"@page{size:A4;margin:14mm}"
 	"@media print{body{max-width:none;margin:0;padding:0;font-size:10pt}"
-	".table-wrap{overflow:visible}table{font-size:7.5pt;width:100%}"
+	".table-wrap{overflow:visible}table{font-size:6.5pt;width:100%}"
+	"th,td{padding:0.1em 0.2em}th{overflow-wrap:anywhere}"
 	"thead{display:table-header-group}tr,th,td{break-inside:avoid;page-break-inside:avoid}"
 	"figure{break-inside:avoid;page-break-inside:avoid}"
 	"img{max-width:100%;max-height:240mm;height:auto}"

@@ -16,6 +16,11 @@
  * "Reproduced" is decided by one stated rule (EMA_REPORT_AGREE): the
  * model's value lies within that fraction of the published value and has
  * its sign.
+ *
+ * This file holds the runs and the assembly of the document; the summary
+ * table at the top is ema_report_summary.c, the detailed sections
+ * ema_report_sections.c and ema_report_findings.c, the figures
+ * ema_report_figs.c (shared declarations: ema_report_priv.h).
  */
 #include "ema_report_priv.h"
 #include "ema_error.h"
