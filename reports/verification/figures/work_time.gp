@@ -23,7 +23,7 @@ set autoscale
 set style data lines
 set ylabel 'max |d|/RMS'
 set logscale y
-set xrange [0.0021092160000080185:0.28536794299998292]
+set xrange [0.022470914000223274:0.54282100099999298]
 set logscale x
 set xtics mirror
 set format x '%g'
