@@ -49,7 +49,7 @@ typedef struct param_row {
 static const char *const profile_names[] = { "literal", "paper", "consistent", NULL };
 static const char *const fault_names[] = { "none", "spall", NULL };
 static const char *const initial_names[] = { "equilibrium", "rest", NULL };
-static const char *const method_names[] = { "rk45", "rk45-fixed", "radau5", "mpfr", NULL };
+static const char *const method_names[] = { "rk45", "rk45-fixed", "radau5", "dop853", "mpfr", NULL };
 static const char *const erratum_names[] = { "printed", "fixed", NULL };
 
 #define PI M_PI

@@ -88,7 +88,7 @@ typedef struct ema_params {
 	double t_settle;	/* s */
 	enum ema_initial initial;
 	/* [solver] */
-	char method[32];	/* rk45, rk45-fixed, radau5, mpfr */
+	char method[32];	/* rk45, rk45-fixed, radau5, dop853, mpfr */
 	double rtol;
 	double atol_scale;
 	double fixed_step;	/* s (auto: 1/sample_rate) */

@@ -2,12 +2,14 @@
 #include "ema_ode.h"
 #include "ema_rk45.h"
 #include "ema_radau5.h"
+#include "ema_dop853.h"
 
 #include <string.h>
 
 const ema_stepper_type *const ema_steppers[] = {
 	&ema_rk45_type,
 	&ema_radau5_type,
+	&ema_dop853_type,
 	NULL
 };
 

@@ -22,7 +22,7 @@
 
 static const char usage_text[] =
 	"usage: emaref simulate [--config F] [--set section.key=value]...\n"
-	"                       [--fault none|spall] [--solver rk45|rk45-fixed|radau5|mpfr]\n"
+	"                       [--fault none|spall] [--solver rk45|rk45-fixed|radau5|dop853|mpfr]\n"
 	"                       [--t-end S] [--rtol X] [--bits B] [--out DIR] [--quiet]\n\n"
 	"Solves the EMA ball-screw model of MODEL_SPEC.md from its initial state\n"
 	"(static equilibrium by default) and writes\n"

@@ -26,7 +26,8 @@
  *               Q_{ch,h} = int x_ch(t) exp(-i w_h (t - t_a)) dt are solved
  *               with the state as extra ODE components, so they carry the
  *               integrator's own order at step points (5 for both).
- *               - rk45: the system handed to the driver is augmented to
+ *               - rk45 (and dop853, whose error norm scales the same
+ *                 way, ema_dop853.c): the system handed to the driver is augmented to
  *                 EMA_QUAD_DIM = 64 components.  Their derivative is the
  *                 integrand inside the window and zero outside; which
  *                 applies is decided per segment in the wrapper's segment
@@ -468,7 +469,7 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	type = ema_case_stepper(p->method, &c->fixed);
 	if (!type) {
 		rc = EMA_ERROR(EMA_ECONFIG, "solver.method = %s has no double-precision "
-			       "integrator here (allowed: rk45, rk45-fixed%s)", p->method,
+			       "integrator here (allowed: rk45, rk45-fixed%s, dop853)", p->method,
 			       ema_stepper_lookup("radau5") ? ", radau5" : "");
 		goto fail;
 	}
@@ -562,8 +563,8 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 			r.quad = 2;
 			radau_nodes(r.rc_c, r.rc_b);
 		} else {
-			/* the exact norm compensation of the top: rk45 only (for
-			 * radau5, measurements only, the norms are diluted) */
+			/* the exact norm compensation of the top: rk45 and dop853
+			 * (for radau5, measurements only, the norms are diluted) */
 			const double f = strcmp(type->name, "radau5") ? 0.5 : 1.0;
 			r.quad = 1;
 			qsys = quad_system(sys, &r.qs);
