@@ -47,6 +47,7 @@
 #include "ema_ode.h"
 #include "ema_params.h"
 #include "ema_run.h"
+#include "bench.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -67,7 +68,7 @@
 /* Calls of the isolated force loop per repetition. */
 #define FORCE_CALLS 200000L
 
-static double now_s(void)
+double now_s(void)
 {
 	struct timespec ts;
 
@@ -77,7 +78,7 @@ static double now_s(void)
 
 /* CPU time of this thread: less sensitive than wall time to other jobs
  * on a shared machine (not to cache or core sharing). */
-static double cpu_s(void)
+double cpu_s(void)
 {
 	struct timespec ts;
 
@@ -92,35 +93,15 @@ static int cmp_double(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
-static double median(double *v, int n)
+double median(double *v, int n)
 {
 	qsort(v, (size_t)n, sizeof *v, cmp_double);
 	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* Work of one run. */
-typedef struct work {
-	double wall, cpu;
-	unsigned long steps, rejected, rhs, out;
-	double *a;		/* accelerations, 8 per sample (third party) */
-	size_t ns;
-} work;
-
 /* ---- the third-party adapters ---------------------------------------- */
 
-/* One case prepared for a third-party integrator: the model (its segment
- * set by the caller before each segment), the initial state of §9 and the
- * tolerances.  The caller frees tc->m, also after a failed set-up. */
-typedef struct tp_case {
-	ema_model *m;
-	enum ema_fault fault;
-	double y0[EMA_NSTATE], atol[EMA_NSTATE], rtol;
-	double t_end, rate;
-	unsigned long nrhs;	/* right-hand sides asked for by the solver */
-	int rc;			/* first model failure */
-} tp_case;
-
-static int tp_setup(tp_case *tc, const ema_params *p)
+int tp_setup(tp_case *tc, const ema_params *p)
 {
 	double scale[EMA_NSTATE];
 	int rc;
@@ -175,7 +156,7 @@ static int gsl_rhs(double t, const double y[], double dydt[], void *params)
 }
 
 /* GSL rk8pd, stopped on every sample time and every event. */
-static int run_gsl(tp_case *tc, work *w)
+int run_gsl(tp_case *tc, work *w)
 {
 	const size_t n = EMA_NSTATE;
 	gsl_odeiv2_system sys = { gsl_rhs, NULL, n, tc };
@@ -266,7 +247,7 @@ static int ark_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 }
 
 /* ARKODE ERKStep Dormand-Prince, re-initialised at every event. */
-static int run_arkode(tp_case *tc, work *w)
+int run_arkode(tp_case *tc, work *w)
 {
 	const sunindextype n = EMA_NSTATE;
 	SUNContext ctx = NULL;
@@ -380,7 +361,7 @@ out:
 
 /* max over channels of max_n |a_n - r_n| / RMS(r); -1 if the sample
  * counts differ. */
-static double compare(const double *a, size_t na, const double *r, size_t nr)
+double compare(const double *a, size_t na, const double *r, size_t nr)
 {
 	double worst = 0.0;
 
@@ -483,13 +464,6 @@ out:
 
 /* ---- main ------------------------------------------------------------- */
 
-/* Medians over reps of a solver's runs. */
-typedef struct summary {
-	double wall, cpu;
-	unsigned long steps, rejected, rhs, out;
-	double dev;		/* vs rk45 (third party) */
-} summary;
-
 static unsigned long median_ul(unsigned long *v, int n)
 {
 	double *d = malloc((size_t)n * sizeof *d), r;
@@ -503,7 +477,7 @@ static unsigned long median_ul(unsigned long *v, int n)
 	return (unsigned long)r;
 }
 
-static void summarise(const work *w, int reps, summary *s)
+void summarise(const work *w, int reps, summary *s)
 {
 	double wall[64], cpu[64];
 	unsigned long st[64], rj[64], rh[64], ou[64];
@@ -527,10 +501,12 @@ static void summarise(const work *w, int reps, summary *s)
 static void usage(FILE *f)
 {
 	fprintf(f, "usage: bench_emaref [-n N] [-t T_END] [-r RTOL] [--no-third-party]\n"
+		"       [--no-harmonics]\n"
 		"  -n N    repetitions (1..64, default 5); medians are printed\n"
 		"  -t T    simulated time in s (default: simulation.t_end = 10)\n"
 		"  -r R    relative tolerance (default: solver.rtol = 1e-8)\n"
-		"  --no-third-party   skip GSL rk8pd and ARKODE\n");
+		"  --no-third-party   skip GSL rk8pd and ARKODE\n"
+		"  --no-harmonics     skip the steady-state harmonics block\n");
 }
 
 static int fail(const char *what, int rc)
@@ -542,11 +518,10 @@ static int fail(const char *what, int rc)
 
 int main(int argc, char **argv)
 {
-	static const char *const case_name[2] = { "normal", "faulty" };
 	int reps = 5, third = 1;
 	double t_end = 0.0, rtol = 0.0;
-	summary rk[2] = { 0 }, gs[2] = { 0 }, ak[2] = { 0 };
-	double rk_sum = 0.0, rk_cpu = 0.0, mutual[2] = { -1.0, -1.0 };
+	double rk_sum = 0.0, rk_cpu = 0.0;
+	int harm = 1;
 	force_bench fb = { 0 };
 	ema_params p[2];
 
@@ -559,6 +534,8 @@ int main(int argc, char **argv)
 			rtol = atof(argv[++i]);
 		} else if (strcmp(argv[i], "--no-third-party") == 0) {
 			third = 0;
+		} else if (strcmp(argv[i], "--no-harmonics") == 0) {
+			harm = 0;
 		} else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
 			usage(stdout);
 			return 0;
@@ -594,120 +571,21 @@ int main(int argc, char **argv)
 	       p[0].atol_scale, p[0].sample_rate, reps);
 	fflush(stdout);
 
-	for (int f = 0; f < 2; f++) {
-		ema_case_opts o;
-		work w[64], wg[64], wa[64];
-		ema_case ref;
-		tp_case tc;
-		int rc;
-
-		memset(&o, 0, sizeof o);
-		o.keep_samples = 1;
-		memset(&ref, 0, sizeof ref);
-		for (int r = 0; r < reps; r++) {
-			ema_case c;
-			double c0 = cpu_s();
-			rc = ema_case_run(&p[f], &o, &c);
-			c0 = cpu_s() - c0;
-			if (rc) {
-				fprintf(stderr, "bench_emaref: rk45 %s: %s\n",
-					case_name[f], c.message);
-				ema_case_free(&c);
-				ema_case_free(&ref);
-				return 1;
-			}
-			w[r] = (work){ c.wall_s, c0, c.st.steps, c.st.rejected,
-				       c.st.rhs_evals, c.st.sample_evals, NULL, c.ns };
-			if (r == 0)
-				ref = c;	/* keeps the samples */
-			else
-				ema_case_free(&c);
-		}
-		summarise(w, reps, &rk[f]);
-		rk_sum += rk[f].wall;
-		rk_cpu += rk[f].cpu;
-		if (!third) {
-			ema_case_free(&ref);
-			continue;
-		}
-		if ((rc = tp_setup(&tc, &p[f]))) {
-			ema_model_free(tc.m);
-			ema_case_free(&ref);
-			return fail("third-party set-up", rc);
-		}
-		{
-			size_t cap = (size_t)ceil(tc.t_end * tc.rate) + 2;
-			double *ag = malloc(cap * EMA_NDOF * sizeof(double));
-			double *aa = malloc(cap * EMA_NDOF * sizeof(double));
-			if (!ag || !aa) {
-				free(ag);
-				free(aa);
-				ema_model_free(tc.m);
-				ema_case_free(&ref);
-				return fail("sample buffers", EMA_ENOMEM);
-			}
-			for (int r = 0; r < reps && rc == 0; r++) {
-				wg[r].a = ag;
-				wa[r].a = aa;
-				if ((rc = run_gsl(&tc, &wg[r])))
-					fail("GSL rk8pd", rc);
-				else if ((rc = run_arkode(&tc, &wa[r])))
-					fail("ARKODE DP5", rc);
-			}
-			if (rc == 0) {
-				summarise(wg, reps, &gs[f]);
-				summarise(wa, reps, &ak[f]);
-				gs[f].dev = compare(ag, wg[0].ns, ref.a, ref.ns);
-				ak[f].dev = compare(aa, wa[0].ns, ref.a, ref.ns);
-				mutual[f] = compare(aa, wa[0].ns, ag, wg[0].ns);
-			}
-			free(ag);
-			free(aa);
-		}
-		ema_model_free(tc.m);
-		ema_case_free(&ref);
-		if (rc)
+	{
+		double rw[2] = { 0, 0 }, rc_[2] = { 0, 0 };
+		if (bench_equal_accuracy(p, reps, third, rw, rc_))
 			return 1;
+		rk_sum = rw[0] + rw[1];
+		rk_cpu = rc_[0] + rc_[1];
 	}
+	if (harm && bench_harmonics(p, reps))
+		return 1;
 
 	{
 		int rc = bench_forces(&p[0], reps, &fb);
 		if (rc)
 			return fail("force loop", rc);
 	}
-
-	printf("%-7s %-12s %7s %7s %6s %8s %6s %9s %8s %11s\n", "case", "solver",
-	       "time_s", "cpu_s", "ratio", "steps", "rejct", "rhs", "out_rhs",
-	       "max|da|/rms");
-	for (int f = 0; f < 2; f++) {
-		printf("%-7s %-12s %7.3f %7.3f %6s %8lu %6lu %9lu %8lu %11s\n",
-		       case_name[f], "emaref rk45", rk[f].wall, rk[f].cpu, "1.00",
-		       rk[f].steps, rk[f].rejected, rk[f].rhs, rk[f].out,
-		       "(ref)");
-		if (!third)
-			continue;
-		for (int k = 0; k < 2; k++) {
-			const summary *s = k ? &ak[f] : &gs[f];
-			char dev[32];
-			if (s->dev < 0)
-				snprintf(dev, sizeof dev, "n/a");
-			else
-				snprintf(dev, sizeof dev, "%.1e", s->dev);
-			printf("%-7s %-12s %7.3f %7.3f %6.2f %8lu %6lu %9lu %8lu %11s\n",
-			       case_name[f], k ? "ARKODE DP5" : "GSL rk8pd",
-			       s->wall, s->cpu, s->wall / rk[f].wall, s->steps,
-			       s->rejected, s->rhs, s->out, dev);
-		}
-	}
-	if (third)
-		printf("GSL rk8pd vs ARKODE DP5, max|da|/rms: normal %.1e, faulty %.1e\n",
-		       mutual[0], mutual[1]);
-	printf("\n(time_s: median wall time of the integration, sampling included "
-	       "(model set-up and\n equilibrium excluded); cpu_s: its thread CPU "
-	       "time (rk45: set-up included);\n ratio: time_s to emaref rk45's; "
-	       "rhs: right-hand sides inside the integrator;\n out_rhs: right-hand "
-	       "sides for the samples; rejct: rejected steps.\n rk8pd is stopped "
-	       "on every sample time (no dense output), ARKODE interpolates.)\n\n");
 
 	printf("isolated loop, normal case, segment [0, first event], %d loaded balls, "
 	       "%ld calls each:\n", fb.M, FORCE_CALLS);
