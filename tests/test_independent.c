@@ -1,5 +1,5 @@
 /* test_independent.c - issue 2's acceptance check: a 0.2 s paper-case run
- * (normal and faulty) of rk45 at rtol 1e-10 matches an independent
+ * (normal and faulty) of rk45, and of dop853 (issue 14), at rtol 1e-10 matches an independent
  * implementation of the specification (the MPFR model of
  * reference/ema_mp_model.c with its own integrator, shipped as
  * reference/solutions/reference-<case>-0.2s.json, >= 10 certified digits)
@@ -17,7 +17,7 @@
 #define IND_T_END 0.2
 #define IND_TOL_RMS 1e-6
 
-static void check_case(const char *name, const char *fault)
+static void check_case(const char *name, const char *fault, const char *method)
 {
 	char ref[4096], cand[4200], b[64];
 	char *dir = ema_test_tmpdir();
@@ -39,6 +39,8 @@ static void check_case(const char *name, const char *fault)
 	ck_assert_int_eq(ema_params_set(&p, b, "test"), 0);
 	snprintf(b, sizeof b, "solver.rtol=%.17g", IND_RTOL);
 	ck_assert_int_eq(ema_params_set(&p, b, "test"), 0);
+	snprintf(b, sizeof b, "solver.method=%s", method);
+	ck_assert_int_eq(ema_params_set(&p, b, "test"), 0);
 	ck_assert_msg(ema_case_run(&p, &o, &c) == 0, "%s", c.message);
 	ck_assert_int_eq(ema_case_write(&c, &fo, dir), 0);
 	ema_case_free(&c);
@@ -57,11 +59,11 @@ static void check_case(const char *name, const char *fault)
 			worst = it->rms_err;
 			wname = it->name;
 		}
-		ck_assert_msg(it->pass, "%s %s: max |a - a_ref| = %.3g = %.3g of its RMS > %g",
-			      name, it->name, it->abs_err, it->rms_err, IND_TOL_RMS);
+		ck_assert_msg(it->pass, "%s %s %s: max |a - a_ref| = %.17g = %.17g of its RMS > %g",
+			      name, method, it->name, it->abs_err, it->rms_err, IND_TOL_RMS);
 	}
-	fprintf(stderr, "%s, 0.2 s, rk45 rtol %g against the MPFR implementation: worst "
-		"%s %.3g of its RMS over %zu samples\n", name, IND_RTOL, wname, worst,
+	fprintf(stderr, "%s, 0.2 s, %s rtol %g against the MPFR implementation: worst "
+		"%s %.3g of its RMS over %zu samples\n", name, method, IND_RTOL, wname, worst,
 		r->n_rows);
 	ck_assert_int_eq(n, 8);
 	ck_assert(r->n_rows >= 5000);
@@ -69,10 +71,16 @@ static void check_case(const char *name, const char *fault)
 	ema_test_rmdir(dir);
 }
 
-START_TEST(normal) { check_case("normal", "none"); }
+START_TEST(normal) { check_case("normal", "none", "rk45"); }
 END_TEST
 
-START_TEST(faulty) { check_case("faulty", "spall"); }
+START_TEST(faulty) { check_case("faulty", "spall", "rk45"); }
+END_TEST
+
+START_TEST(normal_dop853) { check_case("normal", "none", "dop853"); }
+END_TEST
+
+START_TEST(faulty_dop853) { check_case("faulty", "spall", "dop853"); }
 END_TEST
 
 Suite *make_suite(void)
@@ -82,6 +90,8 @@ Suite *make_suite(void)
 
 	tcase_add_test(tc, normal);
 	tcase_add_test(tc, faulty);
+	tcase_add_test(tc, normal_dop853);
+	tcase_add_test(tc, faulty_dop853);
 	return s;
 }
 

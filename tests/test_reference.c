@@ -1,8 +1,8 @@
 /* test_reference.c - the double-precision integrators against the shipped
  * certified MPFR references (reference/solutions/, issue 5).
  *
- * For each shipped case (normal; faulty when its file exists) rk45 and
- * radau5 run the paper case at rtol = 1e-12 over the reference window
+ * For each shipped case (normal; faulty when its file exists) rk45,
+ * radau5 and dop853 run the paper case at rtol = 1e-12 over the reference window
  * (two ball-passage periods from the equilibrium, samples t = n/f_s); the
  * test prints, per acceleration channel, the largest difference from the
  * reference's nearest doubles (the a_*_f64 columns, >= 25 certified
@@ -12,7 +12,7 @@
  * times w = sqrt(k_lin / m_n), the contact frequency that turns velocities
  * into accelerations), and asserts
  *     max_n |a(t_n) - a_ref(t_n)| / rms(a_ref) <= REF_FACTOR * rtol_eff,
- * rtol_eff = rtol for rk45 and RADAU5's internal 0.1 rtol^(2/3) for
+ * rtol_eff = rtol for rk45 and dop853 and RADAU5's internal 0.1 rtol^(2/3) for
  * radau5 (ema_radau5.h).  REF_FACTOR = 2e5 = 1e4 x 20: the accelerations
  * of the paper case are about 1e-4 of the scale delta_p w^2 that the
  * tolerance controls (RMS 0.006-0.4 m/s^2 against about 80), and 20 is
@@ -164,6 +164,7 @@ static void against_reference(const char *name, int fault)
 	}
 	e1 = run_against(&r, rms, name, fault, "rk45", REF_RTOL, 0);
 	run_against(&r, rms, name, fault, "radau5", REF_RTOL, 0);
+	run_against(&r, rms, name, fault, "dop853", REF_RTOL, 0);
 	/* convergence to the reference: rk45 at rtol / 10 */
 	e2 = run_against(&r, rms, name, fault, "rk45", REF_RTOL / 10, 1);
 	fprintf(stderr, "%s, rk45: worst error %.3e at rtol %.0e, %.3e at %.0e (ratio %.2f)\n",

@@ -61,6 +61,8 @@
 /* errors below this (scaled units, about 450 DBL_EPSILON) are at the
  * rounding floor of the double results and are left out of the slope */
 #define EFLOOR 1e-13
+/* dop853's first step count on the event-free window (h = W / N0) */
+#define DP_WINDOW_N0 128
 /* agreement matrix: the double rounding floor of a harmonic, in units of
  * DBL_EPSILON times the channel's RMS3 */
 #define AGREE_FLOOR 64.0
@@ -280,13 +282,16 @@ static void order_fill(order_row *r, double (*Y)[EMA_NSTATE], int lev, size_t i0
 static int section_order(vctx *v, json_t *out)
 {
 	const int quick = v->o->quick;
-	order_row rows[8];
+	order_row rows[10];
 	int nr = 0, rc = 0;
 	ema_system toy = { .dim = 3, .rhs = toy_rhs };
 	double y0t[3] = { 0, 1, 1 }, ex[3], atol3[3] = { 1e-14, 1e-14, 1e-14 };
 	double Y[MAXLEV][EMA_NSTATE];
 	const double T = 10.0;
 	const ema_stepper_type *rk = ema_stepper_lookup("rk45"), *ra = ema_stepper_lookup("radau5");
+	/* the integrators of the order rows: rk45, radau5, MPFR GBS, dop853 */
+	const ema_stepper_type *dp = ema_stepper_lookup("dop853");
+	static const char *const oname[4] = { "rk45", "radau5", "mpfr-gbs k=3", "dop853" };
 	ema_model *m = NULL;
 	ema_mp_model *mm = NULL;
 	double y0[EMA_NSTATE], scale[EMA_NSTATE], atol[EMA_NSTATE], t0, t1;
@@ -297,17 +302,18 @@ static int section_order(vctx *v, json_t *out)
 	toy_exact(T, ex);
 	/* toy, rk45: h = 0.2 .. 0.00625 */
 	memset(rows, 0, sizeof rows);
-	for (int s = 0; s < 3; s++) {
+	for (int s = 0; s < 4; s++) {
 		order_row *r = &rows[nr++];
-		unsigned long N0 = s == 0 ? 25 : s == 1 ? 50 : 10;
+		/* dop853: h = 2 .. 1/16, its errors reach the floor at 1/16 */
+		unsigned long N0 = s == 0 ? 25 : s == 1 ? 50 : s == 2 ? 10 : 5;
 		snprintf(r->problem, sizeof r->problem, "toy (exact solution)");
-		snprintf(r->method, sizeof r->method, "%s", s == 0 ? "rk45" : s == 1 ? "radau5" : "mpfr-gbs k=3");
-		r->formal = s == 2 ? 2 * MP_COLUMN : 5;
+		snprintf(r->method, sizeof r->method, "%s", oname[s]);
+		r->formal = s == 2 ? 2 * MP_COLUMN : s == 3 ? 8 : 5;
 		r->asserted = 1;
 		for (int k = 0; k < lev; k++) {
 			unsigned long N = N0 << k;
-			if (s < 2)
-				rc = fixed_double(s == 0 ? rk : ra, &toy, y0t, 0, T, N, Y[k], atol3, 1e-13);
+			if (s != 2)
+				rc = fixed_double(s == 0 ? rk : s == 1 ? ra : dp, &toy, y0t, 0, T, N, Y[k], atol3, 1e-13);
 			else {
 				mp_toy mt;
 				mpfr_init2(mt.c, MP_BITS);
@@ -353,13 +359,13 @@ static int section_order(vctx *v, json_t *out)
 			goto out;
 		for (int i = EMA_NDOF; i < EMA_NSTATE; i++)
 			y0[i] += (i % 2 ? 1e-2 : -1e-2) * scale[i];
-		for (int s = 0; s < 3; s++) {
+		for (int s = 0; s < 4; s++) {
 			order_row *r = &rows[nr++];
 			/* rk45 is stability-limited near h = 4e-5 s */
-			unsigned long N0 = s == 0 ? 512 : s == 1 ? 256 : 128;
+			unsigned long N0 = s == 0 ? 512 : s == 1 ? 256 : s == 2 ? 128 : DP_WINDOW_N0;
 			snprintf(r->problem, sizeof r->problem, "paper case, event-free window");
-			snprintf(r->method, sizeof r->method, "%s", s == 0 ? "rk45" : s == 1 ? "radau5" : "mpfr-gbs k=3");
-			r->formal = s == 2 ? 2 * MP_COLUMN : 5;
+			snprintf(r->method, sizeof r->method, "%s", oname[s]);
+			r->formal = s == 2 ? 2 * MP_COLUMN : s == 3 ? 8 : 5;
 			r->asserted = s != 1;
 			if (s == 1)
 				snprintf(r->note, sizeof r->note,
@@ -371,8 +377,8 @@ static int section_order(vctx *v, json_t *out)
 			}
 			for (int k = 0; k < lev + 1; k++) {
 				unsigned long N = N0 << k;
-				if (s < 2)
-					rc = fixed_double(s == 0 ? rk : ra, sys, y0, t0, t1, N, Y[k], atol, 1e-13);
+				if (s != 2)
+					rc = fixed_double(s == 0 ? rk : s == 1 ? ra : dp, sys, y0, t0, t1, N, Y[k], atol, 1e-13);
 				else {
 					const ema_mp_system *ms;
 					if (!mm && (rc = ema_mp_model_create(&mm, &p, &v->d, MP_BITS,
@@ -422,9 +428,9 @@ static int section_order(vctx *v, json_t *out)
 	}
 	{
 		ema_table *tb;
-		const char *labels[8];
-		double X[8][MAXLEV], E[8][MAXLEV];
-		int n[8];
+		const char *labels[10];
+		double X[10][MAXLEV], E[10][MAXLEV];
+		int n[10];
 
 		ema_doc_h2(v->doc, "1. Code verification: order of accuracy");
 		ema_doc_p(v->doc, "Fixed steps h, h/2, ..., h/32 (five halvings); the observed order is the least-squares slope of log e against log h. "
@@ -471,18 +477,18 @@ static int section_order(vctx *v, json_t *out)
 			memcpy(E[i], r->e, sizeof E[i]);
 			n[i] = r->n;
 		}
-		plot_loglog(v, "order_toy", "Order of accuracy, toy problem", "h", "error", 3, labels,
+		plot_loglog(v, "order_toy", "Order of accuracy, toy problem", "h", "error", 4, labels,
 			    &X[0][0], &E[0][0], n, MAXLEV);
-		const char *lab2[5];
-		for (int i = 3; i < nr; i++) {
-			static char buf[5][64];
-			snprintf(buf[i - 3], sizeof buf[i - 3], "%s (%s)", rows[i].method,
+		const char *lab2[6];
+		for (int i = 4; i < nr; i++) {
+			static char buf[6][64];
+			snprintf(buf[i - 4], sizeof buf[i - 4], "%s (%s)", rows[i].method,
 				 i == nr - 1 ? "across events" : "event-free");
-			lab2[i - 3] = buf[i - 3];
+			lab2[i - 4] = buf[i - 4];
 		}
 		plot_loglog(v, "order_paper", "Order of accuracy, paper case", "h (s)",
-			    "scaled difference of successive solutions", nr - 3, lab2, &X[3][0], &E[3][0],
-			    n + 3, MAXLEV);
+			    "scaled difference of successive solutions", nr - 4, lab2, &X[4][0], &E[4][0],
+			    n + 4, MAXLEV);
 		ema_doc_figure(v->doc, "figures/order_toy.svg", "Error against step size, toy problem");
 		ema_doc_figure(v->doc, "figures/order_paper.svg", "Error against step size, paper case");
 	}
@@ -665,10 +671,10 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 	const double *rt = v->o->quick ? quick : full;
 	const int nt = v->o->quick ? 4 : 10;
 	const int reps = v->o->repeats > 0 ? v->o->repeats : v->o->quick ? 1 : 5;
-	/* the third line is GSL's rk8pd on the same right-hand side */
-	const char *methods[3] = { "rk45", "radau5", "gsl-rk8pd" };
-	double E[3][MAXLEV + 4], R[3][MAXLEV + 4], Wt[3][MAXLEV + 4], X[3][MAXLEV + 4];
-	int n[3] = { 0, 0, 0 }, rc = 0;
+	/* the last line is GSL's rk8pd on the same right-hand side */
+	const char *methods[4] = { "rk45", "radau5", "dop853", "gsl-rk8pd" };
+	double E[4][MAXLEV + 4], R[4][MAXLEV + 4], Wt[4][MAXLEV + 4], X[4][MAXLEV + 4];
+	int n[4] = { 0, 0, 0, 0 }, rc = 0;
 	char tmpdir[4200];
 	ema_table *tb;
 	json_error_t je;
@@ -685,20 +691,20 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 	snprintf(tmpdir, sizeof tmpdir, "%s/.work", v->o->out);
 	say(v, "tolerance proportionality and work-precision");
 	ema_doc_h2(v->doc, "2. Tolerance proportionality");
-	ema_doc_p(v->doc, "Error of rk45 and radau5 against the shipped MPFR reference solution `%s` over its window [0, %.6g s) (the paper case, normal): "
+	ema_doc_p(v->doc, "Error of rk45, radau5 and dop853 against the shipped MPFR reference solution `%s` over its window [0, %.6g s) (the paper case, normal): "
 		  "the largest max|d|/RMS over the 8 acceleration channels at the 25.6 kHz samples (`emaref compare`). radau5 maps rtol to 0.1 rtol^(2/3) internally (as RADAU5); "
 		  "both are given the same (rtol, atol). Asserted: the error does not grow as rtol falls (each at most %.1f times the previous).",
 		  v->o->reference, window, PROP_SLACK);
 	tb = ema_doc_table(v->doc, 6, "Error against rtol (work: median of repeated runs)");
 	ema_table_cell(tb, "integrator"); ema_table_cell(tb, "rtol"); ema_table_cell(tb, "error (|d|/RMS)");
 	ema_table_cell(tb, "digits (min)"); ema_table_cell(tb, "rhs evaluations"); ema_table_cell(tb, "wall time (s)");
-	for (int s = 0; s < 3; s++) {
+	for (int s = 0; s < 4; s++) {
 		for (int k = 0; k < nt; k++) {
 			ema_case c;
 			double wall[16];
 			ema_cmp_result *cr = NULL;
 			char cand[4300];
-			if (s == 2) {
+			if (s == 3) {
 				ema_params pg = v->p;
 				unsigned long nrhs = 0;
 				pg.fault = EMA_FAULT_NONE;
@@ -711,7 +717,7 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 						return rc;
 				R[s][k] = (double)nrhs;
 			}
-			for (int r = 0; s < 2 && r < reps && r < 16; r++) {
+			for (int r = 0; s < 3 && r < reps && r < 16; r++) {
 				rc = run_case(&v->p, methods[s], rt[k], 0, window, 0, r == 0, &c);
 				wall[r] = c.wall_s;
 				if (rc) {
@@ -728,7 +734,7 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 					return rc;
 			}
 			Wt[s][k] = median(wall, reps < 16 ? reps : 16);
-			if (s < 2)
+			if (s < 3)
 				snprintf(cand, sizeof cand, "%s/samples.csv", tmpdir);
 			if ((rc = ema_cmp_run(v->o->reference, cand, NULL, &cr)))
 				return rc;
@@ -753,9 +759,9 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 		double slope = ls_slope(X[s], E[s], nt);
 		char nm[64];
 		json_array_append_new(jwp, json_pack("{s:s,s:b,s:o,s:o,s:o,s:o,s:i}", "integrator", methods[s],
-			"third_party", s == 2, "rtol", jarr(X[s], nt), "error", jarr(E[s], nt),
+			"third_party", s == 3, "rtol", jarr(X[s], nt), "error", jarr(E[s], nt),
 			"rhs_evals", jarr(R[s], nt), "wall_time_s_median", jarr(Wt[s], nt), "repeats", reps));
-		if (s == 2) {
+		if (s == 3) {
 			ema_table_note(tb, "%s (third party, work-precision only, not asserted): slope %.3f", methods[s], slope);
 			continue;
 		}
@@ -767,7 +773,7 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 			"wall_time_s_median", jarr(Wt[s], nt), "slope", jnum(slope), "monotone", mono,
 			"repeats", reps));
 		ema_table_note(tb, "%s: slope of log error against log rtol %.3f (%s)", methods[s], slope,
-			       s ? "2/3 expected: radau5's internal tolerance is 0.1 rtol^(2/3)" : "1 = proportional");
+			       s == 1 ? "2/3 expected: radau5's internal tolerance is 0.1 rtol^(2/3)" : "1 = proportional");
 	}
 	{
 		char f[4300];
@@ -780,7 +786,7 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 		rmdir(tmpdir);
 	}
 	plot_loglog(v, "tolerance", "Tolerance proportionality", "rtol", "max |d|/RMS (accelerations)",
-		    2, methods, &X[0][0], &E[0][0], n, MAXLEV + 4);
+		    3, methods, &X[0][0], &E[0][0], n, MAXLEV + 4);
 	ema_doc_figure(v->doc, "figures/tolerance.svg", "Error against rtol");
 	ema_doc_h2(v->doc, "3. Work-precision");
 	ema_doc_p(v->doc, "The runs of section 2: error against right-hand-side evaluations and against wall time (median of %d run%s), one line per integrator, "
@@ -789,9 +795,9 @@ static int section_tolerance(vctx *v, json_t *out, json_t *jwp)
 		  "it has no dense output and is stopped on every sample time, which its rhs count includes. Its error is measured against the same reference in the same way (`emaref compare` on its acceleration samples). "
 		  "The rk8pd rows are in the table of section 2; they are not asserted. At loose rtol its steps are limited by the sample stops (h <= 1/f_s), not by the tolerance, so its error and work do not change there.", reps, reps > 1 ? "s" : "");
 	plot_loglog(v, "work_rhs", "Work-precision: right-hand sides", "rhs evaluations",
-		    "max |d|/RMS", 3, methods, &R[0][0], &E[0][0], n, MAXLEV + 4);
+		    "max |d|/RMS", 4, methods, &R[0][0], &E[0][0], n, MAXLEV + 4);
 	plot_loglog(v, "work_time", "Work-precision: wall time", "wall time (s)",
-		    "max |d|/RMS", 3, methods, &Wt[0][0], &E[0][0], n, MAXLEV + 4);
+		    "max |d|/RMS", 4, methods, &Wt[0][0], &E[0][0], n, MAXLEV + 4);
 	ema_doc_figure(v->doc, "figures/work_rhs.svg", "Error against rhs evaluations");
 	ema_doc_figure(v->doc, "figures/work_time.svg", "Error against wall time");
 	return 0;
@@ -1105,10 +1111,10 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		mp_K = 2;
 	}
 	{
-		static const char *const mm[2] = { "rk45", "radau5" };
+		static const char *const mm[3] = { "rk45", "radau5", "dop853" };
 		static const double lf[3] = { 1e-8, 1e-10, 1e-12 }, lq[3] = { 1e-7, 1e-9, 1e-11 };
 		const double *lv = quick ? lq : lf;
-		enum { NA = 5 };
+		enum { NA = 7 };
 		qset A[NA], S[3];
 		double U[NA][NQ_ALL], wt = mp_ts + mp_K * v->d.T_b + 1e-3;
 		char names[NA][40];
@@ -1123,7 +1129,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 			memcpy(U[na], ump, sizeof U[na]);
 			snprintf(names[na++], sizeof names[0], "MPFR reference");
 		}
-		for (int m = 0; m < 2; m++) {
+		for (int m = 0; m < 3; m++) {
 			double wa[3] = { 0 };
 			for (int l = 0; l < 3; l++) {
 				char msg[96];
@@ -1157,7 +1163,7 @@ static int section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 			  "Cells of one integrator at two tolerances pass by construction (their u is built from their difference) and are shown for completeness; "
 			  "the cross-integrator cells and the MPFR column test whether the stated u are honest.",
 			  mp_ts, mp_K, have_mp ? "" : " (not found beside the reference: left out)",
-			  "rk45 and radau5", lv[0], lv[1], lv[2], AGREE_FLOOR);
+			  "rk45, radau5 and dop853", lv[0], lv[1], lv[2], AGREE_FLOOR);
 		tb = ema_doc_table(v->doc, na + 1, "Agreement matrix (largest |d| / (u_a + u_b + floor)), worst quantity");
 		ema_table_cell(tb, " ");
 		for (int b = 0; b < na; b++)
