@@ -61,8 +61,10 @@
 /* errors below this (scaled units, about 450 DBL_EPSILON) are at the
  * rounding floor of the double results and are left out of the slope */
 #define EFLOOR 1e-13
-/* dop853's first step count on the event-free window (h = W / N0) */
-#define DP_WINDOW_N0 128
+/* dop853's first step count on the event-free window (h = W / N0):
+ * W / 32 (5e-4 s) is unstable; from W / 64 the differences fall 2^7.7 ..
+ * 2^8.1 per halving and reach EFLOOR after two */
+#define DP_WINDOW_N0 64
 /* agreement matrix: the double rounding floor of a harmonic, in units of
  * DBL_EPSILON times the channel's RMS3 */
 #define AGREE_FLOOR 64.0
@@ -304,8 +306,10 @@ static int section_order(vctx *v, json_t *out)
 	memset(rows, 0, sizeof rows);
 	for (int s = 0; s < 4; s++) {
 		order_row *r = &rows[nr++];
-		/* dop853: h = 2 .. 1/16, its errors reach the floor at 1/16 */
-		unsigned long N0 = s == 0 ? 25 : s == 1 ? 50 : s == 2 ? 10 : 5;
+		/* dop853: h = 1 .. 1/32; only h = 1, 1/2, 1/4 (errors 1.7e-6 ..
+		 * 2e-11) stand above EFLOOR: 2^8 per halving reaches rounding
+		 * within three; at h = 2 it is not yet asymptotic (slope 8.7) */
+		unsigned long N0 = s == 0 ? 25 : s == 1 ? 50 : 10;
 		snprintf(r->problem, sizeof r->problem, "toy (exact solution)");
 		snprintf(r->method, sizeof r->method, "%s", oname[s]);
 		r->formal = s == 2 ? 2 * MP_COLUMN : s == 3 ? 8 : 5;
