@@ -13,8 +13,8 @@
  * powers are products and square roots, the one ball over the spall is
  * handled outside the vector loop, and the three force totals are an
  * OpenMP SIMD reduction (-fopenmp-simd; no threads).  The loop is compiled
- * for AVX-512, AVX2 and the baseline ISA (target_clones); they differ only
- * in the order of the reduction sums.
+ * for AVX2 and for the baseline ISA (target_clones); the two differ only in
+ * the order of the reduction sums.
  */
 #include "ema_model.h"
 #include "ema_error.h"
@@ -106,18 +106,20 @@ static double contact_deriv(const ema_model *m, double k, double dd)
 	return k * lp / D * Dp * sqrt(del) * (1.5 - del / D);
 }
 
-/* Sum over balls i in [i0, i1) with no spall release.  Clones for
- * AVX-512, AVX2 and the baseline; they differ only in the order of the
- * reduction sums (8, 4 or 2 lanes).  Measured (issue 14, Zen 5, thread CPU
- * time of bench's isolated ema_model_rhs loop, three runs each): AVX-512
- * 3.4-3.9 ns per ball against AVX2 4.7-5.3.  The power-series form of
- * D = sqrt(l_p^2 + 2 l_p e sin alpha + e^2) (two square roots and the
- * division per ball replaced by two degree-8 Horner polynomials, exact to
- * rounding for |x| = |D^2/l_p^2 - 1| <= 2^-6; |x| is ~7e-4 in the paper
- * case) was slower: 4.6-5.0 ns with AVX-512 and 6.3-6.9 with AVX2: on this
- * processor the packed square roots are not what bounds the loop, the
- * arithmetic is. */
-__attribute__((target_clones("avx512f", "avx2", "default")))
+/* Sum over balls i in [i0, i1) with no spall release.
+ * Measured (issue 14, Zen 5, thread CPU time of bench's isolated
+ * ema_model_rhs loop, three runs each): an AVX-512 clone of this loop
+ * takes 3.4-3.9 ns per ball against AVX2's 4.7-5.3, but its other
+ * reduction order (8 lanes) moves the faulty case's tight-tolerance runs
+ * by more than rounding (rk45 at rtol 1e-12 against the MPFR reference:
+ * 4.6e-8 instead of 5.7e-9 of the RMS; tests/test_reference.c's
+ * convergence check fails), so it is not enabled.  The power-series form
+ * of D = sqrt(l_p^2 + 2 l_p e sin alpha + e^2) (two square roots and the
+ * division per ball replaced by degree-8 polynomials in x = D^2/l_p^2 - 1,
+ * exact to rounding for |x| <= 2^-6, |x| ~ 7e-4 here) was slower: 6.3-6.9
+ * ns per ball with AVX2: the packed square roots do not bound this loop
+ * on this processor, its arithmetic does. */
+__attribute__((target_clones("avx2", "default")))
 static void ball_sum(const ema_model *m, int i0, int i1, double cps,
 		     double sps, double dx, double dy, double dz,
 		     double *fx, double *fy, double *fz)

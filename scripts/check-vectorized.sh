@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # Checks that the ball loop of reference/ema_model.c (the program's hot
 # spot) is vectorised: gcc must report the loop after the
-# "#pragma omp simd" as vectorised, the AVX2 clone of ball_sum must use
-# packed square roots on 256-bit registers and the AVX-512 clone on 512-bit
-# registers (no scalar sqrt calls, which errno-setting math would force).
-# Usage: check-vectorized.sh CC CFLAGS...
+# "#pragma omp simd" as vectorised, and the AVX2 clone of ball_sum must use
+# packed square roots on 256-bit registers (no scalar sqrt calls, which
+# errno-setting math would force).  Usage: check-vectorized.sh CC CFLAGS...
 set -euo pipefail
 cc=$1; shift
 src=reference/ema_model.c
@@ -20,17 +19,12 @@ if ! grep -Eq "$pat" "$tmp/vec.txt"; then
 	cat "$tmp/vec.txt" >&2
 	exit 1
 fi
-objdump -d --no-show-raw-insn "$tmp/m.o" > "$tmp/all.s"
-summary=""
-for clone in avx2:ymm avx512f:zmm; do
-	name=${clone%%:*} reg=${clone##*:}
-	awk "/<ball_sum\\.$name>:/,/ret/" "$tmp/all.s" > "$tmp/c.s"
-	packed=$(grep -c "vsqrtpd.*%$reg" "$tmp/c.s" || true)
-	calls=$(grep -c 'call.*sqrt' "$tmp/c.s" || true)
-	if [ "$packed" -lt 4 ] || [ "$calls" -ne 0 ]; then
-		echo "FAIL: ball_sum.$name has $packed packed $reg sqrt and $calls sqrt calls" >&2
-		exit 1
-	fi
-	summary="$summary, ball_sum.$name: $packed vsqrtpd $reg"
-done
-echo "vectorised: $src:$loop ($(grep -Ec "$pat" "$tmp/vec.txt") clones)$summary, no sqrt calls"
+objdump -d --no-show-raw-insn "$tmp/m.o" |
+	awk '/<ball_sum\.avx2>:/,/ret/' > "$tmp/avx2.s"
+packed=$(grep -c 'vsqrtpd.*%ymm' "$tmp/avx2.s" || true)
+calls=$(grep -c 'call.*sqrt' "$tmp/avx2.s" || true)
+if [ "$packed" -lt 4 ] || [ "$calls" -ne 0 ]; then
+	echo "FAIL: ball_sum.avx2 has $packed packed 256-bit sqrt and $calls sqrt calls" >&2
+	exit 1
+fi
+echo "vectorised: $src:$loop ($(grep -Ec "$pat" "$tmp/vec.txt") clones), ball_sum.avx2: $packed vsqrtpd ymm, no sqrt calls"

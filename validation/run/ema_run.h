@@ -57,7 +57,7 @@ typedef struct ema_case_opts {
 typedef struct ema_case {
 	ema_params p;
 	ema_derived d;
-	const char *method;	/* "rk45", "rk45-fixed", "radau5" */
+	const char *method;	/* "rk45", "rk45-fixed", "radau5", "dop853" */
 	int fixed;		/* the paper's fixed-step setup */
 	double h_fixed;
 	double rtol, atol[EMA_NSTATE];
@@ -88,6 +88,13 @@ typedef struct ema_case {
  * c is usable (and must be freed) in both cases. */
 int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c);
 void ema_case_free(ema_case *c);
+
+/* The integrator for sweeps and uncertainty studies, chosen by
+ * measurement (`make bench`, scripts/bench_accuracy.c): the fastest
+ * emaref integrator at equal accuracy of the sampled accelerations from
+ * rtol 1e-8 down and per steady-state harmonics point (issue 14).  rk45
+ * stays the default of simulate and report (params' solver.method). */
+#define EMA_SWEEP_METHOD "dop853"
 
 /* The stepper type of a method name, with fixed-step flag; NULL if the
  * method has no double-precision stepper. */
