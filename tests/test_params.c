@@ -574,7 +574,7 @@ static const struct {
 	{ "geometry.ball_diameter=auto", { "ball_diameter = auto m", "not a number", NULL } },
 	{ "simulation.sample_rate=0", { "sample_rate = 0 Hz", "(0, inf) Hz", NULL } },
 	{ "simulation.initial=still", { "initial = still", "equilibrium, rest", NULL } },
-	{ "solver.method=euler", { "method = euler", "rk45, rk45-fixed, radau5, mpfr", NULL } },
+	{ "solver.method=euler", { "method = euler", "rk45, rk45-fixed, radau5, dop853, mpfr", NULL } },
 	{ "errata.E2=maybe", { "E2 = maybe", "printed, fixed", NULL } },
 	{ "spall.depth=-inf", { "depth = -inf m", "(0, inf] m", NULL } },
 	{ "spall.crossing=-1", { "crossing = -1", "integer >= 0", NULL } },

@@ -62,7 +62,7 @@ START_TEST(orders)
 {
 	json_t *a = json_object_get(doc, "order"), *r;
 	size_t i;
-	int asserted = 0, across = 0;
+	int asserted = 0, across = 0, dop853 = 0;
 
 	ck_assert_uint_ge(json_array_size(a), 6);
 	json_array_foreach(a, i, r) {
@@ -75,13 +75,16 @@ START_TEST(orders)
 			ck_assert_msg(fabs(p - formal) <= 0.3, "%s / %s: observed %.17g, formal %d",
 				      m, prob, p, formal);
 			asserted++;
+			dop853 += !strcmp(m, "dop853") && formal == 8;
 		}
 		if (!strcmp(m, "rk45-fixed")) {
 			ck_assert_msg(p < 2, "rk45-fixed across events: observed %.17g", p);
 			across = 1;
 		}
 	}
-	ck_assert_int_ge(asserted, 4);
+	ck_assert_int_ge(asserted, 6);
+	/* dop853: order 8 +- 0.3 on the toy problem and the event-free window */
+	ck_assert_int_eq(dop853, 2);
 	ck_assert(across);
 }
 END_TEST
@@ -91,7 +94,8 @@ START_TEST(proportionality)
 	json_t *a = json_object_get(doc, "tolerance_proportionality"), *r;
 	size_t i;
 
-	ck_assert_uint_eq(json_array_size(a), 2);
+	/* rk45, radau5, dop853 */
+	ck_assert_uint_eq(json_array_size(a), 3);
 	json_array_foreach(a, i, r) {
 		json_t *e = json_object_get(r, "error");
 		ck_assert(json_is_true(json_object_get(r, "monotone")));
@@ -132,7 +136,8 @@ END_TEST
 
 /* the agreement matrix states its rule, runs on the MPFR harmonics'
  * window, has the MPFR reference as ground truth (a row and column: with
- * 5 entries, 10 pairs, 4 of them against MPFR), and every pair has a
+ * 7 entries (MPFR, rk45, radau5, dop853 at two tolerances each), 21
+ * pairs, 6 of them against MPFR), and every pair has a
  * finite ratio |d| / (u_a + u_b + floor) whose pass flag is ratio <= 1 */
 START_TEST(agreement_matrix)
 {
@@ -147,14 +152,14 @@ START_TEST(agreement_matrix)
 	ck_assert(json_is_true(json_object_get(w, "mpfr")));
 	ck_assert_double_eq_tol(json_number_value(json_object_get(w, "t_settle_s")), 0.25, 1e-12);
 	ck_assert_int_eq(json_integer_value(json_object_get(w, "periods")), 2);
-	ck_assert_uint_eq(json_array_size(a), 10);
+	ck_assert_uint_eq(json_array_size(a), 21);
 	json_array_foreach(a, i, r) {
 		double x = json_number_value(json_object_get(r, "ratio"));
 		ck_assert_msg(isfinite(x) && x >= 0, "pair %zu: ratio %.17g", i, x);
 		ck_assert(json_is_true(json_object_get(r, "pass")) == (x <= 1));
 		truth += json_is_true(json_object_get(r, "ground_truth"));
 	}
-	ck_assert_int_eq(truth, 4);
+	ck_assert_int_eq(truth, 6);
 }
 END_TEST
 
@@ -166,7 +171,7 @@ START_TEST(rk8pd_line)
 	size_t i;
 	int found = 0;
 
-	ck_assert_uint_eq(json_array_size(a), 3);
+	ck_assert_uint_eq(json_array_size(a), 4);	/* rk45, radau5, dop853, rk8pd */
 	json_array_foreach(a, i, r) {
 		json_t *e = json_object_get(r, "error");
 		if (strcmp(json_string_value(json_object_get(r, "integrator")), "gsl-rk8pd"))
