@@ -500,11 +500,11 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	r.ybuf = ybuf;
 	r.fbuf = fbuf;
 	memset(&dopt, 0, sizeof dopt);
-	dopt.t0 = 0.0;
+	dopt.t0 = o->y_start ? o->t_start : 0.0;
 	dopt.t1 = c->t_end;
 	dopt.fixed = c->fixed;
 	dopt.fixed_h = c->h_fixed;
-	dopt.sample_rate = p->sample_rate;
+	dopt.sample_rate = o->no_samples ? 0.0 : p->sample_rate;
 	dopt.on_sample = on_sample;
 	dopt.on_step = on_step;
 	dopt.on_stop = on_stop;
@@ -574,19 +574,24 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 			tol.atol = qatol;
 		}
 	}
-	if ((rc = ema_model_initial(m, c->y0)))
+	if (o->y_start)
+		memcpy(c->y0, o->y_start, sizeof c->y0);
+	else if ((rc = ema_model_initial(m, c->y0)))
 		goto fail;
-	ema_model_residual(m, &c->eq_force, &c->eq_torque);
+	else
+		ema_model_residual(m, &c->eq_force, &c->eq_torque);
 	memset(y, 0, sizeof y);		/* Q = 0 */
 	memcpy(y, c->y0, sizeof c->y0);
 	memcpy(ybuf, y, sizeof ybuf);
-	if (c->harm_ta <= 0.0)	/* the window starts at t0 */
+	if (c->harm_ta <= dopt.t0)	/* the window starts at t0 */
 		memcpy(r.v_a, y + EMA_NDOF, sizeof r.v_a);
 	t_start = now_s();
 	rc = ema_drive(type, sys, &tol, &dopt, y, &c->st);
 	c->wall_s = now_s() - t_start;
 	if (rc == EMA_OK && c->harm_tb >= c->t_end)	/* ends at t1 */
 		memcpy(r.v_b, y + EMA_NDOF, sizeof r.v_b);
+	if (rc == EMA_OK)
+		memcpy(c->y_end, y, sizeof c->y_end);
 	c->ball_evals = ema_model_ball_evals(m);
 	if (rc)
 		goto fail;

@@ -49,6 +49,11 @@ typedef struct ema_case_opts {
 	int harm_augment;	/* quadrature with radau5: integrate the
 				   augmented system (its steps then differ
 				   from the plain run's; for measurements) */
+	/* start at t_start from the state y_start (co-moving) instead of
+	   t = 0 and the initial state of §9 (y_start NULL: the latter) */
+	double t_start;
+	const double *y_start;
+	int no_samples;		/* do not form the samples at n / f_s */
 	/* called now and then with the current time (may be NULL) */
 	void (*progress)(void *ctx, double t, double t_end);
 	void *progress_ctx;
@@ -70,6 +75,7 @@ typedef struct ema_case {
 	double wall_s;
 	double eq_force, eq_torque;	/* §9 residuals (N, N m) */
 	double y0[EMA_NSTATE];		/* initial state (co-moving) */
+	double y_end[EMA_NSTATE];	/* final state (on success) */
 	/* exact harmonics (§10) */
 	int harm_ok;
 	double harm_ta, harm_tb;

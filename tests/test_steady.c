@@ -1,0 +1,109 @@
+/* test_steady.c - steady-state detection (validation/run/ema_steady.c):
+ * on the paper case the detected steady state gives the exact harmonics
+ * within 1e-8 relative of the shipped MPFR harmonics
+ * (reference/solutions/harmonics-<case>.json, t_settle 0.25 s) with less
+ * settling than those 0.25 s; a diverging case fails with its message;
+ * the cap is a failure naming the change. */
+#include "ema_test.h"
+#include "ema_error.h"
+#include "ema_steady.h"
+
+#include <jansson.h>
+#include <string.h>
+
+static const char *const chans[8] = {
+	"x_s", "x_n", "y_s", "y_n", "z_s", "z_n", "theta_s", "theta_m"
+};
+
+static void check_case(const char *name)
+{
+	char path[4096], b[128];
+	json_error_t je;
+	json_t *j, *exact;
+	ema_params p;
+	ema_steady s;
+	double w = 0, settle_ref;
+
+	snprintf(path, sizeof path, "%s/reference/solutions/harmonics-%s.json",
+		 ema_test_src(), name);
+	j = json_load_file(path, 0, &je);
+	ck_assert_msg(j != NULL, "%s: %s", path, je.text);
+	exact = json_object_get(json_object_get(j, "harmonics"), "exact");
+	settle_ref = json_number_value(json_object_get(json_object_get(j, "harmonics"),
+						       "t_settle_s"));
+	ck_assert(exact && settle_ref == 0.25);
+	ema_params_default(&p);
+	snprintf(b, sizeof b, "model.fault=%s", strcmp(name, "faulty") ? "none" : "spall");
+	ck_assert_int_eq(ema_params_set(&p, b, "test"), 0);
+	ck_assert_int_eq(ema_params_set(&p, "solver.rtol=1e-12", "test"), 0);
+	ck_assert_msg(ema_steady_run(&p, NULL, &s) == 0, "%s", s.message);
+	for (int ch = 0; ch < 8; ch++)
+		for (int k = 0; k < 3; k++) {
+			double ref = json_number_value(json_array_get(
+				json_object_get(exact, chans[ch]), (size_t)k));
+			double e = fabs(s.c.P[ch][k] - ref) / fabs(ref);
+			ck_assert_msg(e <= 1e-8, "%s %s P%d: %.17g against the MPFR %.17g "
+				      "(%.3g relative)", name, chans[ch], k + 1,
+				      s.c.P[ch][k], ref, e);
+			if (e > w)
+				w = e;
+		}
+	fprintf(stderr, "%s: steady state after %d periods, settling %.6g s "
+		"(change %.3g <= %.3g): harmonics within %.3g of the MPFR reference\n",
+		name, s.periods, s.t_settle, s.change, s.tol, w);
+	ck_assert(s.change <= s.tol && s.periods >= 2);
+	ck_assert_msg(s.t_settle < settle_ref, "settling %.17g s", s.t_settle);
+	ck_assert_double_eq_tol(s.t_settle, (s.periods - 1) * s.c.d.T_b,
+				1e-12 * s.periods);
+	ema_case_free(&s.c);
+	json_decref(j);
+}
+
+START_TEST(paper_normal) { check_case("normal"); }
+END_TEST
+
+START_TEST(paper_faulty) { check_case("faulty"); }
+END_TEST
+
+START_TEST(diverging)
+{
+	ema_params p;
+	ema_steady s;
+
+	ema_params_default(&p);
+	ck_assert_int_eq(ema_params_set(&p, "model.profile=literal", "test"), 0);
+	ck_assert_int_eq(ema_steady_run(&p, NULL, &s), EMA_EDIVERGE);
+	ck_assert_int_eq(s.status, EMA_EDIVERGE);
+	ck_assert_msg(strstr(s.message, "physical range") != NULL, "%s", s.message);
+	ema_case_free(&s.c);
+}
+END_TEST
+
+START_TEST(cap)
+{
+	ema_params p;
+	ema_steady s;
+	ema_steady_opts o = { .max_periods = 2 };
+
+	ema_params_default(&p);
+	ck_assert_int_eq(ema_steady_run(&p, &o, &s), EMA_ENOCONV);
+	ck_assert_int_eq(s.periods, 2);
+	ck_assert_msg(strstr(s.message, "within 2 periods") != NULL, "%s", s.message);
+	ema_case_free(&s.c);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("steady");
+	TCase *tc = ema_tcase(s, "paper", 0, 120);
+	TCase *tm = ema_tcase(s, "failures", 1, 60);
+
+	tcase_add_test(tc, paper_normal);
+	tcase_add_test(tc, paper_faulty);
+	tcase_add_test(tm, diverging);
+	tcase_add_test(tm, cap);
+	return s;
+}
+
+EMA_TEST_MAIN()
