@@ -35,7 +35,9 @@ static void check_case(const char *name)
 	ema_params_default(&p);
 	snprintf(b, sizeof b, "model.fault=%s", strcmp(name, "faulty") ? "none" : "spall");
 	ck_assert_int_eq(ema_params_set(&p, b, "test"), 0);
-	ck_assert_int_eq(ema_params_set(&p, "solver.rtol=1e-12", "test"), 0);
+	/* rk45 at 1e-13: its own error on the smallest harmonic (z_s P1) is
+	 * then below 1e-8 (tests/test_harmonics_ref.c prints it per rtol) */
+	ck_assert_int_eq(ema_params_set(&p, "solver.rtol=1e-13", "test"), 0);
 	ck_assert_msg(ema_steady_run(&p, NULL, &s) == 0, "%s", s.message);
 	for (int ch = 0; ch < 8; ch++)
 		for (int k = 0; k < 3; k++) {
@@ -53,7 +55,8 @@ static void check_case(const char *name)
 		name, s.periods, s.t_settle, s.change, s.tol, w);
 	ck_assert(s.change <= s.tol && s.periods >= 2);
 	ck_assert_msg(s.t_settle < settle_ref, "settling %.17g s", s.t_settle);
-	ck_assert_double_eq_tol(s.t_settle, (s.periods - 1) * s.c.d.T_b,
+	ck_assert(s.t_phase > 0 && s.t_phase < s.c.d.T_b);
+	ck_assert_double_eq_tol(s.t_settle, s.t_phase + (s.periods - 1) * s.c.d.T_b,
 				1e-12 * s.periods);
 	ema_case_free(&s.c);
 	json_decref(j);

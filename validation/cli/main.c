@@ -16,6 +16,7 @@ static const struct {
 	{ "reference", cli_reference, "extended-precision (MPFR) certified reference solutions" },
 	{ "verify", cli_verify, "the verification report: orders, tolerances, u_num of every published number" },
 	{ "compare", cli_compare, "compare another implementation's results with a reference" },
+	{ "sweep", cli_sweep, "many cases (serial or under mpirun): FC maps over operating conditions" },
 };
 
 static void usage(FILE *f)

@@ -48,6 +48,39 @@ static void stats_add(ema_stats *s, const ema_stats *a, int first)
 		s->h_max_used = a->h_max_used;
 }
 
+/* The periods start at t_off + k T_b, t_off the middle of the longest gap
+ * between consecutive events in (0, T_b]: every event repeats each T_b,
+ * and a period boundary within rounding of an event time would make the
+ * driver step onto the event with a step of a few ulps (step-size
+ * underflow), so the boundaries stay as far from the events as can be. */
+static double quiet_phase(const ema_derived *d, enum ema_fault fault, double T)
+{
+	double prev = 0.0, best = 0.0, mid = 0.5 * T, first = -1.0;
+
+	for (int n = 0; n < 10000; n++) {
+		double e = ema_event_next(d, fault, prev, NULL);
+		if (!(e > prev))
+			break;
+		if (first < 0)
+			first = e;
+		if (e > T) {
+			/* the gap across T wraps to the one before the first event */
+			double gap = e - prev;
+			if (gap > best)
+				mid = fmod(prev + 0.5 * gap, T);
+			break;
+		}
+		if (e - prev > best && prev > 0.0) {
+			best = e - prev;
+			mid = prev + 0.5 * best;
+		}
+		prev = e;
+	}
+	if (!(mid > 0.0))
+		mid = 0.5 * (first > 0 ? first : T);
+	return mid;
+}
+
 static int fail(ema_steady *s, int rc)
 {
 	s->status = rc;
@@ -61,7 +94,7 @@ int ema_steady_run(const ema_params *p, const ema_steady_opts *o,
 	static const ema_steady_opts defaults;
 	ema_params q = *p;
 	ema_model *m = NULL;
-	double scale[EMA_NSTATE], y[EMA_NSTATE], t = 0.0, T, eta;
+	double scale[EMA_NSTATE], y[EMA_NSTATE], t = 0.0, T, eta, t_off;
 	int maxp, minp, rc;
 
 	if (!o)
@@ -75,7 +108,26 @@ int ema_steady_run(const ema_params *p, const ema_steady_opts *o,
 	ema_model_scales(m, scale);
 	T = 1.0 / ema_model_derived(m)->f_b;
 	eta = ema_model_derived(m)->eta;
+	t_off = quiet_phase(ema_model_derived(m), p->fault, T);
+	s->t_phase = t_off;
 	ema_model_free(m);
+	/* settle to t_off, far from every event (see quiet_phase) */
+	{
+		ema_case_opts co = { 0 };
+		co.no_samples = 1;
+		co.t_end = t_off;
+		rc = ema_case_run(&q, &co, &s->c);
+		stats_add(&s->st, &s->c.st, 1);
+		s->ball_evals += s->c.ball_evals;
+		s->wall_s += s->c.wall_s;
+		if (rc) {
+			s->status = rc;
+			snprintf(s->message, sizeof s->message, "%s", s->c.message);
+			return rc;
+		}
+		memcpy(y, s->c.y_end, sizeof y);
+		t = t_off;
+	}
 
 	for (int k = 1; k <= maxp; k++) {
 		ema_case_opts co = { 0 };
@@ -85,14 +137,13 @@ int ema_steady_run(const ema_params *p, const ema_steady_opts *o,
 		co.max_periods = 1;
 		co.no_samples = 1;
 		co.t_start = t;
-		co.y_start = k > 1 ? y : NULL;
+		co.y_start = y;
 		/* the window [t, t + T]: the case runner puts it at t_settle */
 		q.t_settle = t;
 		co.t_end = t + T;
-		if (k > 1)
-			ema_case_free(&s->c);
+		ema_case_free(&s->c);
 		rc = ema_case_run(&q, &co, &s->c);
-		stats_add(&s->st, &s->c.st, k == 1);
+		stats_add(&s->st, &s->c.st, 0);
 		s->ball_evals += s->c.ball_evals;
 		s->wall_s += s->c.wall_s;
 		s->periods = k;
@@ -116,7 +167,7 @@ int ema_steady_run(const ema_params *p, const ema_steady_opts *o,
 		if (k >= minp && change <= s->tol)
 			return EMA_OK;
 		memcpy(y, s->c.y_end, sizeof y);
-		t = s->c.t_end;
+		t = t_off + k * T;
 	}
 	return fail(s, EMA_ERROR(EMA_ENOCONV, "steady state: no periodic steady "
 				 "state within %d periods (%.6g s): the state change "

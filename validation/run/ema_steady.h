@@ -14,6 +14,9 @@
  * tol defaults to atol_scale * rtol, i.e. the change is below the
  * integrator's own absolute tolerance on every component.  The harmonics
  * reported are those of the converged period [t_settle, t_settle + T_b];
+ * the periods start at t_phase + k T_b, t_phase in (0, T_b) the middle of
+ * the longest gap between events (a boundary on an event would cost a
+ * step of a few ulps);
  * t_settle is the settling time used.  At most max_periods periods are
  * integrated; reaching the cap is a failure (EMA_ENOCONV) naming the last
  * change.
@@ -39,6 +42,7 @@ typedef struct ema_steady {
 	ema_case c;		/* the converged period's case (harmonics, K = 1) */
 	double tol;		/* the tolerance used */
 	int periods;		/* periods integrated, the converged one included */
+	double t_phase;		/* the periods start at t_phase + k T_b, s */
 	double t_settle;	/* start of the converged period, s */
 	double change;		/* its state change (scaled, as tol) */
 	ema_stats st;		/* work summed over every period */

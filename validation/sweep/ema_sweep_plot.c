@@ -1,0 +1,287 @@
+/* ema_sweep_plot.c - the figures of a sweep (gnuplot .dat + .gp + .svg in
+ * DIR/figures, as the report's figures, validation/output/ema_plot.h):
+ *   one varied numeric key (a grid): fc.svg, the FC of every channel
+ *     against it, and harmonics.svg, P1..P3 of both cases per channel;
+ *   two varied numeric keys (a grid): fc_map_<channel>.svg, a heat map of
+ *     the FC of every channel, the paper's operating point marked.
+ * Other designs get no figures.  The heat maps are written here (ema_plot
+ * draws xy panels and bar charts only), with ema_plot's conventions: the
+ * .dat and .gp atomically, gnuplot started by fork/execvp in the figure's
+ * directory with -e "emaref_output='<name>.svg.tmp.<pid>'", the SVG renamed
+ * into place only when gnuplot succeeded and the file is complete. */
+#include "ema_sweep.h"
+#include "ema_error.h"
+#include "ema_io.h"
+#include "ema_plot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+/* the paper's value of key slot k (the defaults, derived) */
+static double paper_value(const ema_sweep_design *d, int k)
+{
+	ema_params p;
+	ema_derived dd;
+
+	ema_params_default(&p);
+	if (ema_params_derive(&p, &dd) != EMA_OK)
+		return NAN;
+	return ema_param_value(&p, (size_t)d->index[k]);
+}
+
+/* "operation.speed_rpm" -> "operation.speed\\_rpm (rpm)" for gnuplot */
+static void axis_label(const ema_sweep_design *d, int k, char *buf, size_t n)
+{
+	const ema_param_desc *pd = ema_param_get((size_t)d->index[k]);
+	size_t w = 0;
+
+	for (const char *s = d->keys[k]; *s && w + 3 < n; s++) {
+		if (*s == '_')
+			buf[w++] = '\\';
+		buf[w++] = *s;
+	}
+	buf[w] = '\0';
+	if (pd && pd->unit && *pd->unit && strcmp(pd->unit, "-") != 0)
+		snprintf(buf + w, n - w, " (%s)", pd->unit);
+}
+
+static void chan_label(int ch, char *buf, size_t n)
+{
+	const char *s = ema_channel_names[ch], *u = strchr(s, '_');
+
+	snprintf(buf, n, "%.*s\\_%s", (int)(u - s), s, u + 1);
+}
+
+static int lines_figures(const char *dir, const ema_sweep_design *d,
+			 const ema_sweep_result *res)
+{
+	const size_t n = d->npoints;
+	double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y), xp = paper_value(d, 0);
+	char xl[256], cl[64], lab[64];
+	ema_plot *fig = NULL;
+	int rc;
+
+	if (!x || !y) {
+		free(x);
+		free(y);
+		return EMA_ERROR(EMA_ENOMEM, "sweep figures: out of memory");
+	}
+	for (size_t i = 0; i < n; i++)
+		x[i] = d->num[i];
+	axis_label(d, 0, xl, sizeof xl);
+	rc = ema_plot_create(&fig, "Fault characteristic FC (Eq. 34) of every channel",
+			     xl, "FC", 900, 450);
+	for (int ch = 0; !rc && ch < EMA_NDOF; ch++) {
+		for (size_t i = 0; i < n; i++)
+			y[i] = res[i].status ? NAN : res[i].fc[ch];
+		chan_label(ch, cl, sizeof cl);
+		rc = ema_plot_add_series(fig, 0, cl, x, y, n, EMA_PLOT_LINESPOINTS);
+	}
+	if (!rc && d->logscale[0])
+		rc = ema_plot_set_log(fig, 0, 1, 0);
+	if (!rc && isfinite(xp))
+		rc = ema_plot_add_vline(fig, 0, xp, "paper");
+	if (!rc)
+		rc = ema_plot_write(fig, dir, "fc");
+	ema_plot_free(fig);
+	fig = NULL;
+	if (!rc)
+		rc = ema_plot_create(&fig, "Exact harmonics P_1..P_3 of the acceleration, "
+				     "normal (solid) and faulty (dashed)", xl, NULL, 900, 0);
+	for (int ch = 0; !rc && ch < EMA_NDOF; ch++) {
+		int panel = 0;
+		chan_label(ch, cl, sizeof cl);
+		if (ch > 0) {
+			panel = ema_plot_add_panel(fig, cl, ch >= 6 ? "rad/s^2" : "m/s^2");
+			if (panel < 0) {
+				rc = panel;
+				break;
+			}
+		} else {
+			rc = ema_plot_add_command(fig, 0, "set label 1 'x\\_s' at graph 0.01, graph 0.92");
+		}
+		for (int c = 0; !rc && c < EMA_SWEEP_NCASE; c++)
+			for (int h = 0; !rc && h < EMA_NHARM; h++) {
+				for (size_t i = 0; i < n; i++)
+					y[i] = res[i].status ? NAN : res[i].cs[c].P[ch][h];
+				snprintf(lab, sizeof lab, "%s P_%d", ema_sweep_case_names[c], h + 1);
+				rc = ema_plot_add_series(fig, panel, ch == 0 ? lab : NULL, x, y, n,
+							 c ? EMA_PLOT_POINTS : EMA_PLOT_LINESPOINTS);
+			}
+		if (!rc)
+			rc = ema_plot_set_log(fig, panel, d->logscale[0], 1);
+		if (!rc && isfinite(xp))
+			rc = ema_plot_add_vline(fig, panel, xp, ch == 0 ? "paper" : NULL);
+	}
+	if (!rc)
+		rc = ema_plot_write(fig, dir, "harmonics");
+	ema_plot_free(fig);
+	free(x);
+	free(y);
+	return rc;
+}
+
+static int svg_complete(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	char buf[4096];
+	size_t n;
+	int head = 0, tail = 0;
+
+	if (!f)
+		return 0;
+	n = fread(buf, 1, sizeof buf - 1, f);
+	buf[n] = '\0';
+	head = !strncmp(buf, "<?xml", 5) || !strncmp(buf, "<svg", 4);
+	if (fseek(f, -(long)(n < 64 ? n : 64), SEEK_END) == 0) {
+		n = fread(buf, 1, 64, f);
+		buf[n] = '\0';
+		tail = strstr(buf, "</svg>") != NULL;
+	}
+	fclose(f);
+	return head && tail;
+}
+
+/* gnuplot name.gp in dir, output name.svg (see the top) */
+static int run_gnuplot(const char *dir, const char *name)
+{
+	char expr[600], gp[300], tmp[300], svg[8600], tmpath[8900];
+	const char *prog = getenv("EMAREF_GNUPLOT");
+	pid_t pid;
+	int st;
+
+	if (!prog || !*prog)
+		prog = "gnuplot";
+	snprintf(tmp, sizeof tmp, "%s.svg.tmp.%ld", name, (long)getpid());
+	snprintf(expr, sizeof expr, "emaref_output='%s'", tmp);
+	snprintf(gp, sizeof gp, "%s.gp", name);
+	snprintf(svg, sizeof svg, "%s/%s.svg", dir, name);
+	snprintf(tmpath, sizeof tmpath, "%s/%s", dir, tmp);
+	fflush(NULL);
+	pid = fork();
+	if (pid < 0)
+		return EMA_ERROR(EMA_EIO, "%s: cannot start gnuplot: %s", svg, strerror(errno));
+	if (pid == 0) {
+		char *argv[] = { (char *)prog, "-e", expr, gp, NULL };
+		int fd = open("/dev/null", O_WRONLY);
+		if (chdir(dir) != 0)
+			_exit(127);
+		if (fd >= 0)
+			dup2(fd, 1);
+		execvp(prog, argv);
+		_exit(127);
+	}
+	while (waitpid(pid, &st, 0) < 0)
+		if (errno != EINTR)
+			return EMA_ERROR(EMA_EIO, "%s: waitpid: %s", svg, strerror(errno));
+	if (!WIFEXITED(st) || WEXITSTATUS(st) != 0 || !svg_complete(tmpath)) {
+		unlink(tmpath);
+		unlink(svg);
+		return EMA_ERROR(EMA_EIO, "%s: gnuplot (%s) failed%s", svg, prog,
+				 WIFEXITED(st) && WEXITSTATUS(st) == 127 ?
+				 " (not installed?)" : "");
+	}
+	if (rename(tmpath, svg) != 0) {
+		unlink(tmpath);
+		return EMA_ERROR(EMA_EIO, "%s: rename: %s", svg, strerror(errno));
+	}
+	return EMA_OK;
+}
+
+static int heat_map(const char *dir, const ema_sweep_design *d,
+		    const ema_sweep_result *res, int ch)
+{
+	const size_t n0 = d->nval[0], n1 = d->nval[1];
+	char name[64], path[8600], xl[256], yl[256], cl[64];
+	double m = 0, xp = paper_value(d, 0), yp = paper_value(d, 1);
+	ema_out o;
+	int rc;
+
+	snprintf(name, sizeof name, "fc_map_%s", ema_channel_names[ch]);
+	chan_label(ch, cl, sizeof cl);
+	axis_label(d, 0, xl, sizeof xl);
+	axis_label(d, 1, yl, sizeof yl);
+	snprintf(path, sizeof path, "%s/%s.dat", dir, name);
+	if ((rc = ema_out_open(&o, path)))
+		return rc;
+	fprintf(o.f, "# FC of %s: %s, %s, fc (NaN: failed point)\n",
+		ema_channel_names[ch], d->keys[0], d->keys[1]);
+	for (size_t a = 0; a < n0; a++) {
+		for (size_t b = 0; b < n1; b++) {
+			size_t i = a * n1 + b;
+			double v = res[i].status ? NAN : res[i].fc[ch];
+			if (isfinite(v))
+				m = fmax(m, fabs(v));
+			fprintf(o.f, "%.17g %.17g ", d->num[2 * i], d->num[2 * i + 1]);
+			if (isfinite(v))
+				fprintf(o.f, "%.17g\n", v);
+			else
+				fprintf(o.f, "NaN\n");
+		}
+		fputc('\n', o.f);
+	}
+	if ((rc = ema_out_commit(&o))) {
+		ema_out_abort(&o);
+		return rc;
+	}
+	if (!(m > 0))
+		m = 1;
+	snprintf(path, sizeof path, "%s/%s.gp", dir, name);
+	if ((rc = ema_out_open(&o, path)))
+		return rc;
+	fprintf(o.f, "# %s.gp - written by emaref sweep; `gnuplot %s.gp` redraws %s.svg\n"
+		"set terminal svg size 800,600 dynamic enhanced font 'sans,11'\n"
+		"if (exists(\"emaref_output\")) { set output emaref_output } "
+		"else { set output '%s.svg' }\n"
+		"set title 'Fault characteristic FC (Eq. 34) of %s'\n"
+		"set xlabel '%s'\nset ylabel '%s'\nset cblabel 'FC'\n"
+		"set view map\nset pm3d map corners2color c1\n"
+		"set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
+		"set cbrange [%.17g:%.17g]\nset datafile missing 'NaN'\n"
+		"set key off\nset tics out\n",
+		name, name, name, name, cl, xl, yl, -m, m);
+	if (d->logscale[0])
+		fprintf(o.f, "set logscale x\n");
+	if (d->logscale[1])
+		fprintf(o.f, "set logscale y\n");
+	if (isfinite(xp) && isfinite(yp))
+		fprintf(o.f, "set label 1 'paper' at %.17g,%.17g,0 front point pt 7 ps 1.5 "
+			"lc rgb 'black' offset 1,0.5\n", xp, yp);
+	fprintf(o.f, "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
+		"splot '%s.dat' using 1:2:3 with pm3d, \\\n"
+		"      '%s.dat' using 1:2:(0) with points pt 1 ps 0.4 lc rgb '#555555'\n",
+		d->num[0], d->num[2 * (n0 - 1) * n1], d->num[1], d->num[2 * (n1 - 1) + 1],
+		name, name);
+	if ((rc = ema_out_commit(&o))) {
+		ema_out_abort(&o);
+		return rc;
+	}
+	return run_gnuplot(dir, name);
+}
+
+int ema_sweep_figures(const char *dir, const ema_sweep_design *d,
+		      const ema_sweep_settings *s, const ema_sweep_result *res)
+{
+	char fdir[4200];
+	int rc;
+
+	if (d->file[0] || (s->cases & 3) != 3 || d->nkeys > 2 ||
+	    !d->numeric[0] || (d->nkeys == 2 && !d->numeric[1]))
+		return EMA_OK;	/* no figure for this design (ema_sweep.h) */
+	if ((rc = ema_path_join(fdir, sizeof fdir, dir, "figures")) ||
+	    (rc = ema_mkdir_p(fdir)))
+		return rc;
+	if (d->nkeys == 1)
+		return d->npoints >= 2 ? lines_figures(fdir, d, res) : EMA_OK;
+	if (d->nval[0] < 2 || d->nval[1] < 2)
+		return EMA_OK;
+	for (int ch = 0; ch < EMA_NDOF; ch++)
+		if ((rc = heat_map(fdir, d, res, ch)))
+			return rc;
+	return EMA_OK;
+}
