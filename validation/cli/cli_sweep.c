@@ -136,6 +136,21 @@ static void poll_results(sweep_state *st, int block)
 
 static sweep_state *g_state;
 
+/* The rank before MPI_Init (from the launcher's environment), so that a
+ * bad design is reported once, by rank 0, without starting MPI. */
+static int env_rank(void)
+{
+	static const char *const vars[] = { "OMPI_COMM_WORLD_RANK", "PMI_RANK",
+					    "PMIX_RANK", "SLURM_PROCID" };
+
+	for (size_t i = 0; i < sizeof vars / sizeof vars[0]; i++) {
+		const char *v = getenv(vars[i]);
+		if (v && *v)
+			return atoi(v);
+	}
+	return 0;
+}
+
 /* after every period of rank 0's own points */
 static void on_period(void *ctx, int period, double change)
 {
@@ -166,8 +181,9 @@ static int parse_cases(const char *s, int *cases)
 }
 
 /* the whole sweep once MPI is up; returns the exit code of this rank */
-static int run(int argc, char **argv, int rank, int nranks)
+static int run(int argc, char **argv)
 {
+	int rank = env_rank(), nranks = 1;
 	cli_config cfg = { 0 };
 	ema_sweep_design d;
 	ema_sweep_settings set = { .cases = 3 };
@@ -185,15 +201,6 @@ static int run(int argc, char **argv, int rank, int nranks)
 
 	memset(&d, 0, sizeof d);
 	memset(&st, 0, sizeof st);
-	st.rank = rank;
-	st.nranks = nranks;
-	cmdlen = snprintf(command, sizeof command, "%semaref",
-			  nranks > 1 ? "mpirun -np N " : "");
-	if (nranks > 1)
-		cmdlen = snprintf(command, sizeof command, "mpirun -np %d emaref", nranks);
-	for (int i = 0; i < argc && cmdlen > 0 && (size_t)cmdlen < sizeof command; i++)
-		cmdlen += snprintf(command + cmdlen, sizeof command - (size_t)cmdlen,
-				   strpbrk(argv[i], " \t'\"") ? " '%s'" : " %s", argv[i]);
 	/* every rank parses and checks the same arguments; rank 0 speaks */
 	for (int i = 1; i < argc && !err; i++) {
 		int k = cli_config_option(&cfg, argc, argv, &i);
@@ -268,6 +275,22 @@ static int run(int argc, char **argv, int rank, int nranks)
 		ema_sweep_design_free(&d);
 		return rank ? ema_exit_code(rc) : cli_fail("sweep", rc);
 	}
+	/* the design is good: now MPI (a singleton when started alone) */
+	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
+		fprintf(stderr, "emaref sweep: MPI_Init failed\n");
+		ema_sweep_design_free(&d);
+		return 1;
+	}
+	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+	st.rank = rank;
+	st.nranks = nranks;
+	cmdlen = nranks > 1 ?
+		 snprintf(command, sizeof command, "mpirun -np %d emaref", nranks) :
+		 snprintf(command, sizeof command, "emaref");
+	for (int i = 0; i < argc && cmdlen > 0 && (size_t)cmdlen < sizeof command; i++)
+		cmdlen += snprintf(command + cmdlen, sizeof command - (size_t)cmdlen,
+				   strpbrk(argv[i], " \t'\"") ? " '%s'" : " %s", argv[i]);
 	set.steady.progress = on_period;
 	st.npoints = d.npoints;
 	/* rank 0: the journal and the to-do list */
@@ -307,7 +330,7 @@ static int run(int argc, char **argv, int rank, int nranks)
 		free(st.done);
 		ema_sweep_journal_close(&st.journal);
 		ema_sweep_design_free(&d);
-		return rank ? code : code;
+		return code;
 	}
 	if (rank != 0)
 		todo = malloc((size_t)(ntodo ? ntodo : 1) * sizeof *todo);
@@ -384,20 +407,11 @@ static int run(int argc, char **argv, int rank, int nranks)
 
 int cli_sweep(int argc, char **argv)
 {
-	int rank = 0, nranks = 1, code;
+	int code, up = 0;
 
-	for (int i = 1; i < argc; i++)
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			fputs(usage_text, stdout);
-			return 0;
-		}
-	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
-		fprintf(stderr, "emaref sweep: MPI_Init failed\n");
-		return 1;
-	}
-	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-	code = run(argc, argv, rank, nranks);
-	MPI_Finalize();
+	code = run(argc, argv);
+	MPI_Initialized(&up);
+	if (up)
+		MPI_Finalize();
 	return code;
 }

@@ -89,8 +89,14 @@ static int add_key(ema_sweep_design *d, const char *key, const char *origin,
 	if (idx < 0) {
 		/* the loader's message (unknown section or key, known keys) */
 		int rc = loader_error(key, *sample ? sample : "0", origin);
-		return rc != EMA_OK ? rc : EMA_ERROR(EMA_ECONFIG, "%s: unknown key %s",
-						     origin, key);
+		char msg[2048], *z;
+		if (rc == EMA_OK)
+			return EMA_ERROR(EMA_ECONFIG, "%s: unknown key %s", origin, key);
+		snprintf(msg, sizeof msg, "%s", ema_error_message());
+		/* no value yet: drop the placeholder from the loader's message */
+		if (!*sample && (z = strstr(msg, " = 0: ")))
+			memmove(z, z + 4, strlen(z + 4) + 1);
+		return EMA_ERROR(rc, "%s", msg);
 	}
 	k = d->nkeys++;
 	snprintf(d->keys[k], sizeof d->keys[k], "%s", key);
@@ -159,8 +165,13 @@ int ema_sweep_design_add_grid(ema_sweep_design *d, const char *spec)
 	*eq = '\0';
 	key = trim(buf);
 	rhs = trim(eq + 1);
-	if ((k = add_key(d, key, o, "")) < 0)
-		return k;
+	{
+		char sample[128];
+		size_t n = strcspn(rhs, ",:");
+		snprintf(sample, sizeof sample, "%.*s", (int)(n < 100 ? n : 100), rhs);
+		if ((k = add_key(d, key, o, trim(sample))) < 0)
+			return k;
+	}
 	snprintf(d->spec[k], sizeof d->spec[k], "%s", spec);
 	if (!*rhs)
 		return EMA_ERROR(EMA_ECONFIG, "--grid %s: empty value list (expected "
