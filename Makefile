@@ -6,6 +6,7 @@
 #   make sanitize   the suite built with ASan + UBSan
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
+#   make operating-map  the FC maps over speed, spall width, preload (MPI)
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
 
 PREFIX  ?= /usr/local
@@ -46,7 +47,7 @@ TEST_BIN = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIB      = $(BUILD)/libemaref.a
 PROG     = $(BUILD)/emaref
 
-.PHONY: all vectorcheck check memcheck sanitize bench report install uninstall clean
+.PHONY: all vectorcheck check memcheck sanitize bench report operating-map install uninstall clean
 .SECONDARY:
 
 all: $(PROG) $(LIB)
@@ -100,11 +101,21 @@ $(BUILD)/bench_emaref: $(BENCH_SRC) $(LIB) $(HEADERS) Makefile
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -o $@ $(BENCH_SRC) $(LIB) $(BENCH_LIBS) $(LIBS_ALL)
 
-bench: $(PROG) $(BUILD)/bench_emaref
+bench: $(PROG) $(BUILD)/bench_emaref $(BUILD)/perf_sweep
 	bash scripts/bench.sh $(PROG)
+	bash scripts/bench_sweep.sh $(PROG)
+
+# the sweep's per-point cost (scripts/bench_sweep.sh)
+$(BUILD)/perf_sweep: scripts/perf_sweep.c $(LIB) $(HEADERS) Makefile
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -o $@ scripts/perf_sweep.c $(LIB) $(LIBS_ALL)
 
 report: $(PROG)
 	$(PROG) report
+
+# the operating map of record (reports/operating-map/, emaref sweep over MPI)
+operating-map: $(PROG)
+	bash scripts/operating-map.sh $(PROG)
 
 install: $(PROG) $(LIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \

@@ -197,7 +197,7 @@ static int run(int argc, char **argv)
 	long *todo = NULL, ntodo = 0;
 	MPI_Win win;
 	long *counter = NULL;
-	double t_start = now_s();
+	double t_start = 0;
 
 	memset(&d, 0, sizeof d);
 	memset(&st, 0, sizeof st);
@@ -283,6 +283,7 @@ static int run(int argc, char **argv)
 	}
 	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+	t_start = now_s();	/* the sweep's wall time: MPI is up */
 	st.rank = rank;
 	st.nranks = nranks;
 	cmdlen = nranks > 1 ?

@@ -7,6 +7,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdint.h>
@@ -50,6 +51,18 @@ static int parse_number(const char *s, double *v)
 	errno = 0;
 	*v = strtod(s, &end);
 	return *end == '\0' && errno == 0 && isfinite(*v);
+}
+
+/* v, or its 15-digit rounding when that is within 4 ulp (0.00225 rather
+ * than 0.0022500000000000003 for a grid point) */
+static double tidy(double v)
+{
+	char buf[64];
+	double r;
+
+	snprintf(buf, sizeof buf, "%.15g", v);
+	r = strtod(buf, NULL);
+	return fabs(r - v) <= 4 * DBL_EPSILON * fabs(v) ? r : v;
 }
 
 /* The loader's message for key = text (from origin), which is known to be
@@ -253,6 +266,7 @@ int ema_sweep_design_add_grid(ema_sweep_design *d, const char *spec)
 				v = exp(log(lo) + (log(hi) - log(lo)) * u);
 			else
 				v = lo + (hi - lo) * u;
+			v = tidy(v);
 			ema_fmt_number(buf2, sizeof buf2, v);
 			if ((rc = push_value(d, k, norm_value(d, k, buf2, o))))
 				return rc;

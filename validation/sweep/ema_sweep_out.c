@@ -402,6 +402,30 @@ static int write_summary(const char *dir, const ema_sweep_design *d,
 		}
 	}
 	fprintf(o.f, "\n## FC by channel\n\n");
+	{
+		/* the paper's operating point, when it is a point of the design */
+		ema_params def;
+		ema_derived dd;
+		ema_params_default(&def);
+		ema_params_derive(&def, &dd);
+		for (size_t i = 0; i < d->npoints; i++) {
+			int same = 1;
+			for (size_t k = 0; k < nk && same; k++)
+				same = d->numeric[k] && d->num[i * nk + k] ==
+				       ema_param_value(&def, (size_t)d->index[k]);
+			if (!same)
+				continue;
+			where(d, i, buf, sizeof buf);
+			fprintf(o.f, "At the paper's operating point (%s): ", buf);
+			if (res[i].status)
+				fprintf(o.f, "failed (%s)", res[i].message);
+			for (size_t c = 0; !res[i].status && c < sizeof chans / sizeof chans[0]; c++)
+				fprintf(o.f, "%sFC(%s) = %.4g", c ? ", " : "",
+					ema_channel_names[chans[c]], res[i].fc[chans[c]]);
+			fprintf(o.f, "\n\n");
+			break;
+		}
+	}
 	for (size_t c = 0; c < sizeof chans / sizeof chans[0]; c++) {
 		int ch = chans[c];
 		size_t imax = (size_t)-1, imin = (size_t)-1, npos = 0, nneg = 0, nflip = 0,

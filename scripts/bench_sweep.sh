@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# bench_sweep.sh - the sweep's part of `make bench` (issue 12):
+#   1. the per-point cost at the paper's operating point (build/perf_sweep:
+#      fixed t_settle 0.25 s + 2 periods against the detected steady state),
+#      pinned to one core like scripts/bench.sh;
+#   2. the parallel efficiency of `emaref sweep` under mpirun at np = 2 on a
+#      grid of 16 points: T(1 rank) / (2 T(2 ranks)), from the sweeps' own
+#      wall times (sweep.json wall_time_s: MPI up to the last point
+#      journaled).
+#   bash scripts/bench_sweep.sh PROG
+set -euo pipefail
+if [ $# -lt 1 ]; then
+	echo "usage: bash scripts/bench_sweep.sh PROG" >&2
+	exit 2
+fi
+prog=$1
+perf="$(dirname "$prog")/perf_sweep"
+[ -x "$perf" ] || { echo "bench_sweep.sh: $perf not found; build it with make bench" >&2; exit 2; }
+echo
+echo "== emaref sweep (issue 12); load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
+pin=()
+if command -v taskset >/dev/null 2>&1 && taskset -c 0 true 2>/dev/null; then
+	pin=(taskset -c 0)
+fi
+${pin[@]+"${pin[@]}"} "$perf" -n "${SWEEP_BENCH_N:-5}"
+
+if ! command -v mpirun >/dev/null 2>&1; then
+	echo "parallel efficiency: mpirun not found (apt-get install openmpi-bin)"
+	exit 0
+fi
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+grid=(--grid operation.speed_rpm=150:195:4 --grid spall.width=0.0008:0.0011:4)
+root=()
+[ "$(id -u)" = 0 ] && root=(--allow-run-as-root)
+"$prog" sweep --quiet "${grid[@]}" --out "$tmp/np1"
+mpirun "${root[@]}" -np 2 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np2"
+wall() { sed -n 's/^  "wall_time_s": \([0-9.e+-]*\),*$/\1/p' "$1/sweep.json" | head -1; }
+t1=$(wall "$tmp/np1")
+t2=$(wall "$tmp/np2")
+cmp <(cut -d, -f1-62 "$tmp/np1/sweep.csv") <(cut -d, -f1-62 "$tmp/np2/sweep.csv") >/dev/null &&
+	same="identical results" || same="RESULTS DIFFER"
+awk -v t1="$t1" -v t2="$t2" -v same="$same" 'BEGIN {
+	e = t1 / (2 * t2);
+	printf "parallel efficiency at np = 2, 16 points: %.1f %% (1 rank %.3f s, 2 ranks %.3f s; %s); target >= 90 %%: %s\n",
+		100 * e, t1, t2, same, (e >= 0.9 ? "met" : "NOT met")
+}'
