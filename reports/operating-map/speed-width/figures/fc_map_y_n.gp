@@ -8,7 +8,7 @@ set cblabel 'FC'
 set view map
 set pm3d map corners2color c1
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-72.409246772538921:72.409246772538921]
+set cbrange [-73.22881755361945:73.22881755361945]
 set datafile missing 'NaN'
 set key off
 set tics out

@@ -8,7 +8,7 @@ set cblabel 'FC'
 set view map
 set pm3d map corners2color c1
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-72.409722048314194:72.409722048314194]
+set cbrange [-73.227538996731212:73.227538996731212]
 set datafile missing 'NaN'
 set key off
 set tics out

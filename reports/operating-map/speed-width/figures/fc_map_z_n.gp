@@ -8,7 +8,7 @@ set cblabel 'FC'
 set view map
 set pm3d map corners2color c1
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-1289.5729166108049:1289.5729166108049]
+set cbrange [-1289.5729181305978:1289.5729181305978]
 set datafile missing 'NaN'
 set key off
 set tics out

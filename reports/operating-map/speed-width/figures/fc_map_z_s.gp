@@ -8,7 +8,7 @@ set cblabel 'FC'
 set view map
 set pm3d map corners2color c1
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-1289.5787038387771:1289.5787038387771]
+set cbrange [-1289.5781685934398:1289.5781685934398]
 set datafile missing 'NaN'
 set key off
 set tics out
