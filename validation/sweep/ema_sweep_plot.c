@@ -193,12 +193,39 @@ static int run_gnuplot(const char *dir, const char *name)
 	return EMA_OK;
 }
 
+/* the cell edges of grid value j of n along key slot k: half-way to the
+ * neighbours (geometric for a log key), the ends mirrored */
+static void cell(const ema_sweep_design *d, int k, size_t j, size_t n,
+		 size_t stride, double *lo, double *hi)
+{
+	const int lg = d->logscale[k];
+	double v = d->num[j * stride * (size_t)d->nkeys + (size_t)k], a, b;
+
+	a = j > 0 ? d->num[(j - 1) * stride * (size_t)d->nkeys + (size_t)k] : NAN;
+	b = j + 1 < n ? d->num[(j + 1) * stride * (size_t)d->nkeys + (size_t)k] : NAN;
+	if (isnan(a))
+		a = lg ? v * v / b : 2 * v - b;
+	if (isnan(b))
+		b = lg ? v * v / a : 2 * v - a;
+	*lo = lg ? sqrt(a * v) : 0.5 * (a + v);
+	*hi = lg ? sqrt(v * b) : 0.5 * (v + b);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
 static int heat_map(const char *dir, const ema_sweep_design *d,
 		    const ema_sweep_result *res, int ch)
 {
 	const size_t n0 = d->nval[0], n1 = d->nval[1];
 	char name[64], path[8600], xl[256], yl[256], cl[64];
-	double m = 0, xp = paper_value(d, 0), yp = paper_value(d, 1);
+	double m = 0, xp = paper_value(d, 0), yp = paper_value(d, 1), *mag;
+	double x0, x1, y0, y1, t;
+	size_t nfin = 0, nfail = 0;
 	ema_out o;
 	int rc;
 
@@ -206,57 +233,86 @@ static int heat_map(const char *dir, const ema_sweep_design *d,
 	chan_label(ch, cl, sizeof cl);
 	axis_label(d, 0, xl, sizeof xl);
 	axis_label(d, 1, yl, sizeof yl);
+	/* colour range: +-(95th percentile of |FC|), so that a few extreme
+	 * points do not wash the map out (beyond it the colour saturates) */
+	mag = malloc(d->npoints * sizeof *mag);
+	if (!mag)
+		return EMA_ERROR(EMA_ENOMEM, "sweep figures: out of memory");
+	for (size_t i = 0; i < d->npoints; i++)
+		if (!res[i].status && isfinite(res[i].fc[ch]))
+			mag[nfin++] = fabs(res[i].fc[ch]);
+	if (nfin) {
+		qsort(mag, nfin, sizeof *mag, cmp_double);
+		m = mag[(size_t)floor(0.95 * (double)(nfin - 1))];
+	}
+	free(mag);
+	if (!(m > 0))
+		m = 1;
 	snprintf(path, sizeof path, "%s/%s.dat", dir, name);
 	if ((rc = ema_out_open(&o, path)))
 		return rc;
-	fprintf(o.f, "# FC of %s: %s, %s, fc (NaN: failed point)\n",
-		ema_channel_names[ch], d->keys[0], d->keys[1]);
-	for (size_t a = 0; a < n0; a++) {
-		for (size_t b = 0; b < n1; b++) {
-			size_t i = a * n1 + b;
-			double v = res[i].status ? NAN : res[i].fc[ch];
-			if (isfinite(v))
-				m = fmax(m, fabs(v));
-			fprintf(o.f, "%.17g %.17g ", d->num[2 * i], d->num[2 * i + 1]);
-			if (isfinite(v))
-				fprintf(o.f, "%.17g\n", v);
-			else
-				fprintf(o.f, "NaN\n");
-		}
-		fputc('\n', o.f);
+	fprintf(o.f, "# FC of %s per grid point, one cell each: %s, %s, cell x_lo, x_hi, "
+		"y_lo, y_hi, fc\n# index 0: the points that ran; index 1: the failed ones "
+		"(fc NaN)\n", ema_channel_names[ch], d->keys[0], d->keys[1]);
+	for (int pass = 0; pass < 2; pass++) {
+		size_t rows = 0;
+		if (pass)
+			fprintf(o.f, "\n\n");
+		for (size_t a = 0; a < n0; a++)
+			for (size_t b = 0; b < n1; b++) {
+				size_t i = a * n1 + b;
+				double v = res[i].status ? NAN : res[i].fc[ch];
+				if ((pass == 0) != (isfinite(v) != 0))
+					continue;
+				cell(d, 0, a, n0, n1, &x0, &x1);
+				cell(d, 1, b, n1, 1, &y0, &y1);
+				fprintf(o.f, "%.17g %.17g %.17g %.17g %.17g %.17g ",
+					d->num[2 * i], d->num[2 * i + 1], x0, x1, y0, y1);
+				if (isfinite(v))
+					fprintf(o.f, "%.17g\n", v);
+				else
+					fprintf(o.f, "NaN\n");
+				rows++;
+				nfail += pass;
+			}
+		if (!rows)	/* keep the block (gnuplot's index) */
+			fprintf(o.f, "NaN NaN NaN NaN NaN NaN NaN\n");
 	}
 	if ((rc = ema_out_commit(&o))) {
 		ema_out_abort(&o);
 		return rc;
 	}
-	if (!(m > 0))
-		m = 1;
 	snprintf(path, sizeof path, "%s/%s.gp", dir, name);
 	if ((rc = ema_out_open(&o, path)))
 		return rc;
 	fprintf(o.f, "# %s.gp - written by emaref sweep; `gnuplot %s.gp` redraws %s.svg\n"
-		"set terminal svg size 800,600 dynamic enhanced font 'sans,11'\n"
+		"set terminal svg size 860,620 dynamic enhanced font 'sans,11'\n"
 		"if (exists(\"emaref_output\")) { set output emaref_output } "
 		"else { set output '%s.svg' }\n"
-		"set title 'Fault characteristic FC (Eq. 34) of %s'\n"
+		"set title 'Fault characteristic FC (Eq. 34) of %s (colour saturates beyond "
+		"|FC| = %.3g; grey: failed point)'\n"
 		"set xlabel '%s'\nset ylabel '%s'\nset cblabel 'FC'\n"
-		"set view map\nset pm3d map corners2color c1\n"
 		"set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
 		"set cbrange [%.17g:%.17g]\nset datafile missing 'NaN'\n"
-		"set key off\nset tics out\n",
-		name, name, name, name, cl, xl, yl, -m, m);
+		"set key off\nset tics out\nset style fill solid 1.0 noborder\n",
+		name, name, name, name, cl, m, xl, yl, -m, m);
 	if (d->logscale[0])
 		fprintf(o.f, "set logscale x\n");
 	if (d->logscale[1])
 		fprintf(o.f, "set logscale y\n");
 	if (isfinite(xp) && isfinite(yp))
-		fprintf(o.f, "set label 1 'paper' at %.17g,%.17g,0 front point pt 7 ps 1.5 "
-			"lc rgb 'black' offset 1,0.5\n", xp, yp);
+		fprintf(o.f, "set label 1 'paper' at %.17g,%.17g front point pt 7 ps 1.5 "
+			"lc rgb 'black' offset 1,0.6\n", xp, yp);
+	cell(d, 0, 0, n0, n1, &x0, &t);
+	cell(d, 0, n0 - 1, n0, n1, &t, &x1);
+	cell(d, 1, 0, n1, 1, &y0, &t);
+	cell(d, 1, n1 - 1, n1, 1, &t, &y1);
 	fprintf(o.f, "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
-		"splot '%s.dat' using 1:2:3 with pm3d, \\\n"
-		"      '%s.dat' using 1:2:(0) with points pt 1 ps 0.4 lc rgb '#555555'\n",
-		d->num[0], d->num[2 * (n0 - 1) * n1], d->num[1], d->num[2 * (n1 - 1) + 1],
-		name, name);
+		"plot '%s.dat' index 0 using 1:2:3:4:5:6:7 with boxxyerror fc palette, \\\n"
+		"     '%s.dat' index 1 using 1:2:3:4:5:6 with boxxyerror fc rgb '#aaaaaa', \\\n"
+		"     '%s.dat' index 0 using 1:2 with points pt 1 ps 0.4 lc rgb '#555555'\n",
+		x0, x1, y0, y1, name, name, name);
+	(void)nfail;
 	if ((rc = ema_out_commit(&o))) {
 		ema_out_abort(&o);
 		return rc;
