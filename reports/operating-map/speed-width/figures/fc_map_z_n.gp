@@ -1,19 +1,19 @@
 # fc_map_z_n.gp - written by emaref sweep; `gnuplot fc_map_z_n.gp` redraws fc_map_z_n.svg
-set terminal svg size 800,600 dynamic enhanced font 'sans,11'
+set terminal svg size 860,620 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc_map_z_n.svg' }
-set title 'Fault characteristic FC (Eq. 34) of z\_n'
+set title 'Fault characteristic FC (Eq. 34) of z\_n (colour saturates beyond |FC| = 93.9; grey: failed point)'
 set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
 set cblabel 'FC'
-set view map
-set pm3d map corners2color c1
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-1289.5729181305978:1289.5729181305978]
+set cbrange [-93.942429334676035:93.942429334676035]
 set datafile missing 'NaN'
 set key off
 set tics out
-set label 1 'paper' at 180,0.001,0 front point pt 7 ps 1.5 lc rgb 'black' offset 1,0.5
-set xrange [60:600]
-set yrange [0.00025000000000000001:0.0025000000000000001]
-splot 'fc_map_z_n.dat' using 1:2:3 with pm3d, \
-      'fc_map_z_n.dat' using 1:2:(0) with points pt 1 ps 0.4 lc rgb '#555555'
+set style fill solid 1.0 noborder
+set label 1 'paper' at 180,0.001 front point pt 7 ps 1.5 lc rgb 'black' offset 1,0.6
+set xrange [45:615]
+set yrange [0.000125:0.0026250000000000002]
+plot 'fc_map_z_n.dat' index 0 using 1:2:3:4:5:6:7 with boxxyerror fc palette, \
+     'fc_map_z_n.dat' index 1 using 1:2:3:4:5:6 with boxxyerror fc rgb '#aaaaaa', \
+     'fc_map_z_n.dat' index 0 using 1:2 with points pt 1 ps 0.4 lc rgb '#555555'
