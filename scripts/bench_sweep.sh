@@ -38,10 +38,16 @@ mpirun "${root[@]}" -np 2 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np2"
 wall() { sed -n 's/^  "wall_time_s": \([0-9.e+-]*\),*$/\1/p' "$1/sweep.json" | head -1; }
 t1=$(wall "$tmp/np1")
 t2=$(wall "$tmp/np2")
+# the points' own wall times summed (sweep.json statistics.point_wall_s.sum)
+psum() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["statistics"]["point_wall_s"]["sum"])' "$1/sweep.json"; }
+p1=$(psum "$tmp/np1")
+p2=$(psum "$tmp/np2")
 cmp <(cut -d, -f1-62 "$tmp/np1/sweep.csv") <(cut -d, -f1-62 "$tmp/np2/sweep.csv") >/dev/null &&
 	same="identical results" || same="RESULTS DIFFER"
-awk -v t1="$t1" -v t2="$t2" -v same="$same" 'BEGIN {
+awk -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v same="$same" 'BEGIN {
 	e = t1 / (2 * t2);
 	printf "parallel efficiency at np = 2, 16 points: %.1f %% (1 rank %.3f s, 2 ranks %.3f s; %s); target >= 90 %%: %s\n",
 		100 * e, t1, t2, same, (e >= 0.9 ? "met" : "NOT met")
+	printf "  of which: load balance (sum of point times / (2 x wall)) %.1f %%; per-point time with 2 ranks / with 1 rank %.2f (above 1: the ranks slow each other or other jobs share the cores)\n",
+		100 * p2 / (2 * t2), p2 / p1
 }'

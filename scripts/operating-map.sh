@@ -20,6 +20,7 @@ if command -v mpirun >/dev/null 2>&1 && [ "$np" -gt 1 ]; then
 	[ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
 fi
 mkdir -p "$out"
+load=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')
 # a fresh map each time (the journals would resume an older one)
 rm -f "$out"/speed-width/sweep.journal "$out"/preload/sweep.journal
 "${launch[@]}" "$prog" sweep --quiet \
@@ -42,7 +43,8 @@ rm -f "$out"/speed-width/sweep.journal "$out"/preload/sweep.journal
 	echo "  [preload/figures/fc.svg](preload/figures/fc.svg) and"
 	echo "  [harmonics.svg](preload/figures/harmonics.svg), data [preload/sweep.csv](preload/sweep.csv)"
 	echo
-	echo "Machine: $(nproc 2>/dev/null || echo '?') cores ($(uname -m)); the wall times below are this machine's."
+	echo "Machine: $(nproc 2>/dev/null || echo '?') cores ($(uname -m)), load average $load before the"
+	echo "sweeps (the machine may be shared); the wall times below are this machine's."
 	echo
 	sed -e 's/^# Sweep summary/## Speed x spall width/' -e 's/^### /#### /' -e 's/^## /### /' -e 's/^### Speed x/## Speed x/' \
 		"$out/speed-width/summary.md"

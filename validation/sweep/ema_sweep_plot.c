@@ -171,8 +171,10 @@ static int run_gnuplot(const char *dir, const char *name)
 		int fd = open("/dev/null", O_WRONLY);
 		if (chdir(dir) != 0)
 			_exit(127);
-		if (fd >= 0)
+		if (fd >= 0) {	/* gnuplot's warnings (an empty block) are noise */
 			dup2(fd, 1);
+			dup2(fd, 2);
+		}
 		execvp(prog, argv);
 		_exit(127);
 	}
