@@ -96,6 +96,33 @@ START_TEST(cap)
 }
 END_TEST
 
+/* one period from a late start: (t0 + T) - t0 rounds below T_b there, and
+ * the period must still carry its harmonics (a sweep at 240 rpm lost
+ * points at t = 0.99 s to this before harm_one_period) */
+START_TEST(late_periods)
+{
+	ema_params p;
+	ema_case c0, c;
+	ema_case_opts o0 = { .no_samples = 1, .t_end = 0.01 };
+
+	ema_params_default(&p);
+	ck_assert_int_eq(ema_params_set(&p, "solver.rtol=1e-6", "test"), 0);
+	ck_assert_int_eq(ema_case_run(&p, &o0, &c0), 0);
+	for (int k = 0; k < 12; k++) {
+		ema_case_opts o = { .harmonics = 1, .max_periods = 1, .no_samples = 1,
+				    .harm_one_period = 1, .y_start = c0.y_end };
+		o.t_start = 0.9 + 0.0173 * k;
+		p.t_settle = o.t_start;
+		ck_assert_msg(ema_case_run(&p, &o, &c) == 0, "%s", c.message);
+		ck_assert_msg(c.harm_ok && c.harm_K == 1, "t0 = %.17g: no harmonics", o.t_start);
+		ck_assert(c.harm_ta == o.t_start && c.t_end == o.t_start + 1.0 / c.d.f_b);
+		ck_assert(c.harm_tb == c.t_end);
+		ema_case_free(&c);
+	}
+	ema_case_free(&c0);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("steady");
@@ -104,6 +131,7 @@ Suite *make_suite(void)
 
 	tcase_add_test(tc, paper_normal);
 	tcase_add_test(tc, paper_faulty);
+	tcase_add_test(tc, late_periods);
 	tcase_add_test(tm, diverging);
 	tcase_add_test(tm, cap);
 	return s;

@@ -529,7 +529,21 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 			goto fail;
 		}
 		ema_error_clear();
-		if (ema_harm_window(p->t_settle, c->t_end, c->d.T_b, &K, &ta,
+		if (o->harm_one_period && o->keep_samples) {
+			rc = EMA_ERROR(EMA_ECONFIG, "harmonics over one period from the "
+				       "start: the run's end follows from f_b, so the "
+				       "samples cannot be kept");
+			goto fail;
+		}
+		if (o->harm_one_period) {
+			/* not through ema_harm_window: (t0 + T) - t0 may round
+			 * below T_b by more than its tolerance at large t0 */
+			K = 1;
+			ta = dopt.t0;
+			c->t_end = dopt.t1 = ta + 1.0 / c->d.f_b;
+		}
+		if (o->harm_one_period ||
+		    ema_harm_window(p->t_settle, c->t_end, c->d.T_b, &K, &ta,
 				    &te) == EMA_OK) {
 			if (o->max_periods > 0 && K > o->max_periods)
 				K = o->max_periods;

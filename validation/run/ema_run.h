@@ -54,6 +54,9 @@ typedef struct ema_case_opts {
 	double t_start;
 	const double *y_start;
 	int no_samples;		/* do not form the samples at n / f_s */
+	int harm_one_period;	/* harmonics over exactly one period from the
+				   start, [t0, t0 + 1/f_b], which is then
+				   also the end (t_end ignored) */
 	/* called now and then with the current time (may be NULL) */
 	void (*progress)(void *ctx, double t, double t_end);
 	void *progress_ctx;

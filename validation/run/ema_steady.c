@@ -135,6 +135,7 @@ int ema_steady_run(const ema_params *p, const ema_steady_opts *o,
 
 		co.harmonics = 1;
 		co.max_periods = 1;
+		co.harm_one_period = 1;
 		co.no_samples = 1;
 		co.t_start = t;
 		co.y_start = y;

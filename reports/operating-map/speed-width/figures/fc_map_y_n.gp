@@ -1,12 +1,12 @@
 # fc_map_y_n.gp - written by emaref sweep; `gnuplot fc_map_y_n.gp` redraws fc_map_y_n.svg
 set terminal svg size 860,620 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc_map_y_n.svg' }
-set title 'Fault characteristic FC (Eq. 34) of y\_n (colour saturates beyond |FC| = 50.1; grey: failed point)'
+set title 'Fault characteristic FC (Eq. 34) of y\_n (colour saturates beyond |FC| = 11.5; grey: failed point)'
 set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
 set cblabel 'FC'
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-50.081058957836369:50.081058957836369]
+set cbrange [-11.490994433503333:11.490994433503333]
 set datafile missing 'NaN'
 set key off
 set tics out
