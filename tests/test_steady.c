@@ -104,14 +104,22 @@ START_TEST(late_periods)
 	ema_params p;
 	ema_case c0, c;
 	ema_case_opts o0 = { .no_samples = 1, .t_end = 0.01 };
+	ema_derived d;
 
 	ema_params_default(&p);
 	ck_assert_int_eq(ema_params_set(&p, "solver.rtol=1e-6", "test"), 0);
+	ck_assert_int_eq(ema_params_set(&p, "operation.speed_rpm=240", "test"), 0);
 	ck_assert_int_eq(ema_case_run(&p, &o0, &c0), 0);
+	{
+		ema_params q = p;
+		ck_assert_int_eq(ema_params_derive(&q, &d), 0);
+	}
 	for (int k = 0; k < 12; k++) {
 		ema_case_opts o = { .harmonics = 1, .max_periods = 1, .no_samples = 1,
 				    .harm_one_period = 1, .y_start = c0.y_end };
-		o.t_start = 0.9 + 0.0173 * k;
+		/* the first: a period start of the 240 rpm sweep that lost it */
+		o.t_start = 0.98854550827025212 + 0.0173 * k;
+		o.t_end = o.t_start + 1.0 / d.f_b;	/* what the option replaces */
 		p.t_settle = o.t_start;
 		ck_assert_msg(ema_case_run(&p, &o, &c) == 0, "%s", c.message);
 		ck_assert_msg(c.harm_ok && c.harm_K == 1, "t0 = %.17g: no harmonics", o.t_start);
