@@ -44,6 +44,21 @@ p1=$(psum "$tmp/np1")
 p2=$(psum "$tmp/np2")
 cmp <(cut -d, -f1-62 "$tmp/np1/sweep.csv") <(cut -d, -f1-62 "$tmp/np2/sweep.csv") >/dev/null &&
 	same="identical results" || same="RESULTS DIFFER"
+# control: what two independent processes get from this machine right now
+# (two copies of build/perf_sweep -n 1 at once against one alone: pure
+# computation, no MPI; another job sharing the cores lowers this, not the
+# sweep's hand-out)
+c0=$(date +%s.%N)
+"$perf" -n 1 >/dev/null
+c1=$(date +%s.%N)
+"$perf" -n 1 >/dev/null &
+"$perf" -n 1 >/dev/null
+wait
+c2=$(date +%s.%N)
+awk -v a="$c0" -v b="$c1" -v c="$c2" 'BEGIN {
+	printf "control: two independent runs of perf_sweep at once take %.3f s, one alone %.3f s: this machine now gives two processes %.1f %% of twice one\n",
+		c - b, b - a, 100 * (b - a) / (c - b)
+}'
 awk -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v same="$same" 'BEGIN {
 	e = t1 / (2 * t2);
 	printf "parallel efficiency at np = 2, 16 points: %.1f %% (1 rank %.3f s, 2 ranks %.3f s; %s); target >= 90 %%: %s\n",
