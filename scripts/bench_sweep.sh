@@ -3,7 +3,8 @@
 #   1. the per-point cost at the paper's operating point (build/perf_sweep:
 #      fixed t_settle 0.25 s + 2 periods against the detected steady state),
 #      pinned to one core like scripts/bench.sh;
-#   2. the parallel efficiency of `emaref sweep` under mpirun at np = 2 on a
+#   2. the parallel efficiency of `emaref sweep` under mpirun --bind-to none
+#      (a shared machine: see scripts/operating-map.sh) at np = 2 on a
 #      grid of 16 points: T(1 rank) / (2 T(2 ranks)), from the sweeps' own
 #      wall times (sweep.json wall_time_s: MPI up to the last point
 #      journaled).
@@ -34,7 +35,7 @@ grid=(--grid operation.speed_rpm=150:195:4 --grid spall.width=0.0008:0.0011:4)
 root=()
 [ "$(id -u)" = 0 ] && root=(--allow-run-as-root)
 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np1"
-mpirun "${root[@]}" -np 2 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np2"
+mpirun "${root[@]}" --bind-to none -np 2 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np2"
 wall() { sed -n 's/^  "wall_time_s": \([0-9.e+-]*\),*$/\1/p' "$1/sweep.json" | head -1; }
 t1=$(wall "$tmp/np1")
 t2=$(wall "$tmp/np2")

@@ -17,7 +17,10 @@ out=reports/operating-map
 np=${EMAREF_NP:-$(nproc 2>/dev/null || echo 2)}
 launch=()
 if command -v mpirun >/dev/null 2>&1 && [ "$np" -gt 1 ]; then
-	launch=(mpirun -np "$np")
+	# --bind-to none: on a shared machine a rank pinned to a busy core cannot
+	# move to an idler one (on a cluster node of its own the default binding
+	# is right)
+	launch=(mpirun --bind-to none -np "$np")
 	[ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
 fi
 mkdir -p "$out"
