@@ -517,11 +517,11 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 	r.ybuf = ybuf;
 	r.fbuf = fbuf;
 	memset(&dopt, 0, sizeof dopt);
-	dopt.t0 = 0.0;
+	dopt.t0 = o->y_start ? o->t_start : 0.0;
 	dopt.t1 = c->t_end;
 	dopt.fixed = c->fixed;
 	dopt.fixed_h = c->h_fixed;
-	dopt.sample_rate = p->sample_rate;
+	dopt.sample_rate = o->no_samples ? 0.0 : p->sample_rate;
 	dopt.on_sample = on_sample;
 	dopt.on_step = on_step;
 	dopt.on_stop = on_stop;
@@ -546,7 +546,21 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 			goto fail;
 		}
 		ema_error_clear();
-		if (ema_harm_window(p->t_settle, c->t_end, c->d.T_b, &K, &ta,
+		if (o->harm_one_period && o->keep_samples) {
+			rc = EMA_ERROR(EMA_ECONFIG, "harmonics over one period from the "
+				       "start: the run's end follows from f_b, so the "
+				       "samples cannot be kept");
+			goto fail;
+		}
+		if (o->harm_one_period) {
+			/* not through ema_harm_window: (t0 + T) - t0 may round
+			 * below T_b by more than its tolerance at large t0 */
+			K = 1;
+			ta = dopt.t0;
+			c->t_end = dopt.t1 = ta + 1.0 / c->d.f_b;
+		}
+		if (o->harm_one_period ||
+		    ema_harm_window(p->t_settle, c->t_end, c->d.T_b, &K, &ta,
 				    &te) == EMA_OK) {
 			if (o->max_periods > 0 && K > o->max_periods)
 				K = o->max_periods;
@@ -591,19 +605,24 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 			tol.atol = qatol;
 		}
 	}
-	if ((rc = ema_model_initial(m, c->y0)))
+	if (o->y_start)
+		memcpy(c->y0, o->y_start, sizeof c->y0);
+	else if ((rc = ema_model_initial(m, c->y0)))
 		goto fail;
-	ema_model_residual(m, &c->eq_force, &c->eq_torque);
+	else
+		ema_model_residual(m, &c->eq_force, &c->eq_torque);
 	memset(y, 0, sizeof y);		/* Q = 0 */
 	memcpy(y, c->y0, sizeof c->y0);
 	memcpy(ybuf, y, sizeof ybuf);
-	if (c->harm_ta <= 0.0)	/* the window starts at t0 */
+	if (c->harm_ta <= dopt.t0)	/* the window starts at t0 */
 		memcpy(r.v_a, y + EMA_NDOF, sizeof r.v_a);
 	t_start = now_s();
 	rc = ema_drive(type, sys, &tol, &dopt, y, &c->st);
 	c->wall_s = now_s() - t_start;
 	if (rc == EMA_OK && c->harm_tb >= c->t_end)	/* ends at t1 */
 		memcpy(r.v_b, y + EMA_NDOF, sizeof r.v_b);
+	if (rc == EMA_OK)
+		memcpy(c->y_end, y, sizeof c->y_end);
 	c->ball_evals = ema_model_ball_evals(m);
 	if (rc)
 		goto fail;
