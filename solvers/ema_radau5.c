@@ -35,8 +35,9 @@
  * decimals (tests/test_radau5.c compares it with R5's decimals).
  *
  * Departures from [R5], all deliberate:
- *   - tolerances: the map rtol -> 0.1 rtol^(2/3) of [R5] is kept (see
- *     ema_radau5.h); the error norm uses the scale atol + rtol max(|y0|,
+ *   - tolerances: [R5]'s map rtol -> 0.1 rtol^(2/3) is dropped, the
+ *     error estimate is held to the user's (rtol, atol) as given (see
+ *     ema_radau5.h for the measurement behind this); the error norm uses the scale atol + rtol max(|y0|,
  *     |y1|) of ema_ode.h instead of [R5]'s atol + rtol |y0| (the Newton
  *     norm keeps |y0|, y1 being unknown there);
  *   - the unit roundoff is DBL_EPSILON (R5's default UROUND is 1e-16);
@@ -201,7 +202,7 @@ void ema_radau_coefficients(ema_radau_coef *k)
 
 double ema_radau_internal_rtol(double rtol)
 {
-	return 0.1 * pow(rtol, 2.0 / 3.0);
+	return rtol;
 }
 
 double ema_radau_internal_atol(double atol, double rtol)

@@ -9,14 +9,25 @@
  * and the collocation polynomial as dense output.  The Jacobian is
  * sys->jac when the system provides one, else forward differences.
  *
- * Tolerance convention.  As in RADAU5, the user's tolerances are not used
- * as given: the error estimate is of order 3 (h^4 locally) while the
- * solution is of order 5, so RADAU5 tightens rtol to
- * ema_radau_internal_rtol(rtol) = 0.1 rtol^(2/3) and scales atol by the
- * same factor (ema_radau_internal_atol), keeping atol/rtol.  Every
- * comparison of radau5 with another integrator "at the same tolerance"
- * passes the same (rtol, atol) to both and lets radau5 apply this map; say
- * so where such a comparison is reported.
+ * Tolerance convention (issue 10).  RADAU5 does not use the user's
+ * tolerances as given: its error estimate is of order 3 (h^4 locally)
+ * while the solution is of order 5, and it tightens rtol to
+ * 0.1 rtol^(2/3).  Measured on the paper case against the shipped MPFR
+ * reference (largest |d|/RMS of the 8 accelerations, `emaref verify`
+ * section 2; the filter and Newton variants with temporary builds, see
+ * the issue-10 report), that map makes the
+ * error fall like rtol^0.7 and leaves it 7 to 110 times that of rk45 at
+ * rtol 1e-8 .. 1e-12 (1.0e-4 .. 1.6e-7 against 1.4e-5 .. 1.4e-9).  The
+ * stiff filter of HW (8.20) is not the cause (the unfiltered estimate
+ * h/gamma (f0 + sum dd_i z_i / h) gives the same errors within 30 %), nor
+ * is the Newton stopping rule (fnewt / 1000: within a factor 1.4), nor a
+ * step cap (none is set; h stays below 1.1e-3 s).  With the error estimate held
+ * to (rtol, atol) as given the error falls like rtol^1.07 and is 2 to 14
+ * times below rk45's from 1e-6 to 1e-12 (1.0e-10 at 1e-12), at about
+ * three times rk45's right-hand sides at 1e-12.  So
+ * ema_radau_internal_rtol(rtol) = rtol now and
+ * ema_radau_internal_atol(atol, rtol) = atol; both remain so that every
+ * report states the tolerance the estimate is held to.
  *
  * Ownership: type->alloc allocates the whole workspace (GSL matrices and
  * permutations included); type->free (NULL accepted) releases it.  The
@@ -29,8 +40,9 @@
 
 extern const ema_stepper_type ema_radau5_type;
 
-/* The tolerance map of RADAU5: 0.1 * rtol^(2/3), for rtol > 10 DBL_EPSILON
- * (the step rejects smaller rtol with EMA_ECONFIG). */
+/* The tolerance the error estimate is held to: rtol itself (RADAU5's
+ * 0.1 rtol^(2/3) dropped, see above), for rtol > 10 DBL_EPSILON (the step
+ * rejects smaller rtol with EMA_ECONFIG). */
 double ema_radau_internal_rtol(double rtol);
 /* atol * ema_radau_internal_rtol(rtol) / rtol: the internal absolute
  * tolerance, keeping the user's ratio atol/rtol. */

@@ -164,12 +164,11 @@ START_TEST(coefficients)
 		      8 * DBL_EPSILON);
 	ck_assert_rel(2 * k.alpha * k.gamma + k.alpha * k.alpha + k.beta * k.beta,
 		      36.0, 8 * DBL_EPSILON);
-	/* the tolerance map */
-	/* the map: pow(rtol, 2/3) with 2/3 rounded amplifies the rounding by
-	 * |ln rtol| (about 21 at 1e-9), hence 64 eps */
-	ck_assert_rel(ema_radau_internal_rtol(1e-6), 1e-5, 64 * DBL_EPSILON);
-	ck_assert_rel(ema_radau_internal_rtol(1e-9), 1e-7, 64 * DBL_EPSILON);
-	ck_assert_rel(ema_radau_internal_atol(1e-8, 1e-6), 1e-7, 64 * DBL_EPSILON);
+	/* the tolerance map: the identity (RADAU5's 0.1 rtol^(2/3) dropped,
+	 * issue 10, ema_radau5.h) */
+	ck_assert(ema_radau_internal_rtol(1e-6) == 1e-6);
+	ck_assert(ema_radau_internal_rtol(1e-9) == 1e-9);
+	ck_assert(ema_radau_internal_atol(1e-8, 1e-6) == 1e-8);
 }
 END_TEST
 
@@ -563,8 +562,9 @@ START_TEST(stiff_vdp)
 		ck_assert_uint_gt(c.jac, 0);
 		/* far fewer steps than an explicit method: the stability
 		 * bound |h lambda| <= 3.3 of DOPRI5 with |lambda| ~ 1e6
-		 * alone needs > 2e5 steps on [0, 2] */
-		ck_assert_uint_lt(st.steps, 2000);
+		 * alone needs > 2e5 steps on [0, 2]; 2739 at rtol 1e-8
+		 * since the estimate is held to rtol itself (issue 10) */
+		ck_assert_uint_lt(st.steps, 4000);
 	}
 
 	/* finite-difference Jacobian: same accuracy at rtol 1e-6 */

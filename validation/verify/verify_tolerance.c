@@ -43,7 +43,7 @@ int ema_vf_section_tolerance(vctx *v, json_t *out, json_t *jwp)
 	ema_vf_say(v, "tolerance proportionality and work-precision");
 	ema_doc_h2(v->doc, "2. Tolerance proportionality");
 	ema_doc_p(v->doc, "Error of rk45 and radau5 against the shipped MPFR reference solution `%s` over its window [0, %.6g s) (the paper case, normal): "
-		  "the largest max|d|/RMS over the 8 acceleration channels at the 25.6 kHz samples (`emaref compare`). radau5 maps rtol to 0.1 rtol^(2/3) internally (as RADAU5); "
+		  "the largest max|d|/RMS over the 8 acceleration channels at the 25.6 kHz samples (`emaref compare`). radau5 holds its error estimate to the given (rtol, atol), without RADAU5's map to 0.1 rtol^(2/3) (ema_radau5.h: with it the error fell like rtol^0.7 and was 7 to 110 times rk45's); "
 		  "both are given the same (rtol, atol). Asserted: the error does not grow as rtol falls (each at most %.1f times the previous).",
 		  v->o->reference, window, PROP_SLACK);
 	tb = ema_doc_table(v->doc, 6, "Error against rtol (work: median of repeated runs)");
@@ -124,7 +124,7 @@ int ema_vf_section_tolerance(vctx *v, json_t *out, json_t *jwp)
 			"wall_time_s_median", ema_vf_jarr(Wt[s], nt), "slope", ema_vf_jnum(slope), "monotone", mono,
 			"repeats", reps));
 		ema_table_note(tb, "%s: slope of log error against log rtol %.3f (%s)", methods[s], slope,
-			       s ? "2/3 expected: radau5's internal tolerance is 0.1 rtol^(2/3)" : "1 = proportional");
+			       "1 = proportional");
 	}
 	{
 		char f[4300];
