@@ -87,6 +87,7 @@
 #include "ema_run.h"
 #include "ema_error.h"
 #include "ema_harm.h"
+#include "ema_jitter.h"
 
 #include <float.h>
 #include <math.h>
@@ -456,6 +457,7 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	double ybuf[EMA_QUAD_DIM], fbuf[EMA_QUAD_DIM], qatol[EMA_QUAD_DIM];
 	double y[EMA_QUAD_DIM];
 	ema_model *m = NULL;
+	ema_jitter jit = { 0 };
 	int rc;
 
 	memset(c, 0, sizeof *c);
@@ -482,6 +484,11 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	tol.rtol = c->rtol;
 	tol.atol = c->atol;
 	sys = ema_model_system(m);
+	if (o->jitter_ulps > 0) {	/* the rounding-floor measurement */
+		if ((rc = ema_jitter_init(&jit, sys, o->jitter_ulps, o->jitter_seed)))
+			goto fail;
+		sys = &jit.sys;
+	}
 
 	if (o->keep_samples) {
 		size_t n = (size_t)ceil(c->t_end * p->sample_rate) + 2;
@@ -607,6 +614,7 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 		c->harm_ok = 1;
 	}
 	ema_harm_free(r.harm);
+	ema_jitter_free(&jit);
 	ema_model_free(m);
 	return EMA_OK;
 fail:
@@ -615,6 +623,7 @@ fail:
 	if (m)
 		c->ball_evals = ema_model_ball_evals(m);
 	ema_harm_free(r.harm);
+	ema_jitter_free(&jit);
 	ema_model_free(m);
 	return rc;
 }

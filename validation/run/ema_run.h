@@ -49,6 +49,12 @@ typedef struct ema_case_opts {
 	int harm_augment;	/* quadrature with radau5: integrate the
 				   augmented system (its steps then differ
 				   from the plain run's; for measurements) */
+	/* > 0: the right-hand side sees its state perturbed by up to this
+	 * many units in the last place, pseudo-random from jitter_seed
+	 * (ema_jitter.h): reruns with different seeds measure the rounding
+	 * floor of the results (issue 10).  0: the plain run. */
+	double jitter_ulps;
+	unsigned long jitter_seed;
 	/* called now and then with the current time (may be NULL) */
 	void (*progress)(void *ctx, double t, double t_end);
 	void *progress_ctx;

@@ -77,11 +77,13 @@ int ema_verify_run(const ema_verify_opts *o, ema_verify_summary *s)
 	}
 	{
 		json_t *a = json_array(), *b = json_array(), *c = json_array(), *d = json_array();
+		json_t *e = json_array();
 		json_object_set_new(v.j, "solution_verification", a);
 		json_object_set_new(v.j, "paper_setup", b);
 		json_object_set_new(v.j, "agreement", c);
+		json_object_set_new(v.j, "coverage", e);
 		json_object_set_new(v.j, "summary", d);
-		if ((rc = ema_vf_section_published(&v, a, b, c, d)))
+		if ((rc = ema_vf_section_published(&v, a, b, c, e, d)))
 			goto out;
 	}
 	s->wall_s = ema_vf_now() - t0;

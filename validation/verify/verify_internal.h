@@ -13,8 +13,9 @@
  *   verify_tolerance.c   2, 3. tolerance proportionality, work-precision
  *   verify_quantities.c  the published quantities of a run, GCI, the MPFR
  *                        harmonics
- *   verify_published.c   4-7. solution verification, the paper's setup,
- *                        the agreement matrix, the summary
+ *   verify_published.c   4, 5, 7. solution verification, the paper's
+ *                        setup, the summary
+ *   verify_agreement.c   6. coverage of u_num and the agreement matrix
  *
  * Ownership: nothing is returned that the caller must free, except the
  * ema_case filled by ema_vf_run_case (ema_case_free).
@@ -70,14 +71,17 @@ void ema_vf_plot_loglog(vctx *v, const char *name, const char *title, const char
 			const char *yl, int nser, const char *const *labels,
 			const double *x, const double *y, const int *n, int stride);
 /* ema_case_run of p0 with method, rtol, fault (0 none, 1 spall), t_end,
- * max_periods and whether the samples are kept; the exact harmonics on */
+ * max_periods, whether the samples are kept and the rhs jitter (ulps and
+ * seed, ema_jitter.h; 0: plain run); the exact harmonics on */
 int ema_vf_run_case(const ema_params *p0, const char *method, double rtol, int fault,
-		    double t_end, int max_periods, int samples, ema_case *c);
+		    double t_end, int max_periods, int samples, double jitter, unsigned long seed,
+		    ema_case *c);
 
 /* ---- sections ---- */
 int ema_vf_section_order(vctx *v, json_t *out);
 int ema_vf_section_tolerance(vctx *v, json_t *out, json_t *jwp);
-int ema_vf_section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagree, json_t *jsum);
+int ema_vf_section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagree, json_t *jcov,
+			     json_t *jsum);
 
 /* ---- verify_rk8pd.c ---- */
 int ema_vf_run_rk8pd(const ema_params *p, double t_end, const char *csv, unsigned long *nrhs,
@@ -95,11 +99,24 @@ typedef struct qset {
 void ema_vf_qname(int q, char *buf, size_t n);
 int ema_vf_quantities(vctx *v, const char *method, double rtol, double t_end, int K, qset *Q,
 		      double *work);
-double ema_vf_u_round(double q, double work);
+/* the same with the rhs jitter of ema_jitter.h (ulps, seed) */
+int ema_vf_quantities_jit(vctx *v, const char *method, double rtol, double t_end, int K,
+			  double ulps, unsigned long seed, qset *Q, double *work);
+/* The measured rounding floor of the quantities Q0 of (method, rtol,
+ * t_end, K): EMA_JITTER_RUNS reruns with the right-hand side's state
+ * jittered by EMA_JITTER_ULPS ulps (seeds 1, 2, ...), per quantity
+ * ema_jitter_floor() of the reruns against Q0: R for the exact harmonics
+ * and FC, Rf for the FFT peaks. */
+int ema_vf_floor(vctx *v, const char *method, double rtol, double t_end, int K, const qset *Q0,
+		 double *R, double *Rf);
 /* How u_num was formed (ema_vf_gci()). */
 enum { GCI_OBSERVED, GCI_FAST, GCI_SLOW, GCI_OSC };
 extern const char *const ema_vf_gci_how[];
 void ema_vf_gci(const double *f, int n, double r, double *p, double *fext, double *u, int *how);
 int ema_vf_mp_harmonics(vctx *v, qset *Q, double *u, double *ts, int *K);
+
+/* ---- verify_agreement.c ---- */
+int ema_vf_section_agreement(vctx *v, const qset *MP, const double *ump, int have_mp, double mp_ts,
+			     int mp_K, json_t *jagree, json_t *jcov);
 
 #endif

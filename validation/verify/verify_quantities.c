@@ -5,6 +5,7 @@
 #include "verify_internal.h"
 
 #include "ema_error.h"
+#include "ema_jitter.h"
 #include "ema_results.h"
 #include "ema_spec.h"
 
@@ -25,6 +26,38 @@ void ema_vf_qname(int q, char *buf, size_t n)
 int ema_vf_quantities(vctx *v, const char *method, double rtol, double t_end, int K, qset *Q,
 		      double *work)
 {
+	return ema_vf_quantities_jit(v, method, rtol, t_end, K, 0, 0, Q, work);
+}
+
+int ema_vf_floor(vctx *v, const char *method, double rtol, double t_end, int K, const qset *Q0,
+		 double *R, double *Rf)
+{
+	double x[EMA_JITTER_RUNS][NQ_ALL], y[EMA_JITTER_RUNS][NQ_ALL], work;
+	qset Q;
+	int rc;
+
+	for (int k = 0; k < EMA_JITTER_RUNS; k++) {
+		if ((rc = ema_vf_quantities_jit(v, method, rtol, t_end, K, EMA_JITTER_ULPS,
+						(unsigned long)k + 1, &Q, &work)))
+			return rc;
+		memcpy(x[k], Q.exact, sizeof x[k]);
+		memcpy(y[k], Q.fft, sizeof y[k]);
+	}
+	for (int q = 0; q < NQ_ALL; q++) {
+		double a[EMA_JITTER_RUNS], b[EMA_JITTER_RUNS];
+		for (int k = 0; k < EMA_JITTER_RUNS; k++) {
+			a[k] = x[k][q];
+			b[k] = y[k][q];
+		}
+		R[q] = ema_jitter_floor(Q0->exact[q], a, EMA_JITTER_RUNS);
+		Rf[q] = ema_jitter_floor(Q0->fft[q], b, EMA_JITTER_RUNS);
+	}
+	return 0;
+}
+
+int ema_vf_quantities_jit(vctx *v, const char *method, double rtol, double t_end, int K,
+			  double ulps, unsigned long seed, qset *Q, double *work)
+{
 	ema_case c[2];
 	int rc;
 
@@ -32,7 +65,7 @@ int ema_vf_quantities(vctx *v, const char *method, double rtol, double t_end, in
 	for (int f = 0; f < 2; f++) {
 		double P[EMA_NDOF][EMA_NHARM];
 		ema_fft_opts fo = { EMA_SPEC_RECT, 2.0, v->p.t_settle };
-		if ((rc = ema_vf_run_case(&v->p, method, rtol, f, t_end, K, 1, &c[f])) ||
+		if ((rc = ema_vf_run_case(&v->p, method, rtol, f, t_end, K, 1, ulps, seed, &c[f])) ||
 		    (rc = c[f].harm_ok ? 0 : EMA_ERROR(EMA_ECONFIG, "no exact harmonics (t_end too short)")) ||
 		    (rc = ema_case_fft(&c[f], &fo, P, NULL))) {
 			ema_case_free(&c[f]);
@@ -71,17 +104,6 @@ int ema_vf_quantities(vctx *v, const char *method, double rtol, double t_end, in
 	ema_case_free(&c[0]);
 	ema_case_free(&c[1]);
 	return 0;
-}
-
-/* The rounding floor of a double-precision quantity accumulated over a
- * run of `work` right-hand-side evaluations: rounding errors of the
- * quadrature and of every step add like a random walk, DBL_EPSILON
- * sqrt(work) |Q| (about 3e-13 relative for a 10 s case; measured errors of
- * the finest rk45 levels against the MPFR harmonics are 1e-13).  It is
- * added to every GCI, which cannot see rounding. */
-double ema_vf_u_round(double q, double work)
-{
-	return DBL_EPSILON * sqrt(fmax(work, 1.0)) * fabs(q);
 }
 
 /* How u_num was formed (ema_vf_gci()). */

@@ -69,7 +69,7 @@ int ema_vf_section_tolerance(vctx *v, json_t *out, json_t *jwp)
 				R[s][k] = (double)nrhs;
 			}
 			for (int r = 0; s < 2 && r < reps && r < 16; r++) {
-				rc = ema_vf_run_case(&v->p, methods[s], rt[k], 0, window, 0, r == 0, &c);
+				rc = ema_vf_run_case(&v->p, methods[s], rt[k], 0, window, 0, r == 0, 0, 0, &c);
 				wall[r] = c.wall_s;
 				if (rc) {
 					ema_case_free(&c);

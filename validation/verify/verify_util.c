@@ -90,7 +90,8 @@ void ema_vf_plot_loglog(vctx *v, const char *name, const char *title, const char
 }
 
 int ema_vf_run_case(const ema_params *p0, const char *method, double rtol, int fault,
-		    double t_end, int max_periods, int samples, ema_case *c)
+		    double t_end, int max_periods, int samples, double jitter, unsigned long seed,
+		    ema_case *c)
 {
 	ema_params p = *p0;
 	ema_case_opts o = { 0 };
@@ -104,6 +105,8 @@ int ema_vf_run_case(const ema_params *p0, const char *method, double rtol, int f
 	o.keep_samples = samples;
 	o.harmonics = 1;
 	o.max_periods = max_periods;
+	o.jitter_ulps = jitter;
+	o.jitter_seed = seed;
 	rc = ema_case_run(&p, &o, c);
 	return rc;
 }
