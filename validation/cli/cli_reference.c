@@ -1,5 +1,5 @@
-/* cli_reference.c - `emaref reference`: certified extended-precision
- * reference solutions (issue 5).
+/* cli_reference.c - `emaref reference`: extended-precision reference
+ * solutions with agreeing digits (issue 5; the words: issue 10).
  *
  * The model of reference/ema_mp_model.h is integrated by the MPFR
  * Gragg-Bulirsch-Stoer integrator (solvers/ema_mp_gbs.h) twice: the
@@ -7,9 +7,11 @@
  * (--bits-check, default bits + 64; --rtol-check, default rtol / 1e4).
  * Every output value is printed from the check run with only the digits
  * on which the two runs agree: for a sampled quantity the largest
- * difference over the window fixes the last certified decimal place of
+ * difference over the window fixes the last agreeing decimal place of
  * every sample of that quantity; for a harmonic amplitude its own
- * relative difference fixes its significant digits.
+ * relative difference fixes its significant digits.  These "agreeing
+ * digits" are an estimate of the accuracy (two runs agree), not a bound;
+ * the JSON keeps the old key certified_digits beside agreeing_digits.
  *
  * Samples: t = n / f_s in [0, window), every state (co-moving frame of
  * MODEL_SPEC §1) and acceleration, at step end points (the driver stops on
@@ -469,7 +471,9 @@ static void usage(void)
 	       "         [--case normal|faulty] [--window S] [--periods K] [--settle S]\n"
 	       "         [--bits B] [--rtol X] [--bits-check B2] [--rtol-check X2]\n"
 	       "         [--params binary64|decimal] [--no-check] [--out DIR] [--name BASE]\n\n"
-	       "Certified extended-precision reference solution (MPFR, Gragg-Bulirsch-Stoer).\n"
+	       "Extended-precision reference solution (MPFR, Gragg-Bulirsch-Stoer), printed\n"
+	       "with its agreeing digits: those on which the reference and the check run\n"
+	       "agree (an estimate of the accuracy, not a bound).\n"
 	       "  --case       normal (default) or faulty (model.fault=spall)\n"
 	       "  --window S   samples t = n/f_s in [0, S) (default 2 T_b; 0 = none)\n"
 	       "  --periods K  exact harmonics over [t_settle, t_settle + K T_b] (default:\n"
@@ -480,7 +484,7 @@ static void usage(void)
 	       "  --bits-check, --rtol-check  the check run (B + 64, X / 1e4)\n"
 	       "  --params P   parameter set: binary64 (default; the double code's values,\n"
 	       "               exactly) or decimal (decimal texts, derived quantities in MPFR)\n"
-	       "  --no-check   one run, no certification (digit counts null)\n"
+	       "  --no-check   one run, no agreeing digits (digit counts null)\n"
 	       "  --out DIR    output directory (.)\n"
 	       "  --name BASE  file names BASE.json, BASE-samples.csv (reference-<case>)\n"
 	       "With --window 0 the run is driven period by period after t_settle and the\n"
@@ -772,6 +776,10 @@ int cli_reference(int argc, char **argv)
 			"with the reference run: per sampled quantity the largest difference over the "
 			"window fixes the last decimal place; per harmonic its own difference" :
 			"not certified (--no-check)"));
+		json_object_set_new(root, "agreeing_digits_rule", json_string(check ?
+			"agreeing digits: the digits on which the reference run and the check run "
+			"(more bits, tighter rtol) agree; an estimate of the accuracy, not a bound" :
+			"none (--no-check)"));
 
 		js = json_object();
 		json_object_set_new(js, "file", best->ns ? json_string(
@@ -786,7 +794,8 @@ int cli_reference(int argc, char **argv)
 			json_object_set_new(jd, name, dig[q] >= 0 ? json_integer(dig[q]) : json_null());
 			json_object_set_new(jm, name, check ? json_real(err[q]) : json_null());
 		}
-		json_object_set_new(js, "certified_digits", jd);
+		json_object_set_new(js, "agreeing_digits", json_incref(jd));
+		json_object_set_new(js, "certified_digits", jd);	/* old key */
 		json_object_set_new(js, "max_abs_difference", jm);
 		json_object_set_new(root, "samples", js);
 
@@ -864,7 +873,8 @@ int cli_reference(int argc, char **argv)
 		}
 		json_object_set_new(jh, "exact", je);
 		json_object_set_new(jh, "exact_decimal", jx);
-		json_object_set_new(jh, "certified_digits", jc);
+		json_object_set_new(jh, "agreeing_digits", json_incref(jc));
+		json_object_set_new(jh, "certified_digits", jc);	/* old key */
 		json_object_set_new(root, "harmonics", jh);
 		json_object_set_new(root, "wall_time_s", json_real(now() - t_all));
 

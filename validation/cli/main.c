@@ -13,7 +13,7 @@ static const struct {
 	{ "simulate", cli_simulate, "solve the model; write samples.csv and run.json" },
 	{ "spectrum", cli_spectrum, "spectra, harmonics and FC of a measured record" },
 	{ "report", cli_report, "the paper-case validation report (the main job)" },
-	{ "reference", cli_reference, "extended-precision (MPFR) certified reference solutions" },
+	{ "reference", cli_reference, "extended-precision (MPFR) reference solutions with agreeing digits" },
 	{ "verify", cli_verify, "the verification report: orders, tolerances, u_num of every published number" },
 	{ "compare", cli_compare, "compare another implementation's results with a reference" },
 };

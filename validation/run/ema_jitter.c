@@ -11,8 +11,10 @@ static int jit_rhs(void *p, double t, const double *y, double *f)
 	ema_jitter *j = p;
 	const size_t n = j->in->dim;
 
-	for (size_t i = 0; i < n; i++)
-		j->y[i] = y[i] * (1.0 + j->ulps * DBL_EPSILON * (2.0 * gsl_rng_uniform(j->rng) - 1.0));
+	for (size_t i = 0; i < n; i++) {
+		j->d[i] += j->ulps * DBL_EPSILON * fabs(y[i]) * (2.0 * gsl_rng_uniform(j->rng) - 1.0);
+		j->y[i] = y[i] + j->d[i];
+	}
 	return j->in->rhs(j->in->params, t, j->y, f);
 }
 

@@ -151,7 +151,7 @@ void ema_vf_gci(const double *f, int n, double r, double *p, double *fext, doubl
 
 /* The MPFR per-period harmonics (harmonics-normal.json and
  * harmonics-faulty.json beside the reference solution): Q->exact, rms3,
- * u (|P| 10^-certified digits, at least the rounding to double), FC from
+ * u (|P| 10^-agreeing digits, at least the rounding to double), FC from
  * them; the window's t_settle and K.  Returns 0, or EMA_EIO when a file
  * is missing (the caller leaves the ground truth out). */
 int ema_vf_mp_harmonics(vctx *v, qset *Q, double *u, double *ts, int *K)
@@ -172,7 +172,9 @@ int ema_vf_mp_harmonics(vctx *v, qset *Q, double *u, double *ts, int *K)
 		*K = (int)json_integer_value(json_object_get(h, "periods"));
 		for (int ch = 0; ch < EMA_NDOF; ch++) {
 			json_t *e = json_object_get(json_object_get(h, "exact"), ema_channel_names[ch]);
-			json_t *dg = json_object_get(json_object_get(h, "certified_digits"), ema_channel_names[ch]);
+			json_t *ad = json_object_get(h, "agreeing_digits");
+			json_t *dg = json_object_get(ad ? ad : json_object_get(h, "certified_digits"),
+						     ema_channel_names[ch]);	/* the old key */
 			double s2 = 0;
 			for (int k = 0; k < EMA_NHARM; k++) {
 				int q = f * NQ_H / 2 + ch * EMA_NHARM + k;
