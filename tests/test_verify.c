@@ -12,7 +12,13 @@
  *   and a finite u_num;
  *   the agreement matrix states its rule (u_a + u_b), runs on the MPFR
  *   harmonics' window with MPFR as ground truth, pass == ratio <= 1;
- *   the GSL rk8pd work-precision line exists with finite errors.
+ *   the GSL rk8pd work-precision line exists with finite errors;
+ *   (issue 10) coverage: for each of the four double runs of the matrix,
+ *   >= 95 % of the 56 quantities have |Q - Q_MPFR| <= u_num and none
+ *   exceeds 3 u_num, recomputed here from the JSON's ratios; every pair of
+ *   the agreement matrix passes; radau5's tolerance-proportionality row is
+ *   monotone and within 10 times rk45's error at every rtol; u_num is
+ *   GCI + the measured rounding floor in every section-4 entry.
  * Measured (this machine): 3 s; orders 5.06 (rk45 toy), 4.99 (radau5 toy),
  * 6.04 (GBS k = 3 toy), 4.81 (rk45 paper window), rk45-fixed 1.01.
  */
@@ -158,6 +164,93 @@ START_TEST(agreement_matrix)
 }
 END_TEST
 
+/* issue 10: every pair of the matrix passes, asserted by verify itself
+ * too (a check named "agreement matrix") */
+START_TEST(agreement_all_pass)
+{
+	json_t *a = json_object_get(doc, "agreement"), *r, *c;
+	size_t i;
+	int found = 0;
+
+	json_array_foreach(a, i, r)
+		ck_assert_msg(json_is_true(json_object_get(r, "pass")), "%s | %s: ratio %.17g (%s)",
+			      json_string_value(json_object_get(r, "a")),
+			      json_string_value(json_object_get(r, "b")),
+			      json_number_value(json_object_get(r, "ratio")),
+			      json_string_value(json_object_get(r, "worst")));
+	json_array_foreach(json_object_get(doc, "checks"), i, c)
+		if (!strcmp(json_string_value(json_object_get(c, "name")), "agreement matrix")) {
+			found = 1;
+			ck_assert(json_is_true(json_object_get(c, "pass")));
+		}
+	ck_assert(found);
+}
+END_TEST
+
+/* issue 10: coverage of u_num against the MPFR harmonics, per run */
+START_TEST(coverage)
+{
+	json_t *a = json_object_get(doc, "coverage"), *r, *c;
+	size_t i;
+	int nchk = 0;
+
+	ck_assert_uint_eq(json_array_size(a), 4);
+	json_array_foreach(a, i, r) {
+		int n = (int)json_integer_value(json_object_get(r, "quantities"));
+		int in = (int)json_integer_value(json_object_get(r, "covered"));
+		double w = json_number_value(json_object_get(r, "worst_ratio"));
+		const char *run = json_string_value(json_object_get(r, "run"));
+		ck_assert_int_eq(n, 56);
+		ck_assert_msg(in >= 0.95 * n, "%s: %d of %d within u_num", run, in, n);
+		ck_assert_msg(isfinite(w) && w <= 3, "%s: worst |Q - Q_MPFR| / u_num %.17g (%s)", run, w,
+			      json_string_value(json_object_get(r, "worst")));
+		ck_assert(json_is_true(json_object_get(r, "pass")));
+	}
+	json_array_foreach(json_object_get(doc, "checks"), i, c)
+		if (!strncmp(json_string_value(json_object_get(c, "name")), "coverage of u_num", 17)) {
+			nchk++;
+			ck_assert(json_is_true(json_object_get(c, "pass")));
+		}
+	ck_assert_int_eq(nchk, 4);
+	/* u_num = GCI + the measured rounding floor, and the floor is there */
+	json_array_foreach(json_object_get(doc, "solution_verification"), i, r) {
+		double u = json_number_value(json_object_get(r, "u_num"));
+		double g = json_number_value(json_object_get(r, "gci"));
+		double f = json_number_value(json_object_get(r, "rounding_floor"));
+		ck_assert_msg(isfinite(u) && isfinite(g) && isfinite(f) && f >= 0 && u == g + f,
+			      "%s: u %.17g gci %.17g floor %.17g",
+			      json_string_value(json_object_get(r, "quantity")), u, g, f);
+	}
+}
+END_TEST
+
+/* issue 10: radau5 monotone and within 10x of rk45 at every rtol */
+START_TEST(radau5_vs_rk45)
+{
+	json_t *a = json_object_get(doc, "tolerance_proportionality"), *r, *rk = NULL, *ra = NULL;
+	size_t i;
+
+	json_array_foreach(a, i, r) {
+		const char *m = json_string_value(json_object_get(r, "integrator"));
+		if (!strcmp(m, "rk45"))
+			rk = json_object_get(r, "error");
+		else if (!strcmp(m, "radau5")) {
+			ra = json_object_get(r, "error");
+			ck_assert(json_is_true(json_object_get(r, "monotone")));
+		}
+	}
+	ck_assert(rk && ra);
+	ck_assert_uint_eq(json_array_size(ra), 4);
+	for (size_t k = 0; k < json_array_size(ra); k++) {
+		double x = json_number_value(json_array_get(ra, k));
+		double y = json_number_value(json_array_get(rk, k));
+		ck_assert_msg(x <= 10 * y, "rtol index %zu: radau5 %.17g, rk45 %.17g", k, x, y);
+		if (k)
+			ck_assert(x < json_number_value(json_array_get(ra, k - 1)));
+	}
+}
+END_TEST
+
 /* the work-precision set has the third-party GSL rk8pd line on the same
  * reference, with finite errors, rhs counts and median times */
 START_TEST(rk8pd_line)
@@ -219,6 +312,9 @@ Suite *make_suite(void)
 	tcase_add_test(tc, outputs);
 	tcase_add_test(tc, agreement_matrix);
 	tcase_add_test(tc, rk8pd_line);
+	tcase_add_test(tc, agreement_all_pass);
+	tcase_add_test(tc, coverage);
+	tcase_add_test(tc, radau5_vs_rk45);
 	tc = ema_tcase(s, "library", 1, 1800);
 	tcase_add_test(tc, library_quick);
 	return s;
