@@ -12,8 +12,9 @@
  * times w = sqrt(k_lin / m_n), the contact frequency that turns velocities
  * into accelerations), and asserts
  *     max_n |a(t_n) - a_ref(t_n)| / rms(a_ref) <= REF_FACTOR * rtol_eff,
- * rtol_eff = rtol for rk45 and RADAU5's internal 0.1 rtol^(2/3) for
- * radau5 (ema_radau5.h).  REF_FACTOR = 2e5 = 1e4 x 20: the accelerations
+ * rtol_eff = ema_radau_internal_rtol(rtol) for radau5, which is rtol
+ * itself since issue 10 dropped RADAU5's 0.1 rtol^(2/3) (ema_radau5.h),
+ * and rtol for rk45.  REF_FACTOR = 2e5 = 1e4 x 20: the accelerations
  * of the paper case are about 1e-4 of the scale delta_p w^2 that the
  * tolerance controls (RMS 0.006-0.4 m/s^2 against about 80), and 20 is
  * the margin.  Measured (rk45): 2.8e4 rtol (normal) and 5.5e4-6.5e4 rtol
@@ -105,8 +106,7 @@ static double run_against(const ref_data *r, const double *rms, const char *name
 	ck_assert_int_eq(ema_params_set(&p, buf, "test_reference"), EMA_OK);
 	ck_assert_int_eq(ema_params_derive(&p, &d), EMA_OK);
 	w = sqrt(d.k_lin / p.m_n);
-	/* RADAU5's convention: its error control works at the internal
-	 * tolerance 0.1 rtol^(2/3) (ema_radau5.h) */
+	/* the tolerance radau5's error estimate is held to (ema_radau5.h) */
 	reff = radau ? ema_radau_internal_rtol(rtol) : rtol;
 	/* the reference window: samples t_n = n/f_s < 2 T_b */
 	o.t_end = r->t[r->ns - 1] + 0.5 / p.sample_rate;

@@ -844,9 +844,9 @@ static void section_agreement(report *r, ema_doc *doc, json_t *res)
 		return;
 	}
 	ema_doc_p(doc, "Each integrator at its most accurate setting, rk45 at rtol = %g and "
-		  "radau5 at rtol = %g, with the same per-coordinate absolute tolerances; radau5 "
-		  "maps rtol to the internal tolerance 0.1 rtol^(2/3) = %.3g of its error "
-		  "estimate, as RADAU5 does. At a common rtol of 1e-10 the two differ by 5e-7 to "
+		  "radau5 at rtol = %g, with the same per-coordinate absolute tolerances; radau5's "
+		  "error estimate is held to %.3g (RADAU5's map to 0.1 rtol^(2/3) is dropped, "
+		  "ema_radau5.h; the measurements below predate that change). At a common rtol of 1e-10 the two differ by 5e-7 to "
 		  "7e-7 on the smallest harmonics above the floor (x_s, z_s, 2e-5 to 5e-5 of the "
 		  "largest); radau5 gains nothing below 1e-11 (measurements in "
 		  "validation/report/ema_report.c). "

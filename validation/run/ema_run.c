@@ -41,9 +41,8 @@
  *                 sum/16 bit for bit.  The steps are therefore exactly
  *                 those of the plain run (tests/test_harm_methods.c
  *                 compares step counts and the sampled states bit for bit).
- *               - radau5: that compensation is impossible (RADAU5 maps
- *                 rtol to 0.1 rtol^(2/3) and sets its Newton tolerance from
- *                 it), so augmenting would dilute its Newton and error
+ *               - radau5: that compensation is impossible (its Newton
+ *                 tolerance is set from rtol, not from the norm), so augmenting would dilute its Newton and error
  *                 norms and change the steps.  But for components whose
  *                 derivative does not depend on themselves the augmented
  *                 collocation solution is known in closed form:
