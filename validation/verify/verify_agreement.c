@@ -18,9 +18,18 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The integrators of the matrix: one more is one more entry (and two more
- * rows of the matrix). */
-static const char *const methods[] = { "rk45", "radau5" };
+/* The integrators of the matrix and their three levels in rtol (full,
+ * quick): one more integrator is one more entry (and two more rows of
+ * the matrix).  radau5 runs a decade looser: at the same rtol it is more
+ * accurate than rk45 (section 2) and its finest level costs three times
+ * rk45's. */
+static const struct ag_line {
+	const char *name;
+	double full[3], quick[3];
+} methods[] = {
+	{ "rk45", { 1e-8, 1e-10, 1e-12 }, { 1e-7, 1e-9, 1e-11 } },
+	{ "radau5", { 1e-7, 1e-9, 1e-11 }, { 1e-6, 1e-8, 1e-10 } },
+};
 enum { NM = sizeof methods / sizeof methods[0], NA = 1 + 2 * NM };
 
 #define COVER_FRACTION 0.95	/* asserted: this fraction within u_num */
@@ -30,8 +39,6 @@ int ema_vf_section_agreement(vctx *v, const qset *MP, const double *ump, int hav
 			     int mp_K, json_t *jagree, json_t *jcov)
 {
 	const int quick = v->o->quick;
-	static const double lf[3] = { 1e-8, 1e-10, 1e-12 }, lq[3] = { 1e-7, 1e-9, 1e-11 };
-	const double *lv = quick ? lq : lf;
 	qset A[NA], S[3];
 	double U[NA][NQ_ALL], R[NQ_ALL], Rf[NQ_ALL], wt = mp_ts + mp_K * v->d.T_b + 1e-3, work;
 	char names[NA][40], nm[64];
@@ -47,18 +54,23 @@ int ema_vf_section_agreement(vctx *v, const qset *MP, const double *ump, int hav
 		memcpy(U[na], ump, sizeof U[na]);
 		snprintf(names[na++], sizeof names[0], "MPFR reference");
 	}
+	char levels[256] = "";
 	for (int m = 0; m < NM; m++) {
+		const double *lv = quick ? methods[m].quick : methods[m].full;
+		size_t len = strlen(levels);
 		char msg[96];
+		snprintf(levels + len, sizeof levels - len, "%s%s at rtol %.0e, %.0e, %.0e", m ? "; " : "",
+			 methods[m].name, lv[0], lv[1], lv[2]);
 		for (int l = 0; l < 3; l++) {
-			snprintf(msg, sizeof msg, "agreement: %s rtol %.0e", methods[m], lv[l]);
+			snprintf(msg, sizeof msg, "agreement: %s rtol %.0e", methods[m].name, lv[l]);
 			ema_vf_say(v, msg);
-			if ((rc = ema_vf_quantities(&vm, methods[m], lv[l], wt, mp_K, &S[l], &work)))
+			if ((rc = ema_vf_quantities(&vm, methods[m].name, lv[l], wt, mp_K, &S[l], &work)))
 				return rc;
 		}
 		snprintf(msg, sizeof msg, "agreement: %s rtol %.0e, rounding floor (%d jittered reruns)",
-			 methods[m], lv[2], EMA_JITTER_RUNS);
+			 methods[m].name, lv[2], EMA_JITTER_RUNS);
 		ema_vf_say(v, msg);
-		if ((rc = ema_vf_floor(&vm, methods[m], lv[2], wt, mp_K, &S[2], R, Rf)))
+		if ((rc = ema_vf_floor(&vm, methods[m].name, lv[2], wt, mp_K, &S[2], R, Rf)))
 			return rc;
 		for (int q = 0; q < NQ_ALL; q++) {
 			double f[3] = { S[0].exact[q], S[1].exact[q], S[2].exact[q] }, pp, fe, ug;
@@ -68,21 +80,21 @@ int ema_vf_section_agreement(vctx *v, const qset *MP, const double *ump, int hav
 			U[na][q] = fabs(f[1] - f[2]) + U[na + 1][q];
 		}
 		A[na] = S[1];
-		snprintf(names[na++], sizeof names[0], "%s %.0e", methods[m], lv[1]);
+		snprintf(names[na++], sizeof names[0], "%s %.0e", methods[m].name, lv[1]);
 		A[na] = S[2];
-		snprintf(names[na++], sizeof names[0], "%s %.0e", methods[m], lv[2]);
+		snprintf(names[na++], sizeof names[0], "%s %.0e", methods[m].name, lv[2]);
 	}
 
 	/* coverage: every double run against the MPFR values */
 	ema_doc_h2(v->doc, "6. Coverage of u_num and cross-solver agreement");
 	ema_doc_p(v->doc, "Every run on the window of the MPFR per-period harmonics (`harmonics-normal.json`, `harmonics-faulty.json`: t_settle = %g s, K = %d periods), "
-		  "so that the MPFR reference is the ground truth%s. Each double run (%s at rtol %.0e, %.0e, %.0e) carries its own u_num by the rule of section 4: "
-		  "the finest level's u_num is its GCI plus its measured rounding floor R (%d reruns with the right-hand side's state jittered by %.0f ulps, R = %.0f times the largest distance of a rerun from the plain run), "
+		  "so that the MPFR reference is the ground truth%s. Each double run (%s) carries its own u_num by the rule of section 4: "
+		  "the finest level's u_num is its GCI plus its measured rounding floor R (%d reruns with the right-hand side's state jittered, a random walk of steps of up to %.2g ulp, R = %.0f times the largest distance of a rerun from the plain run), "
 		  "the middle level's u_num is its distance to the finest plus the finest's u_num. "
 		  "**Coverage** (asserted): over the %d published quantities (P1..P3 of the eight channels, normal and faulty, and FC) of each double run, "
 		  "the fraction with |Q - Q_MPFR| <= u_num is at least %.0f %% and no |Q - Q_MPFR| exceeds %.0f u_num.",
 		  mp_ts, mp_K, have_mp ? "" : " (not found beside the reference: the checks fail)",
-		  "rk45, radau5", lv[0], lv[1], lv[2], EMA_JITTER_RUNS, EMA_JITTER_ULPS, EMA_JITTER_FS,
+		  levels, EMA_JITTER_RUNS, EMA_JITTER_ULPS, EMA_JITTER_FS,
 		  NQ_ALL, 100 * COVER_FRACTION, COVER_MAX);
 	tb = ema_doc_table(v->doc, 5, "Coverage: |Q - Q_MPFR| against the stated u_num");
 	ema_table_cell(tb, "run"); ema_table_cell(tb, "quantities"); ema_table_cell(tb, "within u_num");

@@ -63,10 +63,11 @@ int ema_vf_section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		  quick ? "1e-7, 1e-9, 1e-11" : "1e-6, 1e-8, 1e-10, 1e-12", t_end, v->p.t_settle,
 		  quick ? "2 periods" : "every whole period");
 	ema_doc_p(v->doc, "**How u_num is formed** (the method a reviewer can check). u_num = GCI + R. The GCI estimates the part of the error that shrinks with rtol; it cannot see rounding, which does not. "
-		  "R, the rounding floor, is measured, not modelled: the finest level is rerun %d times (seeds 1..%d, GSL's mt19937) with every right-hand-side evaluation seeing its state perturbed component by component by a factor 1 + xi %.0f eps, "
-		  "xi uniform in [-1, 1) and fresh at every evaluation (validation/run/ema_jitter.h), and R = %.0f max_k |Q_k - Q| over the reruns. "
-		  "Because the positions carry the static preload deflection, this perturbation injects at every evaluation an acceleration error of a few eps times the cancelling preload forces (tens of newtons, accelerations of order 10 m/s^2), "
-		  "the size of the rounding of the model's own sums, whereas the harmonics are 1e-8 to 1e-3 m/s^2: a floor proportional to eps |Q| would miss it by orders of magnitude. "
+		  "R, the rounding floor, is measured, not modelled: the finest level is rerun %d times (seeds 1..%d, GSL's mt19937) with the state seen by every right-hand-side evaluation offset by d, "
+		  "a random walk per component whose every evaluation adds xi %.2g eps |y_i| (xi uniform in [-1, 1); validation/run/ema_jitter.h), and R = %.0f max_k |Q_k - Q| over the reruns. "
+		  "The positions carry the static preload deflection, so the offsets are of the size of the rounding that the stored state takes at every step (a random walk of ulp-sized errors) and of the rounding of the model's sums of cancelling preload forces "
+		  "(tens of newtons, accelerations of order 10 m/s^2), whereas the harmonics are 1e-8 to 1e-3 m/s^2: a floor proportional to eps |Q| misses these by orders of magnitude. "
+		  "tests/test_jitter.c checks the rule on a preloaded oscillator whose rounding error is known (R covers it, within a factor 30). "
 		  "The same rule gives the u_num of every run of section 6, where it is checked against the MPFR ground truth (coverage, asserted).",
 		  EMA_JITTER_RUNS, EMA_JITTER_RUNS, EMA_JITTER_ULPS, EMA_JITTER_FS);
 	tb = ema_doc_table(v->doc, 9, "Exact harmonics and FC: refinement, Richardson, GCI, rounding floor");
