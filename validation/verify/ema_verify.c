@@ -21,7 +21,9 @@
  *                       three levels, p observed); when the convergence is
  *                       not monotone or p is outside [0.5, 3], p = 1 (the
  *                       formal order in rtol of a tolerance-proportional
- *                       integrator) and Fs = 3.  u_num = GCI (absolute).
+ *                       integrator) and Fs = 3.  u_num = GCI + R, R the
+ *                       rounding floor measured by jittered reruns
+ *                       (validation/run/ema_jitter.h, issue 10).
  *                       FFT-peak quantities: u = GCI + |P_fft - P_exact|
  *                       (the spectral method's bias: window, resolution,
  *                       leakage), stated separately.

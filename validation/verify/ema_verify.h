@@ -17,10 +17,14 @@
  *      and wall time (median of repeated runs);
  *   4. solution verification: exact and FFT-peak harmonics and FC of every
  *      channel over a tolerance-refinement sequence (rk45), observed
- *      convergence, Richardson estimate and Roache's GCI as u_num;
+ *      convergence, Richardson estimate; u_num = Roache's GCI plus the
+ *      measured rounding floor (jittered reruns, ema_jitter.h);
  *   5. the paper's numerical setup (rk45-fixed, h = 1/f_s) against the
  *      finest solution;
- *   6. cross-solver agreement matrix (rk45, radau5 at two tolerances);
+ *   6. on the MPFR harmonics' window: coverage of u_num (>= 95 % of the
+ *      quantities of every run within u_num, none beyond 3 u_num) and the
+ *      cross-solver agreement matrix (rk45, radau5 at two tolerances; every
+ *      pair must pass), both asserted;
  *   7. summary: each published quantity as value +- u_num.
  *
  * Ownership: nothing is returned that the caller must free.
