@@ -42,8 +42,9 @@
  *                 those of the plain run (tests/test_harm_methods.c
  *                 compares step counts and the sampled states bit for bit).
  *               - radau5: that compensation is impossible (its Newton
- *                 tolerance is set from rtol, not from the norm), so augmenting would dilute its Newton and error
- *                 norms and change the steps.  But for components whose
+ *                 tolerance is set from rtol, not from the norm), so
+ *                 augmenting would dilute its Newton and error norms and
+ *                 change the steps.  But for components whose
  *                 derivative does not depend on themselves the augmented
  *                 collocation solution is known in closed form:
  *                 Q(t1) = Q(t0) + h sum_i b_i g(t0 + c_i h, Y_i), the Radau
