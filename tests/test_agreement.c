@@ -19,6 +19,17 @@
  * (faulty z_s P1 at 1e-12: 2e-7 off).  Measured here: 7.95e-8 (normal,
  * x_s P2) and 3.6e-8 (faulty): the normal case passes with a margin of
  * only 1.26.
+ * Since issue 10 radau5 holds its error estimate to rtol itself (no
+ * 0.1 rtol^(2/3)), and the smallest harmonics are erratic at the 1e-7
+ * level against the MPFR values: normal x_s P2 2.5e-7 off at 1e-11 and
+ * 2.7e-7 at 1e-12, 1.3e-8 at 1e-10; faulty z_s P1 1.1e-7 at 1e-9 and
+ * 2.6e-7 at 1e-10 (`emaref simulate --solver radau5 [--fault spall]
+ * --set simulation.t_settle=0.25 --t-end 0.2748`), while rk45 at 1e-12 is
+ * within 2e-8.  Issue 4's criterion is therefore checked at the tolerance
+ * radau5 was validated at: 0.1 (1e-11)^(2/3), whose steps are exactly
+ * those of the old radau5 at 1e-11 (the same internal tolerances).  The
+ * erratic 1e-7 level of radau5 on harmonics 3e-5 of the largest is an
+ * open finding (issue 10 report); `emaref verify` bounds it by u_num.
  * Both drivers locate the contact crossings over the spall (C^1 points).
  *
  * The memcheck case runs the first 10 ms of the same model (both cases; the
@@ -42,7 +53,8 @@
 
 #define AGREE_SETTLE 0.25
 #define AGREE_RTOL_RK45 1e-12
-#define AGREE_RTOL_RADAU5 1e-11
+/* = 0.1 (1e-11)^(2/3): the internal tolerance of the old radau5 at 1e-11 */
+#define AGREE_RTOL_RADAU5 4.641588833612779e-09
 #define AGREE_REL 1e-7
 #define AGREE_FLOOR 1e-6
 

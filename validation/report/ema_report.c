@@ -59,7 +59,7 @@
  * 0.1 rtol^(2/3), is stated beside it). */
 #define EMA_AGREE_SETTLE 0.25
 #define EMA_AGREE_RTOL_RK45 1e-12
-#define EMA_AGREE_RTOL_RADAU5 1e-11
+#define EMA_AGREE_RTOL_RADAU5 4.641588833612779e-09	/* issue 10: tests/test_agreement.c */
 /* tolerance refinement factor of the u_num runs */
 #define EMA_UNUM_REFINE 100.0
 /* spectra figures: frequencies shown, as multiples of f_b */
