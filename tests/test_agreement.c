@@ -26,8 +26,9 @@
  * 2.6e-7 at 1e-10 (`emaref simulate --solver radau5 [--fault spall]
  * --set simulation.t_settle=0.25 --t-end 0.2748`), while rk45 at 1e-12 is
  * within 2e-8.  Issue 4's criterion is therefore checked at the tolerance
- * radau5 was validated at: 0.1 (1e-11)^(2/3), whose steps are exactly
- * those of the old radau5 at 1e-11 (the same internal tolerances).  The
+ * radau5 was validated at: 0.1 (1e-11)^(2/3), the internal tolerance of
+ * the old radau5 at 1e-11 to 1e-15 relative (report --quick: 24783 steps
+ * against 24784 before, normal).  The
  * erratic 1e-7 level of radau5 on harmonics 3e-5 of the largest is an
  * open finding (issue 10 report); `emaref verify` bounds it by u_num.
  * Both drivers locate the contact crossings over the spall (C^1 points).
