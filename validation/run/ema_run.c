@@ -42,10 +42,10 @@
  *                 sum/16 bit for bit.  The steps are therefore exactly
  *                 those of the plain run (tests/test_harm_methods.c
  *                 compares step counts and the sampled states bit for bit).
- *               - radau5: that compensation is impossible (RADAU5 maps
- *                 rtol to 0.1 rtol^(2/3) and sets its Newton tolerance from
- *                 it), so augmenting would dilute its Newton and error
- *                 norms and change the steps.  But for components whose
+ *               - radau5: that compensation is impossible (its Newton
+ *                 tolerance is set from rtol, not from the norm), so
+ *                 augmenting would dilute its Newton and error norms and
+ *                 change the steps.  But for components whose
  *                 derivative does not depend on themselves the augmented
  *                 collocation solution is known in closed form:
  *                 Q(t1) = Q(t0) + h sum_i b_i g(t0 + c_i h, Y_i), the Radau
@@ -89,6 +89,7 @@
 #include "ema_error.h"
 #include "ema_harm.h"
 #include "ema_tolerance.h"
+#include "ema_jitter.h"
 
 #include <float.h>
 #include <math.h>
@@ -475,6 +476,7 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 	double ybuf[EMA_QUAD_DIM], fbuf[EMA_QUAD_DIM], qatol[EMA_QUAD_DIM];
 	double y[EMA_QUAD_DIM];
 	ema_model *m = NULL;
+	ema_jitter jit = { 0 };
 	int rc;
 
 	memset(c, 0, sizeof *c);
@@ -499,6 +501,11 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 	tol.rtol = c->rtol;
 	tol.atol = c->atol;
 	sys = ema_model_system(m);
+	if (o->jitter_ulps > 0) {	/* the rounding-floor measurement */
+		if ((rc = ema_jitter_init(&jit, sys, o->jitter_ulps, o->jitter_seed)))
+			goto fail;
+		sys = &jit.sys;
+	}
 
 	if (o->keep_samples) {
 		size_t n = (size_t)ceil(c->t_end * p->sample_rate) + 2;
@@ -643,6 +650,7 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 		c->harm_ok = 1;
 	}
 	ema_harm_free(r.harm);
+	ema_jitter_free(&jit);
 	ema_model_free(m);
 	return EMA_OK;
 fail:
@@ -651,6 +659,7 @@ fail:
 	if (m)
 		c->ball_evals = ema_model_ball_evals(m);
 	ema_harm_free(r.harm);
+	ema_jitter_free(&jit);
 	ema_model_free(m);
 	return rc;
 }
