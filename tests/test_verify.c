@@ -142,8 +142,9 @@ END_TEST
 
 /* the agreement matrix states its rule, runs on the MPFR harmonics'
  * window, has the MPFR reference as ground truth (a row and column: with
- * 7 entries (MPFR, rk45, radau5, dop853 at two tolerances each), 21
- * pairs, 6 of them against MPFR), and every pair has a
+ * 5 entries (MPFR, rk45 and radau5 at two tolerances each; dop853 is
+ * not in the matrix, verify_agreement.c says why), 10 pairs, 4 of them
+ * against MPFR), and every pair has a
  * finite ratio |d| / (u_a + u_b + floor) whose pass flag is ratio <= 1 */
 START_TEST(agreement_matrix)
 {
@@ -158,14 +159,14 @@ START_TEST(agreement_matrix)
 	ck_assert(json_is_true(json_object_get(w, "mpfr")));
 	ck_assert_double_eq_tol(json_number_value(json_object_get(w, "t_settle_s")), 0.25, 1e-12);
 	ck_assert_int_eq(json_integer_value(json_object_get(w, "periods")), 2);
-	ck_assert_uint_eq(json_array_size(a), 21);
+	ck_assert_uint_eq(json_array_size(a), 10);
 	json_array_foreach(a, i, r) {
 		double x = json_number_value(json_object_get(r, "ratio"));
 		ck_assert_msg(isfinite(x) && x >= 0, "pair %zu: ratio %.17g", i, x);
 		ck_assert(json_is_true(json_object_get(r, "pass")) == (x <= 1));
 		truth += json_is_true(json_object_get(r, "ground_truth"));
 	}
-	ck_assert_int_eq(truth, 6);
+	ck_assert_int_eq(truth, 4);
 }
 END_TEST
 
