@@ -1,0 +1,79 @@
+/* ema_gsa.h - global sensitivity analysis and propagation on the unit cube.
+ *
+ * What: the sampling designs and estimators of emaref's uncertainty study,
+ * independent of the model: a function of k inputs u in [0,1)^k (the
+ * caller maps them onto its parameter ranges) with m outputs is evaluated
+ * on the rows of a design, and the estimators read the outputs back.
+ * Designs are plain row-major arrays, so that the rows can be handed to
+ * any engine (the serial loop, the MPI sweep) and evaluated in any order.
+ *
+ * - Sobol indices (Saltelli et al. 2010, Comput. Phys. Commun. 181, 259):
+ *   two base matrices A, B of N rows from one Sobol sequence of dimension
+ *   2k (gsl_qrng_sobol; A its first k coordinates, B the others, the
+ *   sequence's first point, the origin, skipped), and the k matrices E_i =
+ *   A with column i taken from B.  The design's rows are A, B, E_1..E_k
+ *   (N (k + 2) rows, the layout of OpenTURNS' SobolIndicesExperiment, so
+ *   the same rows can be fed to both).  First order by Saltelli 2010,
+ *   V_i = 1/N sum f(B)(f(E_i) - f(A)); total by Jansen 1999,
+ *   VT_i = 1/(2N) sum (f(A) - f(E_i))^2; both over the variance V of the
+ *   2N outputs of A and B.  95 % intervals: percentile bootstrap over the
+ *   N row indices (the same resampled rows for A, B and every E_i).
+ * - Morris screening (Morris 1991; mu* of Campolongo et al. 2007): r
+ *   random one-at-a-time trajectories on a p-level grid with step
+ *   Delta = p / (2 (p - 1)); elementary effects in unit-cube coordinates,
+ *   so mu* of a linear function is |coefficient| x range.
+ * - Quasi-Monte-Carlo propagation: the first n points of a Sobol sequence
+ *   of dimension k (origin skipped); mean, standard deviation, quantiles.
+ * Errors: EMA_ECONFIG for sizes out of range (gsl_qrng_sobol supports up to
+ * 40 dimensions, so k <= 20 for Sobol indices), EMA_ENOMEM.
+ */
+#ifndef EMA_GSA_H
+#define EMA_GSA_H
+
+#include <stddef.h>
+
+/* The Sobol-indices design: X gets N (k + 2) rows of k values. */
+int ema_gsa_saltelli_design(size_t k, size_t N, double *X);
+
+typedef struct ema_sobol_index {
+	double S1, S1_lo, S1_hi;	/* first order, 95 % bootstrap interval */
+	double ST, ST_lo, ST_hi;	/* total */
+} ema_sobol_index;
+
+/* Indices of each of m outputs from Y (N (k + 2) rows of m values, in the
+ * design's row order): idx[j * k + i] for output j and input i; var[j] the
+ * output variance (idx NaN where it is 0 or not finite).  nboot
+ * resamples (0 = no intervals: NaN). */
+int ema_gsa_sobol(size_t k, size_t N, size_t m, const double *Y,
+		  size_t nboot, unsigned long seed, ema_sobol_index *idx,
+		  double *var);
+
+/* Morris design: r trajectories of k + 1 rows (X: r (k + 1) rows of k);
+ * step[t * k + s] is the input changed between rows s and s + 1 of
+ * trajectory t, and sign[t * k + s] its direction (+1, -1). */
+int ema_gsa_morris_design(size_t k, size_t r, int levels, unsigned long seed,
+			  double *X, int *step, int *sign);
+
+typedef struct ema_morris_index {
+	double mu, mu_star, sigma;	/* of the elementary effects */
+	size_t n;			/* finite effects used */
+} ema_morris_index;
+
+/* Elementary effects of each of m outputs: idx[j * k + i]. */
+int ema_gsa_morris(size_t k, size_t r, int levels, size_t m, const double *Y,
+		   const int *step, const int *sign, ema_morris_index *idx);
+
+/* QMC design: n rows of k values. */
+int ema_gsa_qmc_design(size_t k, size_t n, double *X);
+
+typedef struct ema_moments {
+	double mean, sd, q025, q975, min, max;
+	size_t n;			/* finite values */
+} ema_moments;
+
+/* Moments of column j of Y (n rows of m values); non-finite values are
+ * left out and counted in n. */
+int ema_gsa_moments(const double *Y, size_t n, size_t m, size_t j,
+		    ema_moments *out);
+
+#endif

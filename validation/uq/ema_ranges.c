@@ -1,0 +1,281 @@
+/* ema_ranges.c - the ranges file reader (ema_ranges.h). */
+#include "ema_ranges.h"
+
+#include "ema_error.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *ema_dist_name(enum ema_dist d)
+{
+	switch (d) {
+	case EMA_DIST_UNIFORM: return "uniform";
+	case EMA_DIST_LOGUNIFORM: return "loguniform";
+	case EMA_DIST_DISCRETE: return "discrete";
+	}
+	return "?";
+}
+
+typedef struct rctx {
+	FILE *f;
+	int line;
+	int failed;
+	ema_ranges *R;
+	const ema_params *base;
+	char cur[128];		/* the current section */
+	int has_lo, has_hi, has_dist;
+} rctx;
+
+static char *reader(char *str, int num, void *stream)
+{
+	rctx *c = stream;
+	char *s = fgets(str, num, c->f);
+	if (!s)
+		return NULL;
+	c->line++;
+	size_t n = strlen(s);
+	if (n == (size_t)num - 1 && s[n - 1] != '\n' && !feof(c->f) && !c->failed) {
+		EMA_ERROR(EMA_ECONFIG, "%s:%d: line longer than %d characters (the reader's limit)",
+			  c->R->path, c->line, num - 2);
+		c->failed = 1;
+	}
+	return s;
+}
+
+static int number(rctx *c, const char *name, const char *value, double *out)
+{
+	char *end;
+	errno = 0;
+	double v = strtod(value, &end);
+	while (*end == ' ' || *end == '\t')
+		end++;
+	if (end == value || *end || errno == ERANGE || !isfinite(v)) {
+		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: not a finite number",
+			  c->R->path, c->line, c->cur, name, value);
+		return -1;
+	}
+	*out = v;
+	return 0;
+}
+
+/* close the section being read: every field present and consistent */
+static int finish(rctx *c)
+{
+	if (!c->cur[0] || c->failed)
+		return 0;
+	ema_range *r = &c->R->r[c->R->n - 1];
+	if (r->dist == EMA_DIST_DISCRETE) {
+		if (!r->nvalues)
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] distribution = discrete needs values = a, b, ...",
+					 r->where, r->key);
+	} else {
+		if (!c->has_lo || !c->has_hi)
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] needs low and high (distribution %s)",
+					 r->where, r->key, ema_dist_name(r->dist));
+		if (!(r->lo < r->hi))
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] low = %.17g must be smaller than high = %.17g",
+					 r->where, r->key, r->lo, r->hi);
+		if (r->dist == EMA_DIST_LOGUNIFORM && !(r->lo > 0))
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] distribution = loguniform needs low > 0 (low = %.17g)",
+					 r->where, r->key, r->lo);
+	}
+	/* each end (each value) is a valid parameter value, and the base
+	 * parameters still derive with it */
+	size_t nv = r->dist == EMA_DIST_DISCRETE ? r->nvalues : 2;
+	for (size_t i = 0; i < nv; i++) {
+		double v = r->dist == EMA_DIST_DISCRETE ? r->values[i] : i ? r->hi : r->lo;
+		ema_params q = *c->base;
+		ema_derived d;
+		if (ema_range_set(r, &q, v, r->where) || ema_params_derive(&q, &d)) {
+			char msg[1024];
+			snprintf(msg, sizeof msg, "%s", ema_error_message());
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] %s %.17g is not a usable value: %s",
+					 r->where, r->key,
+					 r->dist == EMA_DIST_DISCRETE ? "value" : i ? "high" : "low", v, msg);
+		}
+	}
+	return 0;
+}
+
+static int handler(void *user, const char *section, const char *name,
+		   const char *value)
+{
+	rctx *c = user;
+	ema_ranges *R = c->R;
+	if (c->failed)
+		return 0;
+	if (strcmp(section, c->cur) != 0) {	/* a new section */
+		if (finish(c)) {
+			c->failed = 1;
+			return 0;
+		}
+		for (size_t i = 0; i < R->n; i++)
+			if (!strcmp(R->r[i].key, section)) {
+				EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] given twice (first at %s)",
+					  R->path, c->line, section, R->r[i].where);
+				c->failed = 1;
+				return 0;
+			}
+		int idx = ema_param_index(section);
+		if (idx < 0 || strlen(section) >= sizeof R->r[0].key) {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a parameter key (see `emaref params`)",
+				  R->path, c->line, section);
+			c->failed = 1;
+			return 0;
+		}
+		if (ema_param_kind((size_t)idx) == EMA_KIND_TEXT) {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a numeric parameter; a range needs numbers",
+				  R->path, c->line, section);
+			c->failed = 1;
+			return 0;
+		}
+		if (R->n == EMA_RANGES_MAX) {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: more than %d ranges", R->path, c->line, EMA_RANGES_MAX);
+			c->failed = 1;
+			return 0;
+		}
+		ema_range *r = &R->r[R->n++];
+		memset(r, 0, sizeof *r);
+		snprintf(r->key, sizeof r->key, "%s", section);
+		snprintf(r->where, sizeof r->where, "%s:%d", R->path, c->line);
+		r->param = idx;
+		r->nominal = ema_param_value(c->base, (size_t)idx);
+		snprintf(c->cur, sizeof c->cur, "%s", section);
+		c->has_lo = c->has_hi = c->has_dist = 0;
+	}
+	ema_range *r = &R->r[R->n - 1];
+	int bad = 0;
+	if (!strcmp(name, "distribution")) {
+		if (!strcmp(value, "uniform"))
+			r->dist = EMA_DIST_UNIFORM;
+		else if (!strcmp(value, "loguniform"))
+			r->dist = EMA_DIST_LOGUNIFORM;
+		else if (!strcmp(value, "discrete"))
+			r->dist = EMA_DIST_DISCRETE;
+		else {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] distribution = %s: allowed uniform, loguniform, discrete",
+				  R->path, c->line, section, value);
+			bad = 1;
+		}
+		c->has_dist = 1;
+	} else if (!strcmp(name, "low")) {
+		bad = number(c, name, value, &r->lo);
+		c->has_lo = 1;
+	} else if (!strcmp(name, "high")) {
+		bad = number(c, name, value, &r->hi);
+		c->has_hi = 1;
+	} else if (!strcmp(name, "values")) {
+		char buf[1024], *save = NULL;
+		snprintf(buf, sizeof buf, "%s", value);
+		r->nvalues = 0;
+		for (char *tok = strtok_r(buf, ",", &save); tok && !bad; tok = strtok_r(NULL, ",", &save)) {
+			while (*tok == ' ')
+				tok++;
+			if (r->nvalues == EMA_RANGE_VALUES_MAX) {
+				EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] values: more than %d",
+					  R->path, c->line, section, EMA_RANGE_VALUES_MAX);
+				bad = 1;
+				break;
+			}
+			bad = number(c, name, tok, &r->values[r->nvalues++]);
+		}
+		if (!bad && !r->nvalues) {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] values is empty", R->path, c->line, section);
+			bad = 1;
+		}
+	} else if (!strcmp(name, "scope")) {
+		if (!strcmp(value, "rig"))
+			r->rig_only = 1;
+		else if (!strcmp(value, "paper"))
+			r->rig_only = 0;
+		else {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] scope = %s: allowed paper, rig",
+				  R->path, c->line, section, value);
+			bad = 1;
+		}
+	} else if (!strcmp(name, "source")) {
+		snprintf(r->source, sizeof r->source, "%s", value);
+	} else {
+		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: unknown field (known: distribution, "
+			  "low, high, values, scope, source)", R->path, c->line, section, name, value);
+		bad = 1;
+	}
+	if (bad)
+		c->failed = 1;
+	return !bad;
+}
+
+int ema_ranges_load(ema_ranges *R, const char *path, const ema_params *base)
+{
+	memset(R, 0, sizeof *R);
+	if (strlen(path) >= sizeof R->path)
+		return EMA_ERROR(EMA_ECONFIG, "ranges file path too long (%zu characters)", strlen(path));
+	snprintf(R->path, sizeof R->path, "%s", path);
+	rctx c = { .R = R, .base = base };
+	c.f = fopen(path, "r");
+	if (!c.f)
+		return EMA_ERROR(EMA_ECONFIG, "cannot read the ranges file %s: %s", path, strerror(errno));
+	int rc = ini_parse_stream(reader, &c, handler, &c);
+	fclose(c.f);
+	if (c.failed)
+		return EMA_ECONFIG;
+	if (rc > 0)
+		return EMA_ERROR(EMA_ECONFIG, "%s:%d: syntax error: expected [key] or field = value", path, rc);
+	if (rc < 0)
+		return EMA_ERROR(EMA_EIO, "%s: inih could not parse the file (%d)", path, rc);
+	if (finish(&c))
+		return EMA_ECONFIG;
+	if (!R->n)
+		return EMA_ERROR(EMA_ECONFIG, "%s: no ranges (one [key] section per parameter)", path);
+	return 0;
+}
+
+double ema_range_value(const ema_range *r, double u)
+{
+	if (u < 0)
+		u = 0;
+	if (u > 1)
+		u = 1;
+	switch (r->dist) {
+	case EMA_DIST_LOGUNIFORM:
+		return r->lo * pow(r->hi / r->lo, u);
+	case EMA_DIST_DISCRETE: {
+		size_t i = (size_t)(u * (double)r->nvalues);
+		return r->values[i < r->nvalues ? i : r->nvalues - 1];
+	}
+	case EMA_DIST_UNIFORM:
+	default:
+		return r->lo + u * (r->hi - r->lo);
+	}
+}
+
+double ema_range_unit(const ema_range *r, double v)
+{
+	switch (r->dist) {
+	case EMA_DIST_LOGUNIFORM:
+		return v >= r->lo && v <= r->hi ? log(v / r->lo) / log(r->hi / r->lo) : NAN;
+	case EMA_DIST_DISCRETE:
+		for (size_t i = 0; i < r->nvalues; i++)
+			if (r->values[i] == v)
+				return (i + 0.5) / (double)r->nvalues;
+		return NAN;
+	case EMA_DIST_UNIFORM:
+	default:
+		return v >= r->lo && v <= r->hi ? (v - r->lo) / (r->hi - r->lo) : NAN;
+	}
+}
+
+int ema_range_set(const ema_range *r, ema_params *p, double value,
+		  const char *origin)
+{
+	char a[160];
+	if (r->dist == EMA_DIST_DISCRETE && value == floor(value) && fabs(value) < 1e15)
+		snprintf(a, sizeof a, "%s=%.0f", r->key, value);
+	else
+		snprintf(a, sizeof a, "%s=%.17g", r->key, value);
+	return ema_params_set(p, a, origin);
+}
