@@ -16,6 +16,7 @@ static const struct {
 	{ "reference", cli_reference, "extended-precision (MPFR) certified reference solutions" },
 	{ "verify", cli_verify, "the verification report: orders, tolerances, u_num of every published number" },
 	{ "compare", cli_compare, "compare another implementation's results with a reference" },
+	{ "uq", cli_uq, "uncertainty, sensitivity, calibration and the V&V 20 validation table" },
 };
 
 static void usage(FILE *f)

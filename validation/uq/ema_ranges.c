@@ -28,6 +28,8 @@ typedef struct rctx {
 	const ema_params *base;
 	char cur[128];		/* the current section */
 	int has_lo, has_hi, has_dist;
+	int sec_line;		/* line of the last [section] header */
+	int cur_line;		/* header line of the section being read */
 } rctx;
 
 static char *reader(char *str, int num, void *stream)
@@ -37,6 +39,9 @@ static char *reader(char *str, int num, void *stream)
 	if (!s)
 		return NULL;
 	c->line++;
+	const char *b = s + strspn(s, " \t");
+	if (*b == '[')
+		c->sec_line = c->line;
 	size_t n = strlen(s);
 	if (n == (size_t)num - 1 && s[n - 1] != '\n' && !feof(c->f) && !c->failed) {
 		EMA_ERROR(EMA_ECONFIG, "%s:%d: line longer than %d characters (the reader's limit)",
@@ -77,10 +82,10 @@ static int finish(rctx *c)
 			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] needs low and high (distribution %s)",
 					 r->where, r->key, ema_dist_name(r->dist));
 		if (!(r->lo < r->hi))
-			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] low = %.17g must be smaller than high = %.17g",
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] low = %.15g must be smaller than high = %.15g",
 					 r->where, r->key, r->lo, r->hi);
 		if (r->dist == EMA_DIST_LOGUNIFORM && !(r->lo > 0))
-			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] distribution = loguniform needs low > 0 (low = %.17g)",
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] distribution = loguniform needs low > 0 (low = %.15g)",
 					 r->where, r->key, r->lo);
 	}
 	/* each end (each value) is a valid parameter value, and the base
@@ -93,7 +98,7 @@ static int finish(rctx *c)
 		if (ema_range_set(r, &q, v, r->where) || ema_params_derive(&q, &d)) {
 			char msg[1024];
 			snprintf(msg, sizeof msg, "%s", ema_error_message());
-			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] %s %.17g is not a usable value: %s",
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] %s %.15g is not a usable value: %s",
 					 r->where, r->key,
 					 r->dist == EMA_DIST_DISCRETE ? "value" : i ? "high" : "low", v, msg);
 		}
@@ -108,7 +113,7 @@ static int handler(void *user, const char *section, const char *name,
 	ema_ranges *R = c->R;
 	if (c->failed)
 		return 0;
-	if (strcmp(section, c->cur) != 0) {	/* a new section */
+	if (strcmp(section, c->cur) != 0 || c->sec_line != c->cur_line) {	/* a new section */
 		if (finish(c)) {
 			c->failed = 1;
 			return 0;
@@ -116,20 +121,20 @@ static int handler(void *user, const char *section, const char *name,
 		for (size_t i = 0; i < R->n; i++)
 			if (!strcmp(R->r[i].key, section)) {
 				EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] given twice (first at %s)",
-					  R->path, c->line, section, R->r[i].where);
+					  R->path, c->sec_line, section, R->r[i].where);
 				c->failed = 1;
 				return 0;
 			}
 		int idx = ema_param_index(section);
 		if (idx < 0 || strlen(section) >= sizeof R->r[0].key) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a parameter key (see `emaref params`)",
-				  R->path, c->line, section);
+				  R->path, c->sec_line, section);
 			c->failed = 1;
 			return 0;
 		}
 		if (ema_param_kind((size_t)idx) == EMA_KIND_TEXT) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a numeric parameter; a range needs numbers",
-				  R->path, c->line, section);
+				  R->path, c->sec_line, section);
 			c->failed = 1;
 			return 0;
 		}
@@ -141,10 +146,11 @@ static int handler(void *user, const char *section, const char *name,
 		ema_range *r = &R->r[R->n++];
 		memset(r, 0, sizeof *r);
 		snprintf(r->key, sizeof r->key, "%s", section);
-		snprintf(r->where, sizeof r->where, "%s:%d", R->path, c->line);
+		snprintf(r->where, sizeof r->where, "%s:%d", R->path, c->sec_line);
 		r->param = idx;
 		r->nominal = ema_param_value(c->base, (size_t)idx);
 		snprintf(c->cur, sizeof c->cur, "%s", section);
+		c->cur_line = c->sec_line;
 		c->has_lo = c->has_hi = c->has_dist = 0;
 	}
 	ema_range *r = &R->r[R->n - 1];

@@ -1,0 +1,233 @@
+/* test_uq.c - `emaref uq` and its model layer (validation/uq/):
+ *   - the shipped ranges file loads, maps and covers the parameters the
+ *     issue names;
+ *   - bad ranges files exit 2 with file:line messages (unknown key, low >=
+ *     high, a range outside the parameter's allowed range, a non-number, a
+ *     section twice, an unknown field, a derived constraint t_f < T_b);
+ *   - calibration recovers known assumed parameters (spall angle and nut
+ *     conformity) from FC targets the model itself produced there, within
+ *     1 %;
+ *   - `uq --quick` runs every method and its uq.json has the schema of the
+ *     README (every section, the vv20 objects with all their fields).
+ */
+#include "ema_calib.h"
+#include "ema_error.h"
+#include "ema_ranges.h"
+#include "ema_test.h"
+#include "ema_uq_model.h"
+
+#include <jansson.h>
+#include <string.h>
+
+static void ranges_path(char *buf, size_t n)
+{
+	snprintf(buf, n, "%s/experimental_data/assumed-ranges.ini", ema_test_src());
+}
+
+START_TEST(shipped_ranges)
+{
+	ema_params p;
+	ema_ranges R;
+	char path[4096];
+	ema_params_default(&p);
+	ranges_path(path, sizeof path);
+	ck_assert_msg(ema_ranges_load(&R, path, &p) == 0, "%s", ema_error_message());
+	const char *want[] = { "geometry.conformity_screw", "geometry.conformity_nut",
+			       "material.youngs_modulus", "material.poisson_ratio", "material.ball_density",
+			       "stiffness.bearing", "stiffness.coupling", "inertia.motor_inertia",
+			       "geometry.return_tube_angle", "spall.impact_time", "spall.angle",
+			       "spall.crossing", "spall.depth", "stiffness.damping_ratio",
+			       "operation.speed_rpm" };
+	for (size_t w = 0; w < sizeof want / sizeof want[0]; w++) {
+		size_t i;
+		for (i = 0; i < R.n; i++)
+			if (!strcmp(R.r[i].key, want[w]))
+				break;
+		ck_assert_msg(i < R.n, "%s has no range", want[w]);
+		ck_assert_msg(strlen(R.r[i].source) > 20, "%s: no source", want[w]);
+		const ema_range *r = &R.r[i];
+		if (!strcmp(r->key, "stiffness.bearing") || !strcmp(r->key, "stiffness.coupling")) {
+			/* log-uniform over a decade each side */
+			ck_assert_int_eq(r->dist, EMA_DIST_LOGUNIFORM);
+			ck_assert(r->lo <= r->nominal / 10 * 1.0001 && r->hi >= r->nominal * 10 * 0.9999);
+			ck_assert_abs(ema_range_value(r, 0.5), r->nominal, 1e-9);
+		}
+		if (!strcmp(r->key, "spall.crossing")) {
+			ck_assert_int_eq(r->dist, EMA_DIST_DISCRETE);
+			ck_assert_abs(ema_range_value(r, 0.999), r->values[r->nvalues - 1], 0);
+			ck_assert_abs(ema_range_value(r, 0), r->values[0], 0);
+		}
+		if (!strcmp(r->key, "operation.speed_rpm"))
+			ck_assert(r->rig_only);
+	}
+	/* mapping round trip */
+	ck_assert_abs(ema_range_unit(&R.r[0], ema_range_value(&R.r[0], 0.3)), 0.3, 1e-12);
+}
+END_TEST
+
+static void expect_bad(const char *body, const char *needle)
+{
+	char *dir = ema_test_tmpdir(), path[4096], cmd[8192], out[8192];
+	snprintf(path, sizeof path, "%s/r.ini", dir);
+	FILE *f = fopen(path, "w");
+	ck_assert_ptr_nonnull(f);
+	fputs(body, f);
+	fclose(f);
+	snprintf(cmd, sizeof cmd, "%s uq --quiet --ranges %s --out %s/out 2>&1", ema_test_bin(), path, dir);
+	int st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 2, "exit %d for %s: %s", st, needle, out);
+	ck_assert_msg(strstr(out, needle) != NULL, "'%s' not in: %s", needle, out);
+	ck_assert_msg(strstr(out, "r.ini:") != NULL, "no file:line in: %s", out);
+	ema_test_rmdir(dir);
+}
+
+START_TEST(bad_ranges)
+{
+	expect_bad("[spall.nonsense]\nlow = 1\nhigh = 2\n", "r.ini:1: [spall.nonsense]: not a parameter key");
+	expect_bad("[geometry.conformity_screw]\nlow = 0.56\nhigh = 0.52\n", "low = 0.56 must be smaller than high");
+	expect_bad("[material.poisson_ratio]\nlow = 0.3\nhigh = 0.7\n", "high 0.7 is not a usable value");
+	expect_bad("[spall.angle]\nlow = zero\nhigh = 1\n", "r.ini:2: [spall.angle] low = zero: not a finite number");
+	expect_bad("[spall.angle]\nlow = -1\nhigh = 1\n\n[spall.angle]\nlow = 0\nhigh = 1\n", "given twice");
+	expect_bad("[spall.angle]\nlow = -1\nhigh = 1\nshape = flat\n", "r.ini:4: [spall.angle] shape = flat: unknown field");
+	expect_bad("[spall.impact_time]\nlow = 1e-5\nhigh = 0.5\n", "[spall.impact_time] high 0.5 is not a usable value");
+	expect_bad("[stiffness.bearing]\ndistribution = loguniform\nlow = 0\nhigh = 1e9\n", "loguniform needs low > 0");
+	expect_bad("[spall.crossing]\ndistribution = discrete\n", "needs values");
+	expect_bad("; nothing\n", "no ranges");
+}
+END_TEST
+
+typedef struct cal_case {
+	ema_params base;
+	ema_range r[2];
+	double target[EMA_NDOF];
+	size_t evals;
+} cal_case;
+
+static int eval_at(cal_case *c, const double *v, double *q)
+{
+	ema_params p = c->base;
+	char msg[512];
+	ema_uq_eval_opts eo = { .t_settle = 0.25, .periods = 1 };
+	for (int i = 0; i < 2; i++)
+		if (ema_range_set(&c->r[i], &p, v[i], "test"))
+			return -1;
+	c->evals++;
+	return ema_uq_eval(&p, &eo, q, msg, sizeof msg, NULL);
+}
+
+static double cal_obj(void *ctx, const double *u)
+{
+	cal_case *c = ctx;
+	double v[2] = { ema_range_value(&c->r[0], u[0]), ema_range_value(&c->r[1], u[1]) };
+	double q[EMA_UQ_NQ], f = 0;
+	if (eval_at(c, v, q))
+		return NAN;
+	for (int ch = 0; ch < EMA_NDOF; ch++) {
+		double d = (q[EMA_UQ_Q_FC(ch)] - c->target[ch]) / fmax(fabs(c->target[ch]), 0.1);
+		f += d * d;
+	}
+	return f;
+}
+
+START_TEST(calibration_recovers)
+{
+	cal_case c = { 0 };
+	ema_params_default(&c.base);
+	ck_assert_int_eq(ema_params_set(&c.base, "solver.rtol=1e-7", "test"), 0);
+	snprintf(c.r[0].key, sizeof c.r[0].key, "spall.angle");
+	c.r[0].lo = 0.02;
+	c.r[0].hi = 0.25;
+	snprintf(c.r[1].key, sizeof c.r[1].key, "geometry.conformity_nut");
+	c.r[1].lo = 0.52;
+	c.r[1].hi = 0.56;
+	const double truth[2] = { 0.1, 0.545 };
+	double q[EMA_UQ_NQ], u[2];
+	ck_assert_int_eq(eval_at(&c, truth, q), 0);
+	for (int ch = 0; ch < EMA_NDOF; ch++)
+		c.target[ch] = q[EMA_UQ_Q_FC(ch)];
+	ema_calib_opts o = { .starts = 8, .refine = 1, .max_iter = 80, .size_tol = 1e-4, .step = 0.3 };
+	ema_calib_result res;
+	ck_assert_int_eq(ema_calib_minimise(2, cal_obj, &c, &o, u, &res), 0);
+	double got[2] = { ema_range_value(&c.r[0], u[0]), ema_range_value(&c.r[1], u[1]) };
+	if (getenv("EMAREF_TEST_VERBOSE"))
+		fprintf(stderr, "calibration: angle %.6g (true 0.1), f_n %.6g (true 0.545), residual %.3g, %zu evaluations\n",
+			got[0], got[1], res.f, res.evals);
+	ck_assert_abs(got[0], truth[0], 0.01 * truth[0]);
+	ck_assert_abs(got[1], truth[1], 0.01 * truth[1]);
+}
+END_TEST
+
+static json_t *need(json_t *o, const char *key)
+{
+	json_t *v = json_object_get(o, key);
+	ck_assert_msg(v != NULL, "uq.json: no \"%s\"", key);
+	return v;
+}
+
+START_TEST(quick_study_schema)
+{
+	char *dir = ema_test_tmpdir(), cmd[8192], out[16384], path[4200];
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --out %s/uq 2>&1", ema_test_src(),
+		 ema_test_bin(), dir);
+	int st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 0, "uq --quick exit %d: %s", st, out);
+	snprintf(path, sizeof path, "%s/uq/uq.json", dir);
+	json_error_t e;
+	json_t *j = json_load_file(path, 0, &e);
+	ck_assert_msg(j != NULL, "%s: %s", path, e.text);
+	ck_assert_str_eq(json_string_value(need(j, "schema")), "emaref-uq/1");
+	const char *sections[] = { "command", "date", "machine", "wall_time_s", "point_cost_s",
+				   "evaluations", "settings", "ranges", "nominal", "nominal_rig",
+				   "u_num", "local", "morris", "sobol", "propagation",
+				   "identifiability", "calibration", "vv20" };
+	for (size_t i = 0; i < sizeof sections / sizeof sections[0]; i++)
+		need(j, sections[i]);
+	json_t *vv = need(j, "vv20");
+	/* f_b paper and rig, three simulated FC, four rig FC, twelve rates */
+	ck_assert_uint_eq(json_array_size(vv), 2 + 3 + 4 + 12);
+	size_t i;
+	json_t *row;
+	json_array_foreach(vv, i, row) {
+		const char *f[] = { "quantity", "source", "S", "D", "E", "u_num", "u_input", "u_D", "u_val", "verdict" };
+		for (size_t k = 0; k < sizeof f / sizeof f[0]; k++)
+			need(row, f[k]);
+		double S = json_number_value(need(row, "S")), D = json_number_value(need(row, "D"));
+		double E = json_number_value(need(row, "E")), uv = json_number_value(need(row, "u_val"));
+		double un = json_number_value(need(row, "u_num")), ui = json_number_value(need(row, "u_input"));
+		double ud = json_number_value(need(row, "u_D"));
+		ck_assert_abs(E, S - D, 1e-12 * fmax(1, fabs(S)));
+		ck_assert_abs(uv, sqrt(un * un + ui * ui + ud * ud), 1e-12 * fmax(uv, 1e-300));
+		const char *v = json_string_value(need(row, "verdict"));
+		ck_assert(!strcmp(v, "consistent") == (fabs(E) <= 2 * uv));
+	}
+	/* every other section names parameters by their configuration keys */
+	json_t *sob = json_array_get(need(need(j, "sobol"), "indices"), 0);
+	const char *p0 = json_string_value(need(json_array_get(need(sob, "parameters"), 0), "parameter"));
+	ck_assert(p0 && strchr(p0, '.'));
+	ck_assert_uint_ge(json_array_size(need(j, "calibration")), 1);
+	/* the report and its figures */
+	const char *files[] = { "uq.html", "uq.md", "sobol-design.csv", "figures/tornado.gp",
+				"figures/morris.dat", "figures/sobol.gp", "figures/fc-distribution.dat",
+				"figures/calibration.gp" };
+	for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
+		snprintf(path, sizeof path, "%s/uq/%s", dir, files[k]);
+		char *t = ema_test_slurp(path);
+		ck_assert_msg(t && *t, "missing %s", files[k]);
+		free(t);
+	}
+	json_decref(j);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("uq");
+	tcase_add_test(ema_tcase(s, "shipped_ranges", 1, 30), shipped_ranges);
+	tcase_add_test(ema_tcase(s, "bad_ranges", 0, 60), bad_ranges);
+	tcase_add_test(ema_tcase(s, "calibration_recovers", 0, 300), calibration_recovers);
+	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);
+	return s;
+}
+
+EMA_TEST_MAIN()

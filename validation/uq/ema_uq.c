@@ -1,0 +1,769 @@
+/* ema_uq.c - the uncertainty study's computation (ema_uq.h describes
+ * every step; ema_uq_out.c writes the results). */
+#include "ema_uq_study.h"
+
+#include "ema_error.h"
+#include "ema_calib.h"
+
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <stdarg.h>
+#include <unistd.h>
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static void say(const uq_study *s, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+static void say(const uq_study *s, const char *fmt, ...)
+{
+	if (s->o->quiet)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	fprintf(stderr, "emaref uq: ");
+	vfprintf(stderr, fmt, ap);
+	fputc('\n', stderr);
+	va_end(ap);
+}
+
+/* one evaluation; failures are counted and the first messages kept */
+static int eval_params(uq_study *s, const ema_params *p, double *q)
+{
+	char msg[512];
+	ema_uq_eval_opts eo = { .t_settle = s->t_settle, .periods = 1 };
+	ema_uq_stats st = { 0 };
+	double t0 = now();
+	int rc = ema_uq_eval(p, &eo, q, msg, sizeof msg, &st);
+	s->eval_s += now() - t0;
+	s->rhs += st.rhs_evals;
+	s->evals++;
+	if (rc) {
+		if (s->failed < 3)
+			snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%s", msg);
+		s->failed++;
+	}
+	for (size_t i = 0; i < UQ_NQ; i++)
+		if (isfinite(q[i])) {
+			s->qmin[i] = fmin(s->qmin[i], q[i]);
+			s->qmax[i] = fmax(s->qmax[i], q[i]);
+		}
+	return rc;
+}
+
+/* evaluate the global inputs at unit point u (k values) */
+static int eval_unit(uq_study *s, const double *u, double *q)
+{
+	ema_params p;
+	if (ema_uq_point(&s->base, &s->R, s->idx, s->k, u, &p, "uq sample")) {
+		for (size_t i = 0; i < UQ_NQ; i++)
+			q[i] = NAN;
+		if (s->failed < 3)
+			snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%s", ema_error_message());
+		s->failed++;
+		s->evals++;
+		return EMA_ECONFIG;
+	}
+	return eval_params(s, &p, q);
+}
+
+/* the rows of a design, with progress */
+static int eval_design(uq_study *s, const char *what, const double *U,
+		       size_t n, double *Q)
+{
+	double t0 = now();
+	for (size_t r = 0; r < n; r++) {
+		eval_unit(s, U + r * s->k, Q + r * UQ_NQ);
+		if (!s->o->quiet && isatty(2) && (r % 8 == 7 || r + 1 == n)) {
+			double el = now() - t0;
+			fprintf(stderr, "\remaref uq: %s %zu/%zu points, %.1f s, about %.0f s left   ",
+				what, r + 1, n, el, el / (r + 1) * (n - r - 1));
+			if (r + 1 == n)
+				fputc('\n', stderr);
+		}
+	}
+	return 0;
+}
+
+double ema_uq_row_value(const vv_row *r, const double *q)
+{
+	switch (r->kind) {
+	case VV_FB:
+		return q[EMA_UQ_Q_FB];
+	case VV_FC:
+		return q[EMA_UQ_Q_FC(r->ch)];
+	case VV_RATE: {
+		double pn = q[EMA_UQ_Q_P(0, r->ch, r->h)], pf = q[EMA_UQ_Q_P(1, r->ch, r->h)];
+		return pn != 0 ? 100 * (pf - pn) / pn : NAN;
+	}
+	}
+	return NAN;
+}
+
+/* ---- u_num ------------------------------------------------------------ */
+
+/* the verification report's summary: "normal x_s P1" / "FC x_s" -> u_num */
+static int u_num_from_verification(uq_study *s, const char *path)
+{
+	json_error_t e;
+	json_t *j = json_load_file(path, 0, &e);
+	if (!j)
+		return EMA_ERROR(EMA_EINPUT, "%s:%d: %s", path, e.line, e.text);
+	json_t *sum = json_object_get(j, "summary");
+	size_t i, found = 0;
+	json_t *row;
+	json_array_foreach(sum, i, row) {
+		const char *name = json_string_value(json_object_get(row, "quantity"));
+		json_t *u = json_object_get(row, "u_num");
+		if (!name || !json_is_number(u))
+			continue;
+		char c[16], ch[16], h[8], qn[48];
+		if (sscanf(name, "%15s %15s %7s", c, ch, h) == 3 && h[0] == 'P')
+			snprintf(qn, sizeof qn, "%s_%s_%s", c, h, ch);
+		else if (sscanf(name, "FC %15s", ch) == 1)
+			snprintf(qn, sizeof qn, "fc_%s", ch);
+		else
+			continue;
+		int q = ema_uq_qindex(qn);
+		if (q >= 0) {
+			s->u_num[q] = json_number_value(u);
+			found++;
+		}
+	}
+	json_decref(j);
+	if (!found)
+		return EMA_ERROR(EMA_EINPUT, "%s: no u_num of a published quantity in its summary", path);
+	snprintf(s->u_num_source, sizeof s->u_num_source,
+		 "the verification report's summary (%s, %zu quantities); others by tolerance refinement", path, found);
+	return 0;
+}
+
+static int compute_u_num(uq_study *s)
+{
+	double qf[UQ_NQ];
+	ema_params p = s->base;
+	char set[64];
+	snprintf(set, sizeof set, "solver.rtol=%.17g", s->base.rtol / 100);
+	if (ema_params_set(&p, set, "uq u_num"))
+		return EMA_ECONFIG;
+	say(s, "u_num: the nominal point at rtol %g", s->base.rtol / 100);
+	eval_params(s, &p, qf);
+	for (size_t i = 0; i < UQ_NQ; i++)
+		s->u_num[i] = fabs(s->q0[i] - qf[i]);
+	snprintf(s->u_num_source, sizeof s->u_num_source,
+		 "tolerance refinement |Q(rtol %g) - Q(rtol %g)|", s->base.rtol, s->base.rtol / 100);
+	if (s->o->verification) {
+		int rc = u_num_from_verification(s, s->o->verification);
+		if (rc)
+			return rc;
+	}
+	return 0;
+}
+
+/* ---- local sensitivities ------------------------------------------- */
+
+static void local_one(uq_study *s, size_t ri)
+{
+	const ema_range *r = &s->R.r[ri];
+	uq_local *L = &s->loc[ri];
+	L->p0 = r->nominal;
+	if (r->dist == EMA_DIST_DISCRETE) {
+		snprintf(L->why, sizeof L->why, "discrete: no derivative (see Morris and Sobol)");
+		return;
+	}
+	if (!isfinite(r->nominal) || isnan(ema_range_unit(r, r->nominal))) {
+		snprintf(L->why, sizeof L->why, "nominal %g outside the range [%g, %g]: no derivative there "
+			 "(see Morris and Sobol)", r->nominal, r->lo, r->hi);
+		return;
+	}
+	double range = r->hi - r->lo;
+	L->s = r->nominal != 0 ? fabs(r->nominal) : 0.5 * range;
+	/* a difference of u_num should be a 1e-3 part of the change over the
+	 * step: h/s = 1e3 max_q u_num/|Q| (FC quantities), bounded */
+	double urel = 0;
+	for (int ch = 0; ch < EMA_NDOF; ch++) {
+		int q = EMA_UQ_Q_FC(ch);
+		if (isfinite(s->u_num[q]) && s->q0[q] != 0)
+			urel = fmax(urel, s->u_num[q] / fabs(s->q0[q]));
+	}
+	double h = fmin(fmax(1e3 * urel * L->s, 1e-4 * range), 5e-2 * range);
+	/* keep p0 +- 2h inside the range */
+	double room = fmin(r->nominal - r->lo, r->hi - r->nominal) / 2;
+	if (room > 0 && h > room)
+		h = room;
+	if (!(h > 0)) {
+		snprintf(L->why, sizeof L->why, "nominal at the edge of the range: no central difference");
+		return;
+	}
+	L->h = h;
+	double Q[4][UQ_NQ];
+	const double off[4] = { -2, -1, 1, 2 };
+	for (int j = 0; j < 4; j++) {
+		ema_params p = s->base;
+		if (ema_range_set(r, &p, r->nominal + off[j] * h, "uq local") ||
+		    eval_params(s, &p, Q[j])) {
+			snprintf(L->why, sizeof L->why, "a point at %s = %.6g failed", r->key,
+				 r->nominal + off[j] * h);
+			return;
+		}
+	}
+	for (size_t q = 0; q < UQ_NQ; q++) {
+		double q0 = s->q0[q];
+		L->d1[q] = (Q[2][q] - Q[1][q]) / (2 * h);
+		L->d2[q] = (Q[3][q] - Q[0][q]) / (4 * h);
+		double m = fmax(fabs(L->d1[q]), fabs(L->d2[q]));
+		L->agree[q] = m > 0 ? fabs(L->d1[q] - L->d2[q]) / m : 0;
+		double c2 = (Q[2][q] - 2 * q0 + Q[1][q]) / (h * h);
+		L->e[q] = q0 != 0 ? L->d1[q] * L->s / q0 : NAN;
+		L->e2[q] = q0 != 0 ? 0.5 * c2 * L->s * L->s / q0 : NAN;
+		if (q >= EMA_UQ_Q_FC(0) && fabs(L->e2[q]) > fabs(L->e[q]) &&
+		    fabs(c2 * h * h) > 10 * s->u_num[q])
+			L->curvature = 1;
+	}
+	L->done = 1;
+}
+
+/* ---- global methods ------------------------------------------------ */
+
+static int run_morris(uq_study *s)
+{
+	size_t k = s->k, r = s->morris_r, n = r * (k + 1);
+	double *U = malloc(n * k * sizeof *U), *Q = malloc(n * UQ_NQ * sizeof *Q);
+	int *step = malloc(r * k * sizeof *step), *sign = malloc(r * k * sizeof *sign);
+	s->mor = malloc(UQ_NQ * k * sizeof *s->mor);
+	int rc = 0;
+	if (!U || !Q || !step || !sign || !s->mor) {
+		rc = EMA_ERROR(EMA_ENOMEM, "Morris design of %zu points", n);
+		goto out;
+	}
+	if ((rc = ema_gsa_morris_design(k, r, 4, s->o->seed, U, step, sign)))
+		goto out;
+	say(s, "Morris: %zu trajectories, %zu points", r, n);
+	eval_design(s, "Morris", U, n, Q);
+	rc = ema_gsa_morris(k, r, 4, UQ_NQ, Q, step, sign, s->mor);
+out:
+	free(U);
+	free(Q);
+	free(step);
+	free(sign);
+	return rc;
+}
+
+static int run_sobol(uq_study *s)
+{
+	size_t k = s->k, N = s->N, n = N * (k + 2);
+	s->sob_U = malloc(n * k * sizeof *s->sob_U);
+	s->sob_Q = malloc(n * UQ_NQ * sizeof *s->sob_Q);
+	s->sob = malloc(UQ_NQ * k * sizeof *s->sob);
+	s->sob_var = malloc(UQ_NQ * sizeof *s->sob_var);
+	if (!s->sob_U || !s->sob_Q || !s->sob || !s->sob_var)
+		return EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
+	int rc = ema_gsa_saltelli_design(k, N, s->sob_U);
+	if (rc)
+		return rc;
+	say(s, "Sobol: N = %zu, %zu points", N, n);
+	eval_design(s, "Sobol", s->sob_U, n, s->sob_Q);
+	return ema_gsa_sobol(k, N, UQ_NQ, s->sob_Q, s->o->quick ? 200 : 1000,
+			     s->o->seed, s->sob, s->sob_var);
+}
+
+static int run_mc(uq_study *s)
+{
+	if (s->sob_Q) {		/* A and B: 2N Sobol points of the ranges */
+		s->nmc = 2 * s->N;
+		s->mc_Q = s->sob_Q;
+	} else {
+		size_t n = s->o->samples, k = s->k;
+		double *U = malloc(n * k * sizeof *U);
+		s->mc_Q = malloc(n * UQ_NQ * sizeof *s->mc_Q);
+		if (!U || !s->mc_Q) {
+			free(U);
+			return EMA_ERROR(EMA_ENOMEM, "QMC design of %zu points", n);
+		}
+		int rc = ema_gsa_qmc_design(k, n, U);
+		if (!rc) {
+			say(s, "propagation: %zu QMC points", n);
+			eval_design(s, "propagation", U, n, s->mc_Q);
+		}
+		free(U);
+		if (rc)
+			return rc;
+		s->nmc = n;
+	}
+	for (size_t q = 0; q < UQ_NQ; q++)
+		ema_gsa_moments(s->mc_Q, s->nmc, UQ_NQ, q, &s->mc[q]);
+	for (int ch = 0; ch < EMA_NDOF; ch++) {
+		size_t yes = 0, all = 0;
+		for (size_t r = 0; r < s->nmc; r++) {
+			const double *q = s->mc_Q + r * UQ_NQ;
+			double n1 = q[EMA_UQ_Q_P(0, ch, 0)], f1 = q[EMA_UQ_Q_P(1, ch, 0)];
+			double n2 = q[EMA_UQ_Q_P(0, ch, 1)], f2 = q[EMA_UQ_Q_P(1, ch, 1)];
+			double n3 = q[EMA_UQ_Q_P(0, ch, 2)], f3 = q[EMA_UQ_Q_P(1, ch, 2)];
+			if (!isfinite(n1 + f1 + n2 + f2 + n3 + f3))
+				continue;
+			all++;
+			yes += f1 < n1 && f2 < n2 && f3 > n3;
+		}
+		s->pattern[ch] = all ? (double)yes / all : NAN;
+	}
+	return 0;
+}
+
+static void run_ident(uq_study *s)
+{
+	/* rows: the quantities with a finite nominal value; columns: the
+	 * ranges with a local derivative, scaled by their range */
+	static double S[UQ_NQ * EMA_RANGES_MAX];
+	int cols[EMA_RANGES_MAX];
+	size_t nc = 0, nq = 0;
+	for (size_t i = 0; i < s->R.n; i++)
+		if (s->loc[i].done)
+			cols[nc++] = (int)i;
+	if (nc < 2)
+		return;
+	for (size_t q = 0; q < UQ_NQ; q++) {
+		if (!(fabs(s->q0[q]) > 0) || !isfinite(s->q0[q]))
+			continue;
+		for (size_t c = 0; c < nc; c++) {
+			const ema_range *r = &s->R.r[cols[c]];
+			double width = r->dist == EMA_DIST_LOGUNIFORM ? r->nominal * log(r->hi / r->lo)
+								     : r->hi - r->lo;
+			double v = s->loc[cols[c]].d1[q] * width / fabs(s->q0[q]);
+			S[nq * nc + c] = isfinite(v) ? v : 0;
+		}
+		nq++;
+	}
+	if (ema_ident_analyse(S, nq, nc, nc < 4 ? nc : 4, 0.01, &s->id) == 0) {
+		s->has_ident = 1;
+		/* map the column indices back to range indices */
+		for (size_t j = 0; j < s->id.k; j++)
+			if (s->id.ident[j] >= 0)
+				s->id.ident[j] = cols[s->id.ident[j]];
+		for (size_t n = 2; n <= s->id.kmax; n++)
+			for (size_t j = 0; j < s->id.k; j++)
+				if (s->id.worst_set[n * s->id.k + j] >= 0)
+					s->id.worst_set[n * s->id.k + j] = cols[s->id.worst_set[n * s->id.k + j]];
+	}
+}
+
+/* ---- calibration ----------------------------------------------------- */
+
+typedef struct cal_ctx {
+	uq_study *s;
+	uq_calib *c;
+	double q[UQ_NQ];
+} cal_ctx;
+
+static double cal_objective(void *ctx, const double *u)
+{
+	cal_ctx *x = ctx;
+	uq_calib *c = x->c;
+	ema_params p = x->s->base;
+	for (size_t i = 0; i < c->np; i++) {
+		const ema_range *r = &x->s->R.r[c->par[i]];
+		if (ema_range_set(r, &p, ema_range_value(r, u[i]), "uq calibration"))
+			return NAN;
+	}
+	if (eval_params(x->s, &p, x->q))
+		return NAN;
+	double f = 0;
+	for (size_t t = 0; t < c->nt; t++) {
+		double d = (x->q[c->tq[t]] - c->D[t]) / fmax(fabs(c->D[t]), 0.1);
+		f += d * d;
+	}
+	return f;
+}
+
+/* influence of range ri on the calibration targets */
+static double influence(const uq_study *s, const uq_calib *c, size_t ri)
+{
+	double v = 0;
+	for (size_t i = 0; i < s->k && s->mor; i++)
+		if ((size_t)s->idx[i] == ri)
+			for (size_t t = 0; t < c->nt; t++)
+				v += s->mor[c->tq[t] * s->k + i].mu_star / fmax(fabs(c->D[t]), 0.1);
+	if (s->mor)
+		return v;
+	if (!s->loc[ri].done)
+		return -1;
+	for (size_t t = 0; t < c->nt; t++)
+		v += fabs(s->loc[ri].e[c->tq[t]]);
+	return v;
+}
+
+static int run_calib(uq_study *s, uq_calib *c)
+{
+	/* the most influential continuous paper-scope parameters */
+	double w[EMA_RANGES_MAX];
+	int cand[EMA_RANGES_MAX];
+	size_t nc = 0;
+	for (size_t i = 0; i < s->k; i++) {
+		size_t ri = (size_t)s->idx[i];
+		if (s->R.r[ri].dist == EMA_DIST_DISCRETE)
+			continue;
+		w[nc] = influence(s, c, ri);
+		cand[nc++] = (int)ri;
+	}
+	for (size_t a = 1; a < nc; a++)
+		for (size_t b = a; b > 0 && w[b] > w[b - 1]; b--) {
+			double tw = w[b];
+			int tc = cand[b];
+			w[b] = w[b - 1];
+			cand[b] = cand[b - 1];
+			w[b - 1] = tw;
+			cand[b - 1] = tc;
+		}
+	c->np = s->o->calib_params < nc ? s->o->calib_params : nc;
+	if (c->np > UQ_CALIB_MAX)
+		c->np = UQ_CALIB_MAX;
+	memcpy(c->par, cand, c->np * sizeof *c->par);
+	cal_ctx x = { .s = s, .c = c };
+	ema_calib_opts co = { .starts = s->o->calib_starts, .refine = s->o->quick ? 1 : 3,
+			      .max_iter = s->o->quick ? 30 : 150, .size_tol = 1e-3, .step = 0.4 };
+	ema_calib_result res;
+	size_t e0 = s->evals;
+	say(s, "calibration to the %s FC: %zu parameters, %zu starts", c->name, c->np, co.starts);
+	int rc = ema_calib_minimise(c->np, cal_objective, &x, &co, c->u, &res);
+	if (rc)
+		return rc;
+	c->f = res.f;
+	c->converged = res.converged;
+	c->evals = s->evals - e0;
+	cal_objective(&x, c->u);	/* the quantities at the best point */
+	memcpy(c->q, x.q, sizeof c->q);
+	for (size_t i = 0; i < c->np; i++)
+		c->val[i] = ema_range_value(&s->R.r[c->par[i]], c->u[i]);
+	for (size_t t = 0; t < c->nt; t++) {
+		double m = c->q[c->tq[t]], d = c->D[t];
+		c->reproduced[t] = isfinite(m) && d != 0 && (m > 0) == (d > 0) &&
+				   fabs(m - d) <= UQ_AGREE * fabs(d);
+	}
+	c->done = 1;
+	return 0;
+}
+
+/* ---- the V&V 20 table ---------------------------------------------- */
+
+static double half_unit(const char *printed)
+{
+	if (!printed)
+		return 0;
+	const char *dot = strchr(printed, '.');
+	int dec = 0;
+	if (dot)
+		for (const char *p = dot + 1; *p >= '0' && *p <= '9'; p++)
+			dec++;
+	return 0.5 * pow(10, -dec);
+}
+
+static vv_row *add_row(uq_study *s, const char *q, const char *src, enum vv_kind k,
+		       int ch, int h, int rig, double D, double u_D)
+{
+	if (s->nrows == UQ_MAX_ROWS)
+		return NULL;
+	vv_row *r = &s->rows[s->nrows++];
+	memset(r, 0, sizeof *r);
+	snprintf(r->quantity, sizeof r->quantity, "%s", q);
+	r->source = src;
+	r->kind = k;
+	r->ch = ch;
+	r->h = h;
+	r->rig = rig;
+	r->D = D;
+	r->u_D = u_D;
+	r->calib = -1;
+	return r;
+}
+
+static int build_rows(uq_study *s)
+{
+	double fb, v;
+	ema_expdata_prov pv;
+	char q[48];
+	if (!ema_expdata_sim_fb(s->ed, &fb, &pv))
+		add_row(s, "f_b", "paper (simulated)", VV_FB, 0, 0, 0, fb, half_unit(pv.printed));
+	if (!ema_expdata_rig_fb(s->ed, &fb, &pv))
+		add_row(s, "f_b", "rig (observed; model at 180 rpm)", VV_FB, 0, 0, 0, fb, half_unit(pv.printed));
+	for (int ch = 0; ch < EMA_NDOF; ch++)
+		if (ema_expdata_sim_has_fc(s->ed, ema_channel_names[ch]) &&
+		    !ema_expdata_sim_fc(s->ed, ema_channel_names[ch], &v, &pv)) {
+			snprintf(q, sizeof q, "FC %s", ema_channel_names[ch]);
+			vv_row *r = add_row(s, q, "paper (simulated)", VV_FC, ch, 0, 0, v, half_unit(pv.printed));
+			if (r)
+				r->calib = 0;
+		}
+	enum ema_expdata_reading def = ema_expdata_table2_default(s->ed);
+	for (size_t i = 0; i < ema_expdata_table2_nrows(s->ed); i++) {
+		const char *name = ema_expdata_table2_row_name(s->ed, i);
+		int ch = ema_expdata_channel_index(name);
+		double fa, fo, rate[3];
+		ema_expdata_prov pr[3];
+		if (ch < 0 || ema_expdata_table2_fc(s->ed, name, def, &fa) ||
+		    ema_expdata_table2_fc(s->ed, name, !def, &fo) ||
+		    ema_expdata_table2_row(s->ed, name, rate, pr))
+			continue;
+		/* FC: half the spread of the two readings and the printed
+		 * precision of the three cells it sums */
+		double up = 0;
+		for (int h = 0; h < 3; h++)
+			up += half_unit(pr[h].printed) / 100;
+		snprintf(q, sizeof q, "FC %s", name);
+		vv_row *r = add_row(s, q, "rig (Table 2, default reading)", VV_FC, ch, 0, 1, fa,
+				    hypot(0.5 * fabs(fa - fo), up));
+		if (r)
+			r->calib = 1;
+		for (int h = 0; h < 3; h++) {
+			/* the other reading takes the cell as the signed term of
+			 * Eq. (34): rate = -t for h = 1, 2 and +t for h = 3 */
+			double alt = h < 2 ? -rate[h] : rate[h];
+			snprintf(q, sizeof q, "rate %s %s", name, ema_expdata_table2_column(s->ed, h + 1));
+			add_row(s, q, "rig (Table 2, increase rate %)", VV_RATE, ch, h, 1, rate[h],
+				hypot(0.5 * fabs(rate[h] - alt), half_unit(pr[h].printed)));
+		}
+	}
+	return 0;
+}
+
+static double row_u_num(const uq_study *s, const vv_row *r)
+{
+	switch (r->kind) {
+	case VV_FB:
+		return s->u_num[EMA_UQ_Q_FB];
+	case VV_FC:
+		return s->u_num[EMA_UQ_Q_FC(r->ch)];
+	case VV_RATE: {
+		int n = EMA_UQ_Q_P(0, r->ch, r->h), f = EMA_UQ_Q_P(1, r->ch, r->h);
+		double pn = s->q0[n], pf = s->q0[f];
+		return 100 * hypot(s->u_num[f] / fabs(pn), pf * s->u_num[n] / (pn * pn));
+	}
+	}
+	return NAN;
+}
+
+static void finish_rows(uq_study *s)
+{
+	for (size_t i = 0; i < s->nrows; i++) {
+		vv_row *r = &s->rows[i];
+		r->S = ema_uq_row_value(r, r->rig ? s->q0_rig : s->q0);
+		r->E = r->S - r->D;
+		r->u_num = row_u_num(s, r);
+		/* u_input: the propagation's standard deviation of the row's
+		 * value; for the rig's rows plus the rig speed's (uniform over
+		 * its range, linearised) */
+		r->u_input = NAN;
+		if (s->nmc) {
+			double *v = malloc(s->nmc * sizeof *v);
+			ema_moments m;
+			if (v) {
+				for (size_t k = 0; k < s->nmc; k++)
+					v[k] = ema_uq_row_value(r, s->mc_Q + k * UQ_NQ);
+				ema_gsa_moments(v, s->nmc, 1, 0, &m);
+				r->u_input = m.sd;
+				r->lo = m.min;
+				r->hi = m.max;
+				free(v);
+			}
+		} else {
+			r->lo = r->hi = r->S;
+		}
+		if (r->rig && s->rig_range >= 0 && isfinite(r->u_input)) {
+			const ema_range *sp = &s->R.r[s->rig_range];
+			double hq[UQ_NQ];
+			for (size_t q = 0; q < UQ_NQ; q++)
+				hq[q] = s->q0_rig[q] + s->drig[q];	/* value at +1 rpm */
+			double d = ema_uq_row_value(r, hq) - r->S;
+			r->u_input = hypot(r->u_input, d * (sp->hi - sp->lo) / sqrt(12.0));
+		}
+		double un = isfinite(r->u_num) ? r->u_num : 0, ui = isfinite(r->u_input) ? r->u_input : 0;
+		r->u_val = sqrt(un * un + ui * ui + r->u_D * r->u_D);
+		if (isfinite(r->S) && fabs(r->E) <= 2 * r->u_val)
+			r->verdict = "consistent";
+		else {
+			int outside = s->nmc && (r->D < r->lo || r->D > r->hi);
+			if (outside && r->calib >= 0 && s->cal[r->calib].done) {
+				const uq_calib *c = &s->cal[r->calib];
+				for (size_t t = 0; t < c->nt; t++)
+					if (c->tq[t] == EMA_UQ_Q_FC(r->ch) && c->reproduced[t])
+						outside = 0;
+			}
+			r->verdict = outside ? "model-form or specification error indicated: "
+					       "outside the model's whole range over the assumed parameters"
+					     : "model-form or specification error indicated";
+		}
+	}
+}
+
+/* ---- the study ------------------------------------------------------ */
+
+int ema_uq_methods(const char *text, unsigned *flags)
+{
+	static const struct { const char *n; unsigned f; } m[] = {
+		{ "local", EMA_UQ_LOCAL }, { "morris", EMA_UQ_MORRIS }, { "sobol", EMA_UQ_SOBOL },
+		{ "mc", EMA_UQ_MC }, { "calibrate", EMA_UQ_CALIBRATE }, { "all", EMA_UQ_ALL },
+	};
+	char buf[256], *save = NULL;
+	if (strlen(text) >= sizeof buf)
+		return EMA_ERROR(EMA_ECONFIG, "--method %s: too long", text);
+	snprintf(buf, sizeof buf, "%s", text);
+	*flags = 0;
+	for (char *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+		size_t i;
+		for (i = 0; i < sizeof m / sizeof m[0]; i++)
+			if (!strcmp(t, m[i].n))
+				break;
+		if (i == sizeof m / sizeof m[0])
+			return EMA_ERROR(EMA_ECONFIG, "--method %s: unknown method '%s' (allowed: local, "
+					 "morris, sobol, mc, calibrate, all, comma-separated)", text, t);
+		*flags |= m[i].f;
+	}
+	if (!*flags)
+		return EMA_ERROR(EMA_ECONFIG, "--method is empty");
+	return 0;
+}
+
+static void study_free(uq_study *s)
+{
+	if (s->mc_Q != s->sob_Q)
+		free(s->mc_Q);
+	free(s->sob_Q);
+	free(s->sob_U);
+	free(s->sob);
+	free(s->sob_var);
+	free(s->mor);
+	ema_ident_free(&s->id);
+	ema_expdata_free(s->ed);
+}
+
+static void calib_targets(uq_study *s)
+{
+	uq_calib *c = &s->cal[0];
+	c->name = "paper";
+	c->what = "the paper's three simulated FC";
+	for (int ch = 0; ch < EMA_NDOF && c->nt < 4; ch++) {
+		double v;
+		if (ema_expdata_sim_has_fc(s->ed, ema_channel_names[ch]) &&
+		    !ema_expdata_sim_fc(s->ed, ema_channel_names[ch], &v, NULL)) {
+			c->tq[c->nt] = EMA_UQ_Q_FC(ch);
+			c->D[c->nt++] = v;
+		}
+	}
+	enum ema_expdata_reading def = ema_expdata_table2_default(s->ed);
+	for (int a = 0; a < 2; a++) {
+		c = &s->cal[1 + a];
+		c->name = a ? "rig-alt" : "rig";
+		c->what = a ? "the rig's four FC, other Table 2 reading"
+			    : "the rig's four FC, default Table 2 reading";
+		for (size_t i = 0; i < ema_expdata_table2_nrows(s->ed) && c->nt < 4; i++) {
+			const char *name = ema_expdata_table2_row_name(s->ed, i);
+			double v;
+			int ch = ema_expdata_channel_index(name);
+			if (ch >= 0 && !ema_expdata_table2_fc(s->ed, name, a ? !def : def, &v)) {
+				c->tq[c->nt] = EMA_UQ_Q_FC(ch);
+				c->D[c->nt++] = v;
+			}
+		}
+	}
+}
+
+int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
+{
+	uq_study *s = calloc(1, sizeof *s);
+	if (!s)
+		return EMA_ERROR(EMA_ENOMEM, "uncertainty study");
+	double t0 = now();
+	int rc;
+	s->o = o;
+	s->base = *base;
+	s->t_settle = o->t_settle > 0 ? o->t_settle : 0.25;
+	s->N = o->samples;
+	s->morris_r = o->morris_r;
+	s->rig_range = -1;
+	for (size_t i = 0; i < UQ_NQ; i++) {
+		s->qmin[i] = INFINITY;
+		s->qmax[i] = -INFINITY;
+	}
+	if ((rc = ema_ranges_load(&s->R, o->ranges, base)))
+		goto out;
+	for (size_t i = 0; i < s->R.n; i++) {
+		if (!s->R.r[i].rig_only)
+			s->idx[s->k++] = (int)i;
+		else if (!strcmp(s->R.r[i].key, "operation.speed_rpm"))
+			s->rig_range = (int)i;
+	}
+	if (s->k == 0) {
+		rc = EMA_ERROR(EMA_ECONFIG, "%s: no range of scope paper to vary", o->ranges);
+		goto out;
+	}
+	if ((o->methods & EMA_UQ_SOBOL) && s->k > 20) {
+		rc = EMA_ERROR(EMA_ECONFIG, "%s: %zu ranges; Sobol indices support at most 20", o->ranges, s->k);
+		goto out;
+	}
+	{
+		char dir[4096];
+		const char *ed = o->expdata_dir ? o->expdata_dir : ema_expdata_default_dir(dir, sizeof dir);
+		if ((rc = ema_expdata_load(ed, &s->ed)))
+			goto out;
+	}
+	/* the nominal point, at the paper's speed and at the rig's */
+	say(s, "nominal point (normal and faulty, t_settle %g s, one period, rtol %g)", s->t_settle, base->rtol);
+	if ((rc = eval_params(s, &s->base, s->q0))) {
+		rc = EMA_ERROR(rc, "the nominal point failed: %s", s->fail_msg[0]);
+		goto out;
+	}
+	if ((rc = ema_expdata_rig_fb(s->ed, &s->rig_fb, NULL)))
+		goto out;
+	{
+		ema_params p = s->base;
+		char set[64];
+		s->speed0 = base->n_s;
+		s->rig_speed = s->speed0 * s->rig_fb / s->q0[EMA_UQ_Q_FB];
+		snprintf(set, sizeof set, "operation.speed_rpm=%.17g", s->rig_speed);
+		if ((rc = ema_params_set(&p, set, "uq rig speed")))
+			goto out;
+		say(s, "nominal point at the rig's speed %.2f rpm (f_b %.1f Hz)", s->rig_speed, s->rig_fb);
+		if ((rc = eval_params(s, &p, s->q0_rig)))
+			goto out;
+		double qp[UQ_NQ];
+		snprintf(set, sizeof set, "operation.speed_rpm=%.17g", s->rig_speed + 1);
+		if ((rc = ema_params_set(&p, set, "uq rig speed")) || (rc = eval_params(s, &p, qp)))
+			goto out;
+		for (size_t q = 0; q < UQ_NQ; q++)
+			s->drig[q] = qp[q] - s->q0_rig[q];
+	}
+	if ((rc = compute_u_num(s)))
+		goto out;
+	if (o->methods & (EMA_UQ_LOCAL | EMA_UQ_CALIBRATE)) {
+		say(s, "local sensitivities of %zu parameters", s->R.n);
+		for (size_t i = 0; i < s->R.n; i++)
+			local_one(s, i);
+		s->has_local = 1;
+		run_ident(s);
+	}
+	if ((o->methods & EMA_UQ_MORRIS) && (rc = run_morris(s)))
+		goto out;
+	if ((o->methods & EMA_UQ_SOBOL) && (rc = run_sobol(s)))
+		goto out;
+	if ((o->methods & (EMA_UQ_MC | EMA_UQ_SOBOL)) && (rc = run_mc(s)))
+		goto out;
+	calib_targets(s);
+	if (o->methods & EMA_UQ_CALIBRATE)
+		for (int c = 0; c < 3; c++)
+			if (s->cal[c].nt && (rc = run_calib(s, &s->cal[c])))
+				goto out;
+	build_rows(s);
+	finish_rows(s);
+	s->wall_s = now() - t0;
+	rc = ema_uq_write(s);
+out:
+	study_free(s);
+	free(s);
+	return rc;
+}

@@ -1,0 +1,83 @@
+/* ema_uq.h - the certification verdict: input uncertainty, sensitivity,
+ * identifiability and calibration of the assumed parameters, and the
+ * ASME V&V 20 validation table (issue 13; `emaref uq`).
+ *
+ * What the study does, in order (each method optional):
+ *   nominal  the quantity vector S at the base parameters (paper case),
+ *            and at the rig's operating speed for the rig's rows;
+ *   u_num    of every quantity at the nominal point: the verification
+ *            report's summary when given (reports/verification), else the
+ *            tolerance refinement |Q(rtol) - Q(rtol/100)|;
+ *   local    normalised sensitivities dQ/dp s/Q (s = |p|, or the half
+ *            range where p = 0) by central differences at two steps h,
+ *            2h (h from u_num: the step where a difference of u_num is a
+ *            1e-3 change, bounded to [1e-4, 5e-2] of the range), their
+ *            agreement, and the second-order term 1/2 d2Q/dp2 s^2/Q;
+ *            a parameter whose second-order term exceeds its first-order
+ *            one is flagged "curvature-dominated" (e.g. the spall angle,
+ *            around which FC is even);
+ *   morris   r trajectories, mu* and sigma;
+ *   sobol    first and total indices with bootstrap intervals;
+ *   mc       QMC propagation (the Sobol base rows A and B when sobol ran,
+ *            else its own Sobol points): mean, sd (= u_input), 2.5/97.5 %
+ *            quantiles, range, and the fraction of the space where the
+ *            paper's pattern (P1, P2 fall, P3 rises) holds per channel;
+ *   ident    Brun et al.'s identifiability from the local sensitivities;
+ *   calibrate  the continuous parameters most influential on the target
+ *            FC (Morris mu*, else |local|) fitted by multi-start
+ *            Nelder-Mead to the paper's three simulated FC, to the rig's
+ *            four FC (default reading) and to the other reading;
+ *   vv20     one row per published quantity: S, D, E = S - D, u_num,
+ *            u_input, u_D, u_val = sqrt(u_num^2 + u_input^2 + u_D^2), and
+ *            the verdict (|E| <= 2 u_val "consistent"; else "model-form or
+ *            specification error indicated", and "outside the model's whole
+ *            range over the assumed parameters" when D lies outside every
+ *            value the study evaluated and calibration could not reach it).
+ * Points are evaluated through ema_uq_eval (ema_uq_model.h); a failed
+ * point is recorded (count and first messages) and left out.
+ * Outputs in out_dir: uq.json (schema emaref-uq/1), uq.md, uq.html,
+ * figures/ (gnuplot .gp .dat .svg), sobol-design.csv (the Sobol rows,
+ * their parameter values and quantities, for peer checks).
+ */
+#ifndef EMA_UQ_H
+#define EMA_UQ_H
+
+#include "ema_params.h"
+
+#include <stddef.h>
+
+enum {
+	EMA_UQ_LOCAL = 1 << 0,
+	EMA_UQ_MORRIS = 1 << 1,
+	EMA_UQ_SOBOL = 1 << 2,
+	EMA_UQ_MC = 1 << 3,
+	EMA_UQ_CALIBRATE = 1 << 4,
+	EMA_UQ_ALL = 0x1f
+};
+
+typedef struct ema_uq_opts {
+	const char *ranges;		/* the ranges file */
+	const char *out_dir;
+	const char *expdata_dir;	/* NULL: the default */
+	const char *verification;	/* verification.json or NULL (none) */
+	unsigned methods;		/* EMA_UQ_* */
+	size_t samples;			/* Sobol base N / QMC points */
+	size_t morris_r;		/* trajectories */
+	size_t calib_params;		/* parameters calibrated */
+	size_t calib_starts;
+	unsigned long seed;
+	int quick;
+	double t_settle;		/* settling before the harmonics (s) */
+	const char *command;		/* recorded in the outputs */
+	int quiet;
+} ema_uq_opts;
+
+/* Run the study on base (the configuration); writes the outputs.
+ * Returns 0, EMA_ECONFIG (bad ranges, options), EMA_EIO, or the failure
+ * of the nominal point (the study cannot proceed without it). */
+int ema_uq_run(const ema_params *base, const ema_uq_opts *o);
+
+/* Parse a --method text ("local", "morris,sobol", "all") into flags. */
+int ema_uq_methods(const char *text, unsigned *flags);
+
+#endif

@@ -1,0 +1,836 @@
+/* ema_uq_out.c - the uncertainty report: uq.json (emaref-uq/1), uq.md,
+ * uq.html, figures/ and sobol-design.csv (ema_uq.h).  Writers only: every
+ * number was computed by ema_uq.c. */
+#include "ema_uq_study.h"
+
+#include "ema_doc.h"
+#include "ema_error.h"
+#include "ema_io.h"
+#include "ema_plot.h"
+#include "ema_results.h"
+
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/utsname.h>
+#include <time.h>
+#include <unistd.h>
+
+static json_t *num(double v)
+{
+	return isfinite(v) ? json_real(v) : json_null();
+}
+
+/* the FC channels the paper and the rig discuss, for the tables */
+static const int key_ch[] = { 3, 2, 5, 4, 7 };	/* y_n y_s z_n z_s theta_m */
+#define NKEY (sizeof key_ch / sizeof key_ch[0])
+
+static const char *pkey(const uq_study *s, int ri)
+{
+	return s->R.r[ri].key;
+}
+
+static json_t *ranges_json(const uq_study *s)
+{
+	json_t *a = json_array();
+	for (size_t i = 0; i < s->R.n; i++) {
+		const ema_range *r = &s->R.r[i];
+		json_t *o = json_pack("{s:s,s:s,s:s,s:s,s:s}", "parameter", r->key,
+				      "distribution", ema_dist_name(r->dist),
+				      "scope", r->rig_only ? "rig" : "paper", "source", r->source,
+				      "where", r->where);
+		json_object_set_new(o, "nominal", num(r->nominal));
+		if (r->dist == EMA_DIST_DISCRETE) {
+			json_t *v = json_array();
+			for (size_t j = 0; j < r->nvalues; j++)
+				json_array_append_new(v, json_real(r->values[j]));
+			json_object_set_new(o, "values", v);
+		} else {
+			json_object_set_new(o, "low", json_real(r->lo));
+			json_object_set_new(o, "high", json_real(r->hi));
+		}
+		json_array_append_new(a, o);
+	}
+	return a;
+}
+
+static json_t *qvec(const double *q)
+{
+	json_t *o = json_object();
+	for (size_t i = 0; i < UQ_NQ; i++)
+		json_object_set_new(o, ema_uq_qname(i), num(q[i]));
+	return o;
+}
+
+static json_t *local_json(const uq_study *s)
+{
+	json_t *a = json_array();
+	for (size_t i = 0; i < s->R.n; i++) {
+		const uq_local *L = &s->loc[i];
+		json_t *o = json_pack("{s:s,s:b}", "parameter", pkey(s, (int)i), "done", L->done);
+		if (!L->done) {
+			json_object_set_new(o, "why", json_string(L->why));
+			json_array_append_new(a, o);
+			continue;
+		}
+		json_object_set_new(o, "nominal", num(L->p0));
+		json_object_set_new(o, "scale", num(L->s));
+		json_object_set_new(o, "step", num(L->h));
+		json_object_set_new(o, "curvature_dominated", json_boolean(L->curvature));
+		json_t *q = json_object();
+		for (size_t k = 0; k < UQ_NQ; k++)
+			json_object_set_new(q, ema_uq_qname(k),
+					    json_pack("{s:o,s:o,s:o,s:o,s:o}",
+						      "normalised", num(L->e[k]),
+						      "second_order", num(L->e2[k]),
+						      "dQdp_h", num(L->d1[k]), "dQdp_2h", num(L->d2[k]),
+						      "agreement", num(L->agree[k])));
+		json_object_set_new(o, "quantities", q);
+		json_array_append_new(a, o);
+	}
+	return a;
+}
+
+static json_t *morris_json(const uq_study *s)
+{
+	json_t *o = json_pack("{s:I,s:i,s:I}", "trajectories", (json_int_t)s->morris_r,
+			      "levels", 4, "points", (json_int_t)(s->morris_r * (s->k + 1)));
+	json_t *a = json_array();
+	for (size_t i = 0; i < s->k; i++) {
+		json_t *p = json_pack("{s:s}", "parameter", pkey(s, s->idx[i]));
+		json_t *q = json_object();
+		for (size_t k = 0; k < UQ_NQ; k++) {
+			const ema_morris_index *m = &s->mor[k * s->k + i];
+			json_object_set_new(q, ema_uq_qname(k),
+					    json_pack("{s:o,s:o,s:o}", "mu_star", num(m->mu_star),
+						      "mu", num(m->mu), "sigma", num(m->sigma)));
+		}
+		json_object_set_new(p, "quantities", q);
+		json_array_append_new(a, p);
+	}
+	json_object_set_new(o, "indices", a);
+	return o;
+}
+
+static json_t *sobol_json(const uq_study *s)
+{
+	json_t *o = json_pack("{s:I,s:I,s:s,s:s}", "N", (json_int_t)s->N,
+			      "points", (json_int_t)(s->N * (s->k + 2)),
+			      "first_order", "Saltelli 2010", "total", "Jansen 1999");
+	json_t *a = json_array();
+	for (size_t k = 0; k < UQ_NQ; k++) {
+		json_t *q = json_pack("{s:s}", "quantity", ema_uq_qname(k));
+		json_object_set_new(q, "variance", num(s->sob_var[k]));
+		json_t *ps = json_array();
+		for (size_t i = 0; i < s->k; i++) {
+			const ema_sobol_index *x = &s->sob[k * s->k + i];
+			json_array_append_new(ps, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:o}",
+							    "parameter", pkey(s, s->idx[i]),
+							    "S1", num(x->S1), "S1_lo", num(x->S1_lo),
+							    "S1_hi", num(x->S1_hi), "ST", num(x->ST),
+							    "ST_lo", num(x->ST_lo), "ST_hi", num(x->ST_hi)));
+		}
+		json_object_set_new(q, "parameters", ps);
+		json_array_append_new(a, q);
+	}
+	json_object_set_new(o, "indices", a);
+	return o;
+}
+
+static json_t *mc_json(const uq_study *s)
+{
+	json_t *o = json_pack("{s:I,s:s}", "points", (json_int_t)s->nmc, "design",
+			      s->nmc && s->mc_Q == s->sob_Q ? "the Sobol rows A and B" : "Sobol QMC points");
+	json_t *q = json_object();
+	for (size_t k = 0; k < UQ_NQ; k++) {
+		const ema_moments *m = &s->mc[k];
+		json_object_set_new(q, ema_uq_qname(k),
+				    json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:I}", "mean", num(m->mean),
+					      "sd", num(m->sd), "q025", num(m->q025), "q975", num(m->q975),
+					      "min", num(m->min), "max", num(m->max), "n", (json_int_t)m->n));
+	}
+	json_object_set_new(o, "quantities", q);
+	json_t *pf = json_object();
+	for (int ch = 0; ch < EMA_NDOF; ch++)
+		json_object_set_new(pf, ema_channel_names[ch], num(s->pattern[ch]));
+	json_object_set_new(o, "paper_pattern_fraction", pf);
+	return o;
+}
+
+static json_t *ident_json(const uq_study *s)
+{
+	const ema_ident *id = &s->id;
+	json_t *o = json_pack("{s:f}", "gamma_threshold", EMA_IDENT_GAMMA_MAX);
+	json_t *ps = json_array(), *d = json_object(), *sv = json_array(), *pairs = json_array();
+	int cols[EMA_RANGES_MAX];
+	size_t nc = 0;
+	for (size_t i = 0; i < s->R.n; i++)
+		if (s->loc[i].done)
+			cols[nc++] = (int)i;
+	for (size_t j = 0; j < id->k; j++) {
+		json_array_append_new(ps, json_string(pkey(s, cols[j])));
+		json_object_set_new(d, pkey(s, cols[j]), num(id->delta[j]));
+		json_array_append_new(sv, num(id->sv[j]));
+		for (size_t b = j + 1; b < id->k; b++)
+			json_array_append_new(pairs, json_pack("{s:[s,s],s:o}", "parameters",
+							       pkey(s, cols[j]), pkey(s, cols[b]),
+							       "gamma", num(id->gamma2[j * id->k + b])));
+	}
+	json_object_set_new(o, "parameters", ps);
+	json_object_set_new(o, "importance", d);
+	json_object_set_new(o, "singular_values", sv);
+	json_object_set_new(o, "pairs", pairs);
+	json_t *w = json_array();
+	for (size_t n = 2; n <= id->kmax; n++) {
+		json_t *set = json_array();
+		for (size_t j = 0; j < n; j++)
+			json_array_append_new(set, json_string(pkey(s, id->worst_set[n * id->k + j])));
+		json_array_append_new(w, json_pack("{s:I,s:o,s:o}", "size", (json_int_t)n,
+						   "parameters", set, "gamma", num(id->worst_gamma[n])));
+	}
+	json_object_set_new(o, "worst_subsets", w);
+	json_t *is = json_array();
+	for (size_t j = 0; j < id->n_ident; j++)
+		json_array_append_new(is, json_string(pkey(s, id->ident[j])));
+	json_object_set_new(o, "identifiable", json_pack("{s:o,s:o}", "parameters", is,
+							 "gamma", num(id->ident_gamma)));
+	return o;
+}
+
+static json_t *calib_json(const uq_study *s)
+{
+	json_t *a = json_array();
+	for (int c = 0; c < 3; c++) {
+		const uq_calib *x = &s->cal[c];
+		if (!x->done)
+			continue;
+		json_t *ps = json_array(), *ts = json_array();
+		for (size_t i = 0; i < x->np; i++)
+			json_array_append_new(ps, json_pack("{s:s,s:o,s:o}", "parameter", pkey(s, x->par[i]),
+							    "value", num(x->val[i]),
+							    "nominal", num(s->R.r[x->par[i]].nominal)));
+		for (size_t t = 0; t < x->nt; t++)
+			json_array_append_new(ts, json_pack("{s:s,s:o,s:o,s:o,s:b}", "quantity",
+							    ema_uq_qname(x->tq[t]), "D", num(x->D[t]),
+							    "model", num(x->q[x->tq[t]]),
+							    "nominal", num(s->q0[x->tq[t]]),
+							    "reproduced", x->reproduced[t]));
+		json_array_append_new(a, json_pack("{s:s,s:s,s:o,s:o,s:o,s:I,s:b,s:o}", "target", x->name,
+						   "what", x->what, "parameters", ps, "targets", ts,
+						   "residual", num(x->f), "evaluations", (json_int_t)x->evals,
+						   "converged", x->converged, "quantities", qvec(x->q)));
+	}
+	return a;
+}
+
+static json_t *vv20_json(const uq_study *s)
+{
+	json_t *a = json_array();
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		json_array_append_new(a, json_pack("{s:s,s:s,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:s}",
+						   "quantity", r->quantity, "source", r->source,
+						   "S", num(r->S), "D", num(r->D), "E", num(r->E),
+						   "u_num", num(r->u_num), "u_input", num(r->u_input),
+						   "u_D", num(r->u_D), "u_val", num(r->u_val),
+						   "verdict", r->verdict));
+	}
+	return a;
+}
+
+static void when_where(char *date, size_t nd, char *mach, size_t nm)
+{
+	time_t t = time(NULL);
+	struct tm tm;
+	gmtime_r(&t, &tm);
+	strftime(date, nd, "%Y-%m-%dT%H:%M:%SZ", &tm);
+	struct utsname u;
+	char host[256] = "?";
+	gethostname(host, sizeof host - 1);
+	if (uname(&u) == 0)
+		snprintf(mach, nm, "%s (%s %s, %ld cores)", host, u.sysname, u.machine,
+			 sysconf(_SC_NPROCESSORS_ONLN));
+	else
+		snprintf(mach, nm, "%s", host);
+}
+
+static int write_json(const uq_study *s, const char *path, const char *date,
+		      const char *mach)
+{
+	const ema_uq_opts *o = s->o;
+	json_t *j = json_pack("{s:s,s:s,s:s,s:s}", "schema", "emaref-uq/1",
+			      "command", o->command ? o->command : "emaref uq",
+			      "date", date, "machine", mach);
+	json_object_set_new(j, "wall_time_s", json_real(s->wall_s));
+	json_object_set_new(j, "evaluations", json_integer((json_int_t)s->evals));
+	json_object_set_new(j, "point_cost_s", num(s->evals ? s->eval_s / s->evals : NAN));
+	json_object_set_new(j, "rhs_evaluations", json_integer((json_int_t)s->rhs));
+	json_object_set_new(j, "failed", json_integer((json_int_t)s->failed));
+	json_t *fm = json_array();
+	for (size_t i = 0; i < s->failed && i < 3; i++)
+		json_array_append_new(fm, json_string(s->fail_msg[i]));
+	json_object_set_new(j, "failures", fm);
+	json_object_set_new(j, "settings",
+			    json_pack("{s:s,s:I,s:I,s:I,s:b,s:f,s:f,s:f,s:i}", "ranges", o->ranges,
+				      "samples", (json_int_t)o->samples, "morris_trajectories",
+				      (json_int_t)o->morris_r, "seed", (json_int_t)o->seed, "quick", o->quick,
+				      "t_settle", s->t_settle, "rtol", s->base.rtol,
+				      "speed_rpm", s->speed0, "periods", 1));
+	json_object_set_new(j, "ranges", ranges_json(s));
+	json_object_set_new(j, "nominal", qvec(s->q0));
+	json_t *rig = json_pack("{s:f,s:f}", "speed_rpm", s->rig_speed, "f_b_observed", s->rig_fb);
+	json_object_set_new(rig, "quantities", qvec(s->q0_rig));
+	json_object_set_new(j, "nominal_rig", rig);
+	json_t *un = json_pack("{s:s}", "source", s->u_num_source);
+	json_object_set_new(un, "values", qvec(s->u_num));
+	json_object_set_new(j, "u_num", un);
+	if (s->has_local)
+		json_object_set_new(j, "local", local_json(s));
+	if (s->mor)
+		json_object_set_new(j, "morris", morris_json(s));
+	if (s->sob)
+		json_object_set_new(j, "sobol", sobol_json(s));
+	if (s->nmc)
+		json_object_set_new(j, "propagation", mc_json(s));
+	if (s->has_ident)
+		json_object_set_new(j, "identifiability", ident_json(s));
+	json_object_set_new(j, "calibration", calib_json(s));
+	json_object_set_new(j, "vv20", vv20_json(s));
+	int rc = ema_json_write(j, path);
+	json_decref(j);
+	return rc;
+}
+
+static int write_design(const uq_study *s, const char *path)
+{
+	ema_out out;
+	int rc = ema_out_open(&out, path);
+	if (rc)
+		return rc;
+	fprintf(out.f, "# emaref uq Sobol design: rows A (N), B (N), E_1..E_k (N each; E_i = A "
+		"with column i from B), N = %zu; u_* unit coordinates, then parameter values, "
+		"then quantities\nrow", s->N);
+	for (size_t i = 0; i < s->k; i++)
+		fprintf(out.f, ",u_%s", pkey(s, s->idx[i]));
+	for (size_t i = 0; i < s->k; i++)
+		fprintf(out.f, ",%s", pkey(s, s->idx[i]));
+	for (size_t q = 0; q < UQ_NQ; q++)
+		fprintf(out.f, ",%s", ema_uq_qname(q));
+	fputc('\n', out.f);
+	size_t n = s->N * (s->k + 2);
+	for (size_t r = 0; r < n; r++) {
+		fprintf(out.f, "%zu", r);
+		for (size_t i = 0; i < s->k; i++)
+			fprintf(out.f, ",%.17g", s->sob_U[r * s->k + i]);
+		for (size_t i = 0; i < s->k; i++)
+			fprintf(out.f, ",%.17g", ema_range_value(&s->R.r[s->idx[i]], s->sob_U[r * s->k + i]));
+		for (size_t q = 0; q < UQ_NQ; q++)
+			fprintf(out.f, ",%.17g", s->sob_Q[r * UQ_NQ + q]);
+		fputc('\n', out.f);
+	}
+	return ema_out_commit(&out);
+}
+
+/* ---- figures -------------------------------------------------------- */
+
+static int fig_tornado(const uq_study *s, const char *dir)
+{
+	const char *cats[EMA_RANGES_MAX], *groups[2] = { "FC y_n", "FC theta_m" };
+	double v[EMA_RANGES_MAX * 2];
+	char names[EMA_RANGES_MAX][64];
+	size_t nc = 0;
+	for (size_t i = 0; i < s->R.n; i++) {
+		if (!s->loc[i].done)
+			continue;
+		snprintf(names[nc], sizeof names[0], "%s", pkey(s, (int)i));
+		for (char *c = names[nc]; *c; c++)
+			if (*c == '_')
+				*c = '-';
+		cats[nc] = names[nc];
+		v[nc * 2] = s->loc[i].e[EMA_UQ_Q_FC(3)];
+		v[nc * 2 + 1] = s->loc[i].e[EMA_UQ_Q_FC(7)];
+		nc++;
+	}
+	if (!nc)
+		return 0;
+	ema_plot *f;
+	int rc = ema_plot_create(&f, "Local sensitivities dFC/dp s/FC", NULL, "normalised sensitivity", 1000, 450);
+	if (!rc)
+		rc = ema_plot_set_bars(f, 0, cats, nc, groups, 2, v);
+	if (!rc)
+		rc = ema_plot_add_command(f, 0, "set xtics rotate by -40");
+	if (!rc)
+		rc = ema_plot_write(f, dir, "tornado");
+	ema_plot_free(f);
+	return rc;
+}
+
+static int fig_morris(const uq_study *s, const char *dir)
+{
+	ema_plot *f;
+	int rc = ema_plot_create(&f, "Morris screening of FC y_n", "mu*", "sigma", 800, 500);
+	for (size_t i = 0; i < s->k && !rc; i++) {
+		const ema_morris_index *m = &s->mor[EMA_UQ_Q_FC(3) * s->k + i];
+		char lab[64];
+		snprintf(lab, sizeof lab, "%s", pkey(s, s->idx[i]));
+		for (char *c = lab; *c; c++)
+			if (*c == '_')
+				*c = '-';
+		rc = ema_plot_add_series(f, 0, lab, &m->mu_star, &m->sigma, 1, EMA_PLOT_POINTS);
+	}
+	if (!rc)
+		rc = ema_plot_add_command(f, 0, "set key outside right");
+	if (!rc)
+		rc = ema_plot_write(f, dir, "morris");
+	ema_plot_free(f);
+	return rc;
+}
+
+static int fig_sobol(const uq_study *s, const char *dir)
+{
+	const char *cats[EMA_RANGES_MAX], *groups[4] = { "S_1 FC y_n", "S_T FC y_n",
+							  "S_1 FC theta_m", "S_T FC theta_m" };
+	char names[EMA_RANGES_MAX][64];
+	double v[EMA_RANGES_MAX * 4];
+	for (size_t i = 0; i < s->k; i++) {
+		snprintf(names[i], sizeof names[0], "%s", pkey(s, s->idx[i]));
+		for (char *c = names[i]; *c; c++)
+			if (*c == '_')
+				*c = '-';
+		cats[i] = names[i];
+		v[i * 4] = s->sob[EMA_UQ_Q_FC(3) * s->k + i].S1;
+		v[i * 4 + 1] = s->sob[EMA_UQ_Q_FC(3) * s->k + i].ST;
+		v[i * 4 + 2] = s->sob[EMA_UQ_Q_FC(7) * s->k + i].S1;
+		v[i * 4 + 3] = s->sob[EMA_UQ_Q_FC(7) * s->k + i].ST;
+	}
+	ema_plot *f;
+	int rc = ema_plot_create(&f, "Sobol indices (intervals in the tables)", NULL, "index", 1000, 450);
+	if (!rc)
+		rc = ema_plot_set_bars(f, 0, cats, s->k, groups, 4, v);
+	if (!rc)
+		rc = ema_plot_add_command(f, 0, "set xtics rotate by -40");
+	if (!rc)
+		rc = ema_plot_write(f, dir, "sobol");
+	ema_plot_free(f);
+	return rc;
+}
+
+/* histogram of an FC over the propagation points, paper and rig marked */
+static int fig_dist(const uq_study *s, const char *dir)
+{
+	ema_plot *f;
+	int rc = ema_plot_create(&f, "FC over the assumed parameters (propagation)", "FC", "fraction of points", 800, 0);
+	const int chs[3] = { 3, 2, 7 };
+	for (int c = 0; c < 3 && !rc; c++) {
+		int ch = chs[c], q = EMA_UQ_Q_FC(ch);
+		int panel = 0;
+		char title[64];
+		snprintf(title, sizeof title, "FC %s", ema_channel_names[ch]);
+		for (char *x = title; *x; x++)
+			if (*x == '_')
+				*x = ' ';
+		if (c > 0) {
+			panel = ema_plot_add_panel(f, title, "fraction");
+			if (panel < 0) {
+				rc = panel;
+				break;
+			}
+		}
+		enum { NB = 40 };
+		double lo = s->mc[q].min, hi = s->mc[q].max;
+		for (size_t r = 0; r < s->nrows; r++)
+			if (s->rows[r].kind == VV_FC && s->rows[r].ch == ch && isfinite(s->rows[r].D)) {
+				lo = fmin(lo, s->rows[r].D);
+				hi = fmax(hi, s->rows[r].D);
+			}
+		if (!(hi > lo))
+			hi = lo + 1;
+		double x[NB], y[NB] = { 0 }, w = (hi - lo) / NB;
+		for (int b = 0; b < NB; b++)
+			x[b] = lo + (b + 0.5) * w;
+		for (size_t r = 0; r < s->nmc; r++) {
+			double v = s->mc_Q[r * UQ_NQ + q];
+			if (!isfinite(v))
+				continue;
+			int b = (int)((v - lo) / w);
+			y[b < 0 ? 0 : b >= NB ? NB - 1 : b] += 1.0 / (double)s->nmc;
+		}
+		rc = ema_plot_add_series(f, panel, title, x, y, NB, EMA_PLOT_BOXES);
+		for (size_t r = 0; r < s->nrows && !rc; r++)
+			if (s->rows[r].kind == VV_FC && s->rows[r].ch == ch)
+				rc = ema_plot_add_vline(f, panel, s->rows[r].D,
+							s->rows[r].rig ? "rig" : "paper");
+	}
+	if (!rc)
+		rc = ema_plot_write(f, dir, "fc-distribution");
+	ema_plot_free(f);
+	return rc;
+}
+
+static int fig_calib(const uq_study *s, const char *dir)
+{
+	const char *cats[12], *groups[3] = { "published", "model, nominal", "model, calibrated" };
+	char names[12][48];
+	double v[36];
+	size_t n = 0;
+	for (int c = 0; c < 3; c++) {
+		const uq_calib *x = &s->cal[c];
+		if (!x->done)
+			continue;
+		for (size_t t = 0; t < x->nt && n < 12; t++, n++) {
+			snprintf(names[n], sizeof names[0], "%s %s", x->name,
+				 ema_uq_qname(x->tq[t]) + 3);
+			for (char *p = names[n]; *p; p++)
+				if (*p == '_')
+					*p = ' ';
+			cats[n] = names[n];
+			v[n * 3] = x->D[t];
+			v[n * 3 + 1] = s->q0[x->tq[t]];
+			v[n * 3 + 2] = x->q[x->tq[t]];
+		}
+	}
+	if (!n)
+		return 0;
+	ema_plot *f;
+	int rc = ema_plot_create(&f, "Calibration: the best FC beside the published ones", NULL, "FC", 1000, 450);
+	if (!rc)
+		rc = ema_plot_set_bars(f, 0, cats, n, groups, 3, v);
+	if (!rc)
+		rc = ema_plot_add_command(f, 0, "set xtics rotate by -30");
+	if (!rc)
+		rc = ema_plot_write(f, dir, "calibration");
+	ema_plot_free(f);
+	return rc;
+}
+
+/* ---- the document ------------------------------------------------------ */
+
+static const char *g(double v, char *buf)
+{
+	if (!isfinite(v))
+		snprintf(buf, 32, "-");
+	else
+		snprintf(buf, 32, "%.4g", v);
+	return buf;
+}
+
+static void doc_vv20(const uq_study *s, ema_doc *d)
+{
+	char b[8][32];
+	ema_doc_h2(d, "V&V 20 validation: E = S - D against u_val");
+	ema_doc_p(d, "S: the model at the nominal parameters (the rig's rows at the rig's speed %.2f rpm, "
+		  "where the model's f_b equals the observed %.1f Hz); D: the published value; "
+		  "u_val = sqrt(u_num^2 + u_input^2 + u_D^2). Verdict: |E| <= 2 u_val is consistent; "
+		  "otherwise a model-form or specification error is indicated, and the value lies outside "
+		  "the model's whole range over the assumed parameters when D is outside every value the "
+		  "propagation evaluated and calibration could not reach it.", s->rig_speed, s->rig_fb);
+	ema_table *t = ema_doc_table(d, 10, "V&V 20 table");
+	const char *hd[10] = { "quantity", "source", "S", "D", "E", "u_num", "u_input", "u_D", "u_val", "verdict" };
+	for (int i = 0; i < 10; i++)
+		ema_table_cell(t, "%s", hd[i]);
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		ema_table_cell(t, "%s", r->quantity);
+		ema_table_cell(t, "%s", r->source);
+		ema_table_cell(t, "%s", g(r->S, b[0]));
+		ema_table_cell(t, "%s", g(r->D, b[1]));
+		ema_table_cell(t, "%s", g(r->E, b[2]));
+		ema_table_cell(t, "%s", g(r->u_num, b[3]));
+		ema_table_cell(t, "%s", g(r->u_input, b[4]));
+		ema_table_cell(t, "%s", g(r->u_D, b[5]));
+		ema_table_cell(t, "%s", g(r->u_val, b[6]));
+		ema_table_cell(t, "%s", r->verdict);
+	}
+	ema_table_note(t, "u_num: %s. u_input: the standard deviation over the propagation's %zu points "
+		       "(rig rows: with the rig speed's share). u_D: the printed precision (half a unit of "
+		       "the last digit) and, for the rig, half the spread between the two Table 2 readings.",
+		       s->u_num_source, s->nmc);
+}
+
+static void doc_ranges(const uq_study *s, ema_doc *d)
+{
+	char b[2][32];
+	ema_doc_h2(d, "The assumed parameters and their ranges");
+	ema_table *t = ema_doc_table(d, 6, "Ranges (the ranges file)");
+	const char *hd[6] = { "parameter", "nominal", "distribution", "range or values", "scope", "source" };
+	for (int i = 0; i < 6; i++)
+		ema_table_cell(t, "%s", hd[i]);
+	for (size_t i = 0; i < s->R.n; i++) {
+		const ema_range *r = &s->R.r[i];
+		ema_table_cell(t, "`%s`", r->key);
+		ema_table_cell(t, "%s", g(r->nominal, b[0]));
+		ema_table_cell(t, "%s", ema_dist_name(r->dist));
+		if (r->dist == EMA_DIST_DISCRETE) {
+			char v[256];
+			size_t n = 0;
+			v[0] = '\0';
+			for (size_t j = 0; j < r->nvalues && n < sizeof v - 24; j++)
+				n += (size_t)snprintf(v + n, sizeof v - n, "%s%g", j ? ", " : "", r->values[j]);
+			ema_table_cell(t, "{%s}", v);
+		} else {
+			ema_table_cell(t, "[%s, %s]", g(r->lo, b[0]), g(r->hi, b[1]));
+		}
+		ema_table_cell(t, "%s", r->rig_only ? "rig" : "paper");
+		ema_table_cell(t, "%s", r->source);
+	}
+	ema_table_note(t, "Read from %s.", s->R.path);
+}
+
+static void doc_local(const uq_study *s, ema_doc *d)
+{
+	char b[32];
+	ema_doc_h2(d, "Local sensitivities");
+	ema_doc_p(d, "Normalised dQ/dp s/Q (s = |p|, or the half range where p = 0) by central differences "
+		  "at steps h and 2h; h is chosen from u_num (a difference of u_num is a 1e-3 part of the "
+		  "change over h, bounded to 1e-4..5e-2 of the range). The second-order term 1/2 d2Q/dp2 "
+		  "s^2/Q is reported beside it; a parameter whose second-order term exceeds its first-order "
+		  "one on an FC is flagged curvature-dominated: there the global methods carry the verdict.");
+	ema_table *t = ema_doc_table(d, 2 + 2 * (int)NKEY + 1, "Normalised local sensitivities of FC (first order / second order)");
+	ema_table_cell(t, "parameter");
+	ema_table_cell(t, "step h");
+	for (size_t c = 0; c < NKEY; c++) {
+		ema_table_cell(t, "FC %s", ema_channel_names[key_ch[c]]);
+		ema_table_cell(t, "2nd FC %s", ema_channel_names[key_ch[c]]);
+	}
+	ema_table_cell(t, "flag");
+	for (size_t i = 0; i < s->R.n; i++) {
+		const uq_local *L = &s->loc[i];
+		ema_table_cell(t, "`%s`", pkey(s, (int)i));
+		if (!L->done) {
+			ema_table_cell(t, "-");
+			for (size_t c = 0; c < 2 * NKEY; c++)
+				ema_table_cell(t, "-");
+			ema_table_cell(t, "%s", L->why);
+			continue;
+		}
+		ema_table_cell(t, "%s", g(L->h, b));
+		double worst = 0;
+		for (size_t c = 0; c < NKEY; c++) {
+			int q = EMA_UQ_Q_FC(key_ch[c]);
+			ema_table_cell(t, "%s", g(L->e[q], b));
+			ema_table_cell(t, "%s", g(L->e2[q], b));
+			worst = fmax(worst, L->agree[q]);
+		}
+		ema_table_cell(t, "%s%s (h vs 2h: %.2g)", L->curvature ? "curvature-dominated" : "",
+			       L->curvature ? ";" : "", worst);
+	}
+}
+
+static void doc_global(const uq_study *s, ema_doc *d)
+{
+	char b[6][32];
+	if (s->mor) {
+		ema_doc_h2(d, "Morris screening");
+		ema_doc_p(d, "%zu trajectories on a 4-level grid (%zu points); mu* and sigma of the elementary "
+			  "effects, per unit of the parameter's range.", s->morris_r, s->morris_r * (s->k + 1));
+		ema_table *t = ema_doc_table(d, 1 + 2 * (int)NKEY, "Morris mu* and sigma of FC");
+		ema_table_cell(t, "parameter");
+		for (size_t c = 0; c < NKEY; c++) {
+			ema_table_cell(t, "mu* FC %s", ema_channel_names[key_ch[c]]);
+			ema_table_cell(t, "sigma FC %s", ema_channel_names[key_ch[c]]);
+		}
+		for (size_t i = 0; i < s->k; i++) {
+			ema_table_cell(t, "`%s`", pkey(s, s->idx[i]));
+			for (size_t c = 0; c < NKEY; c++) {
+				const ema_morris_index *m = &s->mor[EMA_UQ_Q_FC(key_ch[c]) * s->k + i];
+				ema_table_cell(t, "%s", g(m->mu_star, b[0]));
+				ema_table_cell(t, "%s", g(m->sigma, b[1]));
+			}
+		}
+		ema_doc_figure(d, "figures/morris.svg", "Morris mu* against sigma for FC y_n.");
+	}
+	if (s->sob) {
+		ema_doc_h2(d, "Sobol indices");
+		ema_doc_p(d, "Saltelli sampling from one Sobol sequence (GSL), N = %zu base rows, %zu points; "
+			  "first order by Saltelli 2010, total by Jansen 1999; 95 %% percentile-bootstrap "
+			  "intervals. The rows and their results are in sobol-design.csv.",
+			  s->N, s->N * (s->k + 2));
+		const int chs[2] = { 3, 7 };
+		for (int c = 0; c < 2; c++) {
+			int q = EMA_UQ_Q_FC(chs[c]);
+			ema_table *t = ema_doc_table(d, 3, NULL);
+			ema_table_cell(t, "parameter (FC %s)", ema_channel_names[chs[c]]);
+			ema_table_cell(t, "S_1 [95 %%]");
+			ema_table_cell(t, "S_T [95 %%]");
+			for (size_t i = 0; i < s->k; i++) {
+				const ema_sobol_index *x = &s->sob[q * s->k + i];
+				ema_table_cell(t, "`%s`", pkey(s, s->idx[i]));
+				ema_table_cell(t, "%s [%s, %s]", g(x->S1, b[0]), g(x->S1_lo, b[1]), g(x->S1_hi, b[2]));
+				ema_table_cell(t, "%s [%s, %s]", g(x->ST, b[3]), g(x->ST_lo, b[4]), g(x->ST_hi, b[5]));
+			}
+		}
+		ema_doc_figure(d, "figures/sobol.svg", "First and total Sobol indices of FC y_n and FC theta_m.");
+	}
+	if (s->nmc) {
+		ema_doc_h2(d, "Propagation of the input uncertainty");
+		ema_doc_p(d, "%zu quasi-Monte-Carlo points over the ranges (%s).", s->nmc,
+			  s->mc_Q == s->sob_Q ? "the Sobol base rows A and B" : "a Sobol sequence");
+		ema_table *t = ema_doc_table(d, 6, "Distribution of FC over the assumed parameters");
+		const char *hd[6] = { "quantity", "nominal", "mean", "sd (u_input)", "2.5 %", "97.5 %" };
+		for (int i = 0; i < 6; i++)
+			ema_table_cell(t, "%s", hd[i]);
+		for (int ch = 0; ch < EMA_NDOF; ch++) {
+			int q = EMA_UQ_Q_FC(ch);
+			ema_table_cell(t, "FC %s", ema_channel_names[ch]);
+			ema_table_cell(t, "%s", g(s->q0[q], b[0]));
+			ema_table_cell(t, "%s", g(s->mc[q].mean, b[1]));
+			ema_table_cell(t, "%s", g(s->mc[q].sd, b[2]));
+			ema_table_cell(t, "%s", g(s->mc[q].q025, b[3]));
+			ema_table_cell(t, "%s", g(s->mc[q].q975, b[4]));
+		}
+		ema_table *p = ema_doc_table(d, 2, "Where the paper's pattern holds (P1 and P2 fall, P3 rises)");
+		ema_table_cell(p, "channel");
+		ema_table_cell(p, "fraction of the parameter space");
+		for (int ch = 0; ch < EMA_NDOF; ch++) {
+			ema_table_cell(p, "%s", ema_channel_names[ch]);
+			ema_table_cell(p, "%s", g(s->pattern[ch], b[0]));
+		}
+		ema_doc_figure(d, "figures/fc-distribution.svg",
+			       "FC over the propagation's points, with the paper's and the rig's values marked.");
+	}
+}
+
+static void doc_ident(const uq_study *s, ema_doc *d)
+{
+	char b[2][32];
+	const ema_ident *id = &s->id;
+	ema_doc_h2(d, "Identifiability");
+	ema_doc_p(d, "The normalised sensitivity matrix of the %d published quantities (f_b, P1..P3 of the "
+		  "eight channels normal and faulty, FC) against the parameters with a local derivative "
+		  "(Brun et al. 2001): importance delta, the singular values of the column-normalised "
+		  "matrix, and collinearity indices gamma (a set with gamma > %.0f cannot be determined "
+		  "jointly).", UQ_NQ, EMA_IDENT_GAMMA_MAX);
+	int cols[EMA_RANGES_MAX];
+	size_t nc = 0;
+	for (size_t i = 0; i < s->R.n; i++)
+		if (s->loc[i].done)
+			cols[nc++] = (int)i;
+	ema_table *t = ema_doc_table(d, 3, "Importance and singular values");
+	ema_table_cell(t, "parameter");
+	ema_table_cell(t, "importance delta");
+	ema_table_cell(t, "singular value (descending)");
+	for (size_t j = 0; j < id->k; j++) {
+		ema_table_cell(t, "`%s`", pkey(s, cols[j]));
+		ema_table_cell(t, "%s", g(id->delta[j], b[0]));
+		ema_table_cell(t, "%s", g(id->sv[j], b[1]));
+	}
+	for (size_t n = 2; n <= id->kmax; n++) {
+		char set[512];
+		size_t m = 0;
+		set[0] = '\0';
+		for (size_t j = 0; j < n; j++)
+			m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "",
+					      pkey(s, id->worst_set[n * id->k + j]));
+		ema_doc_li(d, "least identifiable set of %zu: %s, gamma %s", n, set, g(id->worst_gamma[n], b[0]));
+	}
+	char set[1024];
+	size_t m = 0;
+	set[0] = '\0';
+	for (size_t j = 0; j < id->n_ident; j++)
+		m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "", pkey(s, id->ident[j]));
+	ema_doc_li(d, "identifiable together (by importance, gamma <= %.0f): %s (gamma %s)",
+		   EMA_IDENT_GAMMA_MAX, id->n_ident ? set : "none", g(id->ident_gamma, b[0]));
+}
+
+static void doc_calib(const uq_study *s, ema_doc *d)
+{
+	char b[4][32];
+	ema_doc_h2(d, "Calibration of the assumed parameters");
+	ema_doc_p(d, "The continuous parameters most influential on the targets (Morris mu*, else the local "
+		  "sensitivities) are fitted inside their ranges by multi-start Nelder-Mead (Sobol starts, "
+		  "GSL nmsimplex2 on u = (1 + sin z)/2); residual sum ((FC - D)/max(|D|, 0.1))^2; "
+		  "\"reproduced\" is the report's rule (same sign, within %.0f %%).", 100 * UQ_AGREE);
+	for (int c = 0; c < 3; c++) {
+		const uq_calib *x = &s->cal[c];
+		if (!x->done)
+			continue;
+		ema_doc_h3(d, "Target: %s", x->what);
+		char ps[1024];
+		size_t m = 0;
+		ps[0] = '\0';
+		for (size_t i = 0; i < x->np; i++)
+			m += (size_t)snprintf(ps + m, sizeof ps - m, "%s`%s` = %s (nominal %s)", i ? ", " : "",
+					      pkey(s, x->par[i]), g(x->val[i], b[0]),
+					      g(s->R.r[x->par[i]].nominal, b[1]));
+		ema_doc_p(d, "Best point: %s; residual %s after %zu evaluations%s.", ps, g(x->f, b[0]),
+			  x->evals, x->converged ? "" : " (the simplex had not converged)");
+		ema_table *t = ema_doc_table(d, 4, NULL);
+		ema_table_cell(t, "quantity");
+		ema_table_cell(t, "published");
+		ema_table_cell(t, "model at the best point (nominal)");
+		ema_table_cell(t, "reproduced");
+		int all = 1;
+		for (size_t k = 0; k < x->nt; k++) {
+			ema_table_cell(t, "%s", ema_uq_qname(x->tq[k]));
+			ema_table_cell(t, "%s", g(x->D[k], b[0]));
+			ema_table_cell(t, "%s (%s)", g(x->q[x->tq[k]], b[1]), g(s->q0[x->tq[k]], b[2]));
+			ema_table_cell(t, "%s", x->reproduced[k] ? "yes" : "no");
+			all &= x->reproduced[k];
+		}
+		ema_doc_p(d, "%s", all ? "Every target is reproduced at this point within the ranges."
+				       : "No point found within the ranges reproduces every target; the "
+					 "targets marked no are not reproduced at the best point.");
+	}
+	ema_doc_figure(d, "figures/calibration.svg", "The calibrated FC beside the published and the nominal ones.");
+}
+
+int ema_uq_write(uq_study *s)
+{
+	const ema_uq_opts *o = s->o;
+	char path[4200], fig[4200], date[64], mach[512];
+	int rc;
+	when_where(date, sizeof date, mach, sizeof mach);
+	if ((rc = ema_mkdir_p(o->out_dir)) ||
+	    (rc = ema_path_join(fig, sizeof fig, o->out_dir, "figures")) || (rc = ema_mkdir_p(fig)))
+		return rc;
+	if ((rc = ema_path_join(path, sizeof path, o->out_dir, "uq.json")) ||
+	    (rc = write_json(s, path, date, mach)))
+		return rc;
+	if (s->sob_Q && ((rc = ema_path_join(path, sizeof path, o->out_dir, "sobol-design.csv")) ||
+			 (rc = write_design(s, path))))
+		return rc;
+	/* figures: a missing gnuplot leaves .dat and .gp, which is reported */
+	int frc = 0;
+	if (s->has_local && !frc)
+		frc = fig_tornado(s, fig);
+	if (s->mor && !frc)
+		frc = fig_morris(s, fig);
+	if (s->sob && !frc)
+		frc = fig_sobol(s, fig);
+	if (s->nmc && !frc)
+		frc = fig_dist(s, fig);
+	if (!frc)
+		frc = fig_calib(s, fig);
+	if (frc)
+		return frc;
+
+	ema_doc *d = ema_doc_new("emaref: uncertainty, sensitivity and V&V 20 validation");
+	char b[32];
+	ema_doc_p(d, "Command: `%s`. Date %s on %s. %zu model evaluations (each the normal and the faulty "
+		  "case to t_settle %g s plus one period), %s s per point, %.1f s in all%s.",
+		  o->command ? o->command : "emaref uq", date, mach, s->evals, s->t_settle,
+		  g(s->evals ? s->eval_s / s->evals : NAN, b), s->wall_s,
+		  s->failed ? "" : ", none failed");
+	if (s->failed)
+		ema_doc_p(d, "%zu points failed and are left out; the first: %s", s->failed, s->fail_msg[0]);
+	doc_vv20(s, d);
+	if (s->has_local)
+		ema_doc_figure(d, "figures/tornado.svg", "Normalised local sensitivities of FC y_n and FC theta_m.");
+	doc_ranges(s, d);
+	if (s->has_local)
+		doc_local(s, d);
+	doc_global(s, d);
+	if (s->has_ident)
+		doc_ident(s, d);
+	if (s->cal[0].done || s->cal[1].done || s->cal[2].done)
+		doc_calib(s, d);
+	rc = ema_doc_failed(d) ? EMA_ERROR(EMA_ENOMEM, "uncertainty report") : 0;
+	if (!rc && !(rc = ema_path_join(path, sizeof path, o->out_dir, "uq.md")))
+		rc = ema_doc_write_md(d, path);
+	if (!rc && !(rc = ema_path_join(path, sizeof path, o->out_dir, "uq.html")))
+		rc = ema_doc_write_html(d, path);
+	ema_doc_free(d);
+	return rc;
+}

@@ -1,0 +1,106 @@
+/* ema_uq_study.h - the uncertainty study's state, shared by its
+ * computation (ema_uq.c) and its writers (ema_uq_out.c); private to
+ * validation/uq/. */
+#ifndef EMA_UQ_STUDY_H
+#define EMA_UQ_STUDY_H
+
+#include "ema_expdata.h"
+#include "ema_gsa.h"
+#include "ema_ident.h"
+#include "ema_ranges.h"
+#include "ema_uq.h"
+#include "ema_uq_model.h"
+
+#define UQ_NQ EMA_UQ_NQ
+#define UQ_MAX_ROWS 32
+#define UQ_CALIB_MAX 8
+
+/* the report's agreement rule (EMA_REPORT_AGREE in ema_report.c): the
+ * model's value has the published value's sign and lies within 10 % of it */
+#define UQ_AGREE 0.10
+
+enum vv_kind { VV_FB, VV_FC, VV_RATE };
+
+typedef struct vv_row {
+	char quantity[48];	/* "FC y_n", "rate y_s 2f_b", "f_b" */
+	const char *source;	/* "paper (simulated)", "rig (Table 2, ...)" */
+	enum vv_kind kind;
+	int ch, h;		/* channel, harmonic (0-based) */
+	int rig;		/* S at the rig's speed */
+	double S, D, E, u_num, u_input, u_D, u_val;
+	double lo, hi;		/* the row's range over every evaluated point */
+	int calib;		/* calibration set that targeted it, or -1 */
+	const char *verdict;
+} vv_row;
+
+typedef struct uq_local {
+	int done;
+	char why[160];		/* when not done */
+	double p0, s, h;	/* nominal, scale, step */
+	double d1[UQ_NQ], d2[UQ_NQ];	/* dQ/dp at h and 2h */
+	double e[UQ_NQ], e2[UQ_NQ];	/* normalised first, second order */
+	double agree[UQ_NQ];	/* |d1 - d2| / max |d| */
+	int curvature;		/* flagged */
+} uq_local;
+
+typedef struct uq_calib {
+	const char *name;	/* "paper", "rig", "rig-alt" */
+	const char *what;
+	size_t nt;
+	int tq[4];		/* target quantities */
+	double D[4];
+	size_t np;
+	int par[UQ_CALIB_MAX];	/* range indices */
+	double u[UQ_CALIB_MAX], val[UQ_CALIB_MAX];
+	double q[UQ_NQ];	/* quantities at the best point */
+	double f;		/* residual: sum ((FC - D)/max(|D|, 0.1))^2 */
+	size_t evals;
+	int converged;
+	int reproduced[4];	/* by the agreement rule */
+	int done;
+} uq_calib;
+
+typedef struct uq_study {
+	const ema_uq_opts *o;
+	ema_params base;
+	ema_ranges R;
+	int idx[EMA_RANGES_MAX];	/* paper-scope ranges, the global inputs */
+	size_t k;
+	ema_expdata *ed;
+	double q0[UQ_NQ], q0_rig[UQ_NQ];
+	double rig_speed, rig_fb, speed0;
+	double drig[UQ_NQ];		/* dQ/d(speed) at the rig's speed */
+	int rig_range;			/* the rig speed's range, or -1 */
+	double u_num[UQ_NQ];
+	char u_num_source[300];
+	uq_local loc[EMA_RANGES_MAX];	/* by range index */
+	int has_local;
+	ema_morris_index *mor;		/* [q * k + i] */
+	size_t morris_r;
+	ema_sobol_index *sob;		/* [q * k + i] */
+	double *sob_var;
+	size_t N;
+	double *sob_U, *sob_Q;		/* the Sobol rows: units and quantities */
+	double *mc_Q;			/* propagation rows */
+	size_t nmc;
+	ema_moments mc[UQ_NQ];
+	double pattern[EMA_NDOF];	/* fraction where P1, P2 fall, P3 rises */
+	int has_ident;
+	ema_ident id;
+	uq_calib cal[3];
+	double qmin[UQ_NQ], qmax[UQ_NQ];
+	vv_row rows[UQ_MAX_ROWS];
+	size_t nrows;
+	size_t evals, failed;
+	char fail_msg[3][512];
+	double wall_s, eval_s;
+	unsigned long rhs;
+	double t_settle;
+} uq_study;
+
+/* the row's value from a quantity vector */
+double ema_uq_row_value(const vv_row *r, const double *q);
+
+int ema_uq_write(uq_study *s);
+
+#endif
