@@ -12,12 +12,17 @@
  */
 #include "ema_calib.h"
 #include "ema_error.h"
+#include "ema_gsa.h"
 #include "ema_ranges.h"
 #include "ema_test.h"
 #include "ema_uq_model.h"
 
 #include <jansson.h>
 #include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 
 static void ranges_path(char *buf, size_t n)
 {
@@ -220,6 +225,62 @@ START_TEST(quick_study_schema)
 }
 END_TEST
 
+/* the same rows through OpenTURNS' Saltelli and Jansen estimators */
+static void peer(const char *args)
+{
+	char cmd[8192], out[65536];
+	snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s/tests/uq/openturns_check.py %s 2>&1",
+		 ema_test_src(), args);
+	int st = ema_test_run(cmd, out, sizeof out);
+	if (getenv("EMAREF_TEST_VERBOSE"))
+		fputs(out, stderr);
+	ck_assert_msg(st == 0, "OpenTURNS peer check exit %d:\n%s", st, out);
+	ck_assert_msg(strstr(out, "agree") != NULL, "nothing compared:\n%s", out);
+}
+
+START_TEST(peer_openturns)
+{
+	char *dir = ema_test_tmpdir(), path[4200], cmd[8192], out[8192], args[8800];
+	/* Ishigami: emaref's design, outputs and indices */
+	const size_t k = 3, N = 512, rows = N * (k + 2);
+	double *X = malloc(rows * k * sizeof *X), var;
+	ema_sobol_index idx[3];
+	json_t *jx = json_array(), *jy = json_array();
+	double *Y = malloc(rows * sizeof *Y);
+	ck_assert_int_eq(ema_gsa_saltelli_design(k, N, X), 0);
+	for (size_t r = 0; r < rows; r++) {
+		double x[3];
+		for (int i = 0; i < 3; i++)
+			x[i] = -M_PI + 2 * M_PI * X[r * k + i];
+		Y[r] = sin(x[0]) + 7 * sin(x[1]) * sin(x[1]) + 0.1 * pow(x[2], 4) * sin(x[0]);
+		json_array_append_new(jx, json_pack("[f,f,f]", X[r * k], X[r * k + 1], X[r * k + 2]));
+		json_array_append_new(jy, json_real(Y[r]));
+	}
+	ck_assert_int_eq(ema_gsa_sobol(k, N, 1, Y, 500, 3, idx, &var), 0);
+	json_t *ji = json_array();
+	for (int i = 0; i < 3; i++)
+		json_array_append_new(ji, json_pack("[f,f,f,f,f,f]", idx[i].S1, idx[i].S1_lo, idx[i].S1_hi,
+						    idx[i].ST, idx[i].ST_lo, idx[i].ST_hi));
+	json_t *d = json_pack("{s:o,s:o,s:I,s:o}", "X", jx, "Y", jy, "N", (json_int_t)N, "indices", ji);
+	snprintf(path, sizeof path, "%s/ishigami.json", dir);
+	ck_assert_int_eq(json_dump_file(d, path, JSON_REAL_PRECISION(17)), 0);
+	json_decref(d);
+	free(X);
+	free(Y);
+	snprintf(args, sizeof args, "--ishigami %s", path);
+	peer(args);
+	/* a small emaref design: three parameters, the rows emaref evaluated */
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quiet --method sobol --samples 16 "
+		 "--ranges tests/uq/peer-ranges.ini --out %s/peer 2>&1", ema_test_src(), ema_test_bin(), dir);
+	int st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 0, "uq exit %d: %s", st, out);
+	snprintf(args, sizeof args, "%s/peer/sobol-design.csv %s/peer/uq.json fc_y_n fc_theta_m normal_P1_y_n",
+		 dir, dir);
+	peer(args);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("uq");
@@ -227,6 +288,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "bad_ranges", 0, 60), bad_ranges);
 	tcase_add_test(ema_tcase(s, "calibration_recovers", 0, 300), calibration_recovers);
 	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);
+	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
 	return s;
 }
 

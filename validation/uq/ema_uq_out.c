@@ -650,7 +650,9 @@ static void doc_global(const uq_study *s, ema_doc *d)
 		const int chs[2] = { 3, 7 };
 		for (int c = 0; c < 2; c++) {
 			int q = EMA_UQ_Q_FC(chs[c]);
-			ema_table *t = ema_doc_table(d, 3, NULL);
+			char cap[64];
+			snprintf(cap, sizeof cap, "Sobol indices of FC %s", ema_channel_names[chs[c]]);
+			ema_table *t = ema_doc_table(d, 3, cap);
 			ema_table_cell(t, "parameter (FC %s)", ema_channel_names[chs[c]]);
 			ema_table_cell(t, "S_1 [95 %%]");
 			ema_table_cell(t, "S_T [95 %%]");
@@ -756,7 +758,7 @@ static void doc_calib(const uq_study *s, ema_doc *d)
 					      g(s->R.r[x->par[i]].nominal, b[1]));
 		ema_doc_p(d, "Best point: %s; residual %s after %zu evaluations%s.", ps, g(x->f, b[0]),
 			  x->evals, x->converged ? "" : " (the simplex had not converged)");
-		ema_table *t = ema_doc_table(d, 4, NULL);
+		ema_table *t = ema_doc_table(d, 4, x->what);
 		ema_table_cell(t, "quantity");
 		ema_table_cell(t, "published");
 		ema_table_cell(t, "model at the best point (nominal)");
