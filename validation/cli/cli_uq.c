@@ -7,7 +7,6 @@
 #include "ema_uq.h"
 
 #include <errno.h>
-#include <getopt.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,96 +36,97 @@ static const char usage_text[] =
 	"Exit: 0 success, 1 the nominal point failed, 2 usage or configuration\n"
 	"error (the ranges file's errors name file:line).\n";
 
+enum { O_RANGES = CLI_OPT_OWN, O_METHOD, O_SAMPLES, O_TRAJ, O_SEED, O_QUICK, O_VERIF, O_EXPDATA };
+
+static const cli_option own[] = {
+	{ "ranges", O_RANGES, "a file" }, { "method", O_METHOD, "a method list" },
+	{ "samples", O_SAMPLES, "a count" }, { "trajectories", O_TRAJ, "a count" },
+	{ "seed", O_SEED, "an integer" }, { "quick", O_QUICK, NULL },
+	{ "verification", O_VERIF, "a file" }, { "expdata", O_EXPDATA, "a directory" },
+	{ NULL, 0, NULL },
+};
+
+typedef struct uq_args {
+	ema_uq_opts o;
+	size_t samples, traj, seed;
+	const char *ranges, *verification;
+} uq_args;
+
 static int count(const char *opt, const char *v, size_t lo, size_t hi, size_t *out)
 {
 	char *end;
 	errno = 0;
 	unsigned long long n = strtoull(v, &end, 10);
 	if (end == v || *end || errno || v[0] == '-' || n < lo || n > hi)
-		return cli_usage_error("uq", "%s %s: expected an integer in [%zu, %zu]", opt, v, lo, hi);
+		return cli_usage_error("uq", "--%s %s: expected an integer in [%zu, %zu]", opt, v, lo, hi);
 	*out = (size_t)n;
 	return 0;
 }
 
+static int on_option(void *ctx, int id, const char *val)
+{
+	uq_args *a = ctx;
+	int rc;
+	switch (id) {
+	case O_RANGES: a->ranges = val; return 0;
+	case O_METHOD:
+		if ((rc = ema_uq_methods(val, &a->o.methods)))
+			return cli_fail("uq", rc);
+		return 0;
+	case O_SAMPLES: return count("samples", val, 2, 1u << 20, &a->samples);
+	case O_TRAJ: return count("trajectories", val, 2, 10000, &a->traj);
+	case O_SEED: return count("seed", val, 0, ULONG_MAX, &a->seed);
+	case O_QUICK: a->o.quick = 1; return 0;
+	case O_VERIF: a->verification = val; return 0;
+	case O_EXPDATA: a->o.expdata_dir = val; return 0;
+	}
+	return cli_usage_error("uq", "unhandled option");
+}
+
 int cli_uq(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{ "config", required_argument, 0, 'c' }, { "set", required_argument, 0, 's' },
-		{ "ranges", required_argument, 0, 'r' }, { "method", required_argument, 0, 'm' },
-		{ "samples", required_argument, 0, 'n' }, { "trajectories", required_argument, 0, 't' },
-		{ "seed", required_argument, 0, 'S' }, { "quick", no_argument, 0, 'q' },
-		{ "verification", required_argument, 0, 'v' }, { "expdata", required_argument, 0, 'e' },
-		{ "out", required_argument, 0, 'o' }, { "quiet", no_argument, 0, 'Q' },
-		{ "help", no_argument, 0, 'h' }, { 0, 0, 0, 0 },
-	};
-	cli_config cfg = { 0 };
-	ema_uq_opts o = { .out_dir = "reports/uncertainty", .methods = EMA_UQ_ALL, .seed = 1,
-			  .calib_params = 4 };
-	size_t samples = 0, traj = 0, seed = 1;
-	const char *ranges = NULL, *verification = NULL;
-	char command[4096] = "emaref", rpath[4200], vdef[] = "reports/verification/verification.json";
-	int c, rc;
+	uq_args a = { .o = { .methods = EMA_UQ_ALL }, .seed = 1 };
+	cli_args ca = { 0 };
+	char command[4096] = "emaref", rpath[4200];
+	static const char vdef[] = "reports/verification/verification.json";
+	int rc;
 	for (int i = 0; i < argc; i++) {
 		size_t len = strlen(command);
 		snprintf(command + len, sizeof command - len, " %s", argv[i]);
 	}
-	o.command = command;
-	optind = 1;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-		switch (c) {
-		case 'c': cfg.config = optarg; break;
-		case 's':
-			if (cfg.nsets == CLI_MAX_SETS)
-				return cli_usage_error("uq", "more than %d --set options", CLI_MAX_SETS);
-			cfg.sets[cfg.nsets++] = optarg;
-			break;
-		case 'r': ranges = optarg; break;
-		case 'm':
-			if ((rc = ema_uq_methods(optarg, &o.methods)))
-				return cli_fail("uq", rc);
-			break;
-		case 'n': if (count("--samples", optarg, 2, 1u << 20, &samples)) return 2; break;
-		case 't': if (count("--trajectories", optarg, 2, 10000, &traj)) return 2; break;
-		case 'S': if (count("--seed", optarg, 0, ULONG_MAX, &seed)) return 2; break;
-		case 'q': o.quick = 1; break;
-		case 'v': verification = optarg; break;
-		case 'e': o.expdata_dir = optarg; break;
-		case 'o': o.out_dir = optarg; break;
-		case 'Q': o.quiet = 1; break;
-		case 'h': fputs(usage_text, stdout); return 0;
-		default:
-			return cli_usage_error("uq", "unknown or incomplete option '%s' (see --help)",
-					       argv[optind - 1]);
-		}
-	}
-	if (optind < argc)
-		return cli_usage_error("uq", "unexpected argument '%s' (see --help)", argv[optind]);
-	o.samples = samples ? samples : o.quick ? 8 : 256;
-	o.morris_r = traj ? traj : o.quick ? 4 : 20;
-	o.calib_starts = o.quick ? 6 : 64;
-	o.calib_params = o.quick ? 2 : 4;
-	o.seed = seed;
-	if (!ranges) {
+	rc = cli_parse("uq", usage_text, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET, own,
+		       on_option, &a, argc, argv, &ca);
+	if (rc)
+		return rc == 1 ? 0 : rc;
+	ema_uq_opts *o = &a.o;
+	o->command = command;
+	o->out_dir = ca.out ? ca.out : "reports/uncertainty";
+	o->quiet = ca.quiet;
+	o->samples = a.samples ? a.samples : o->quick ? 8 : 256;
+	o->morris_r = a.traj ? a.traj : o->quick ? 4 : 20;
+	o->calib_starts = o->quick ? 6 : 64;
+	o->calib_params = o->quick ? 2 : 4;
+	o->seed = a.seed;
+	if (!a.ranges) {
 		char dir[4096];
-		const char *ed = o.expdata_dir ? o.expdata_dir : ema_expdata_default_dir(dir, sizeof dir);
+		const char *ed = o->expdata_dir ? o->expdata_dir : ema_expdata_default_dir(dir, sizeof dir);
 		snprintf(rpath, sizeof rpath, "%s/assumed-ranges.ini", ed);
-		ranges = rpath;
+		a.ranges = rpath;
 	}
-	o.ranges = ranges;
-	FILE *vf = verification ? NULL : fopen(vdef, "r");
+	o->ranges = a.ranges;
+	FILE *vf = a.verification ? NULL : fopen(vdef, "r");
 	if (vf) {
 		fclose(vf);
-		verification = vdef;
+		a.verification = vdef;
 	}
-	o.verification = verification;
+	o->verification = a.verification;
 	ema_params p;
 	ema_derived d;
-	if ((rc = cli_config_load(&cfg, &p, &d)))
+	if ((rc = cli_config_load(&ca.cfg, &p, &d)))
 		return cli_fail("uq", rc);
-	if ((rc = ema_uq_run(&p, &o)))
+	if ((rc = ema_uq_run(&p, o)))
 		return cli_fail("uq", rc);
 	printf("uncertainty report written: %s/uq.html, %s/uq.md, %s/uq.json, %s/figures/\n",
-	       o.out_dir, o.out_dir, o.out_dir, o.out_dir);
+	       o->out_dir, o->out_dir, o->out_dir, o->out_dir);
 	return 0;
 }
