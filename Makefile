@@ -9,6 +9,7 @@
 #   make layers     each folder compiled with only the include paths it may use
 #   make installcheck  install into a temporary DESTDIR, build a C program
 #                   against it with the documented pkg-config line, run it
+#   make reports    the reports of record in reports/ (full settings, PDFs)
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
 
 PREFIX  ?= /usr/local
@@ -62,7 +63,7 @@ PIC_OBJ  = $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
 PUBLIC_H = $(shell sed -n 's/^\#include "\(.*\)"/\1/p' include/emaref.h)
 PUBLIC_HEADERS = include/emaref.h $(foreach h,$(PUBLIC_H),$(firstword $(wildcard $(addsuffix /$(h),$(SRC_DIRS)))))
 
-.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean
+.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean reports browsertest
 .SECONDARY:
 
 all: $(PROG) $(LIB) $(SHLIB)
@@ -139,6 +140,14 @@ bench: $(PROG) $(BUILD)/bench_emaref
 
 report: $(PROG)
 	$(PROG) report
+
+# the reports of record (reports/README.md); scripts/reports.sh says what
+reports: $(PROG)
+	bash scripts/reports.sh $(PROG)
+
+# the reports opened in headless Chromium (tests/browser/README.md)
+browsertest: $(PROG)
+	bash tests/browser/run.sh $(PROG)
 
 install: $(PROG) $(LIB) $(SHLIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
