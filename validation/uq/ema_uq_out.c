@@ -530,6 +530,7 @@ static void doc_vv20(const uq_study *s, ema_doc *d)
 	const char *hd[10] = { "quantity", "source", "S", "D", "E", "u_num", "u_input", "u_D", "u_val", "verdict" };
 	for (int i = 0; i < 10; i++)
 		ema_table_cell(t, "%s", hd[i]);
+	ema_table_end_row(t);
 	for (size_t i = 0; i < s->nrows; i++) {
 		const vv_row *r = &s->rows[i];
 		ema_table_cell(t, "%s", r->quantity);
@@ -542,6 +543,7 @@ static void doc_vv20(const uq_study *s, ema_doc *d)
 		ema_table_cell(t, "%s", g(r->u_D, b[5]));
 		ema_table_cell(t, "%s", g(r->u_val, b[6]));
 		ema_table_cell(t, "%s", r->verdict);
+		ema_table_end_row(t);
 	}
 	ema_table_note(t, "u_num: %s. u_input: the standard deviation over the propagation's %zu points "
 		       "(rig rows: with the rig speed's share). u_D: the printed precision (half a unit of "
@@ -557,6 +559,7 @@ static void doc_ranges(const uq_study *s, ema_doc *d)
 	const char *hd[6] = { "parameter", "nominal", "distribution", "range or values", "scope", "source" };
 	for (int i = 0; i < 6; i++)
 		ema_table_cell(t, "%s", hd[i]);
+	ema_table_end_row(t);
 	for (size_t i = 0; i < s->R.n; i++) {
 		const ema_range *r = &s->R.r[i];
 		ema_table_cell(t, "`%s`", r->key);
@@ -574,6 +577,7 @@ static void doc_ranges(const uq_study *s, ema_doc *d)
 		}
 		ema_table_cell(t, "%s", r->rig_only ? "rig" : "paper");
 		ema_table_cell(t, "%s", r->source);
+		ema_table_end_row(t);
 	}
 	ema_table_note(t, "Read from %s.", s->R.path);
 }
@@ -595,6 +599,7 @@ static void doc_local(const uq_study *s, ema_doc *d)
 		ema_table_cell(t, "2nd FC %s", ema_channel_names[key_ch[c]]);
 	}
 	ema_table_cell(t, "flag");
+	ema_table_end_row(t);
 	for (size_t i = 0; i < s->R.n; i++) {
 		const uq_local *L = &s->loc[i];
 		ema_table_cell(t, "`%s`", pkey(s, (int)i));
@@ -603,6 +608,7 @@ static void doc_local(const uq_study *s, ema_doc *d)
 			for (size_t c = 0; c < 2 * NKEY; c++)
 				ema_table_cell(t, "-");
 			ema_table_cell(t, "%s", L->why);
+			ema_table_end_row(t);
 			continue;
 		}
 		ema_table_cell(t, "%s", g(L->h, b));
@@ -615,6 +621,7 @@ static void doc_local(const uq_study *s, ema_doc *d)
 		}
 		ema_table_cell(t, "%s%s (h vs 2h: %.2g)", L->curvature ? "curvature-dominated" : "",
 			       L->curvature ? ";" : "", worst);
+		ema_table_end_row(t);
 	}
 }
 
@@ -631,6 +638,7 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			ema_table_cell(t, "mu* FC %s", ema_channel_names[key_ch[c]]);
 			ema_table_cell(t, "sigma FC %s", ema_channel_names[key_ch[c]]);
 		}
+		ema_table_end_row(t);
 		for (size_t i = 0; i < s->k; i++) {
 			ema_table_cell(t, "`%s`", pkey(s, s->idx[i]));
 			for (size_t c = 0; c < NKEY; c++) {
@@ -638,6 +646,7 @@ static void doc_global(const uq_study *s, ema_doc *d)
 				ema_table_cell(t, "%s", g(m->mu_star, b[0]));
 				ema_table_cell(t, "%s", g(m->sigma, b[1]));
 			}
+			ema_table_end_row(t);
 		}
 		ema_doc_figure(d, "figures/morris.svg", "Morris mu* against sigma for FC y_n.");
 	}
@@ -656,11 +665,13 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			ema_table_cell(t, "parameter (FC %s)", ema_channel_names[chs[c]]);
 			ema_table_cell(t, "S_1 [95 %%]");
 			ema_table_cell(t, "S_T [95 %%]");
+			ema_table_end_row(t);
 			for (size_t i = 0; i < s->k; i++) {
 				const ema_sobol_index *x = &s->sob[q * s->k + i];
 				ema_table_cell(t, "`%s`", pkey(s, s->idx[i]));
 				ema_table_cell(t, "%s [%s, %s]", g(x->S1, b[0]), g(x->S1_lo, b[1]), g(x->S1_hi, b[2]));
 				ema_table_cell(t, "%s [%s, %s]", g(x->ST, b[3]), g(x->ST_lo, b[4]), g(x->ST_hi, b[5]));
+				ema_table_end_row(t);
 			}
 		}
 		ema_doc_figure(d, "figures/sobol.svg", "First and total Sobol indices of FC y_n and FC theta_m.");
@@ -673,6 +684,7 @@ static void doc_global(const uq_study *s, ema_doc *d)
 		const char *hd[6] = { "quantity", "nominal", "mean", "sd (u_input)", "2.5 %", "97.5 %" };
 		for (int i = 0; i < 6; i++)
 			ema_table_cell(t, "%s", hd[i]);
+		ema_table_end_row(t);
 		for (int ch = 0; ch < EMA_NDOF; ch++) {
 			int q = EMA_UQ_Q_FC(ch);
 			ema_table_cell(t, "FC %s", ema_channel_names[ch]);
@@ -681,13 +693,16 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			ema_table_cell(t, "%s", g(s->mc[q].sd, b[2]));
 			ema_table_cell(t, "%s", g(s->mc[q].q025, b[3]));
 			ema_table_cell(t, "%s", g(s->mc[q].q975, b[4]));
+			ema_table_end_row(t);
 		}
 		ema_table *p = ema_doc_table(d, 2, "Where the paper's pattern holds (P1 and P2 fall, P3 rises)");
 		ema_table_cell(p, "channel");
 		ema_table_cell(p, "fraction of the parameter space");
+		ema_table_end_row(p);
 		for (int ch = 0; ch < EMA_NDOF; ch++) {
 			ema_table_cell(p, "%s", ema_channel_names[ch]);
 			ema_table_cell(p, "%s", g(s->pattern[ch], b[0]));
+			ema_table_end_row(p);
 		}
 		ema_doc_figure(d, "figures/fc-distribution.svg",
 			       "FC over the propagation's points, with the paper's and the rig's values marked.");
@@ -713,10 +728,12 @@ static void doc_ident(const uq_study *s, ema_doc *d)
 	ema_table_cell(t, "parameter");
 	ema_table_cell(t, "importance delta");
 	ema_table_cell(t, "singular value (descending)");
+	ema_table_end_row(t);
 	for (size_t j = 0; j < id->k; j++) {
 		ema_table_cell(t, "`%s`", pkey(s, cols[j]));
 		ema_table_cell(t, "%s", g(id->delta[j], b[0]));
 		ema_table_cell(t, "%s", g(id->sv[j], b[1]));
+		ema_table_end_row(t);
 	}
 	for (size_t n = 2; n <= id->kmax; n++) {
 		char set[512];
@@ -763,12 +780,14 @@ static void doc_calib(const uq_study *s, ema_doc *d)
 		ema_table_cell(t, "published");
 		ema_table_cell(t, "model at the best point (nominal)");
 		ema_table_cell(t, "reproduced");
+		ema_table_end_row(t);
 		int all = 1;
 		for (size_t k = 0; k < x->nt; k++) {
 			ema_table_cell(t, "%s", ema_uq_qname(x->tq[k]));
 			ema_table_cell(t, "%s", g(x->D[k], b[0]));
 			ema_table_cell(t, "%s (%s)", g(x->q[x->tq[k]], b[1]), g(s->q0[x->tq[k]], b[2]));
 			ema_table_cell(t, "%s", x->reproduced[k] ? "yes" : "no");
+			ema_table_end_row(t);
 			all &= x->reproduced[k];
 		}
 		ema_doc_p(d, "%s", all ? "Every target is reproduced at this point within the ranges."
