@@ -10,13 +10,14 @@
 #   make installcheck  install into a temporary DESTDIR, build a C program
 #                   against it with the documented pkg-config line, run it
 #   make reports    the reports of record in reports/ (full settings, PDFs)
+#   make operating-map  the FC maps over speed, spall width, preload (MPI)
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
 BUILD   ?= build
 CC      ?= cc
-PKGS     = gsl mpfr jansson inih
+PKGS     = gsl mpfr jansson inih ompi-c
 WERROR  ?= -Werror
 
 WARN     = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes $(WERROR)
@@ -63,7 +64,7 @@ PIC_OBJ  = $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
 PUBLIC_H = $(shell sed -n 's/^\#include "\(.*\)"/\1/p' include/emaref.h)
 PUBLIC_HEADERS = include/emaref.h $(foreach h,$(PUBLIC_H),$(firstword $(wildcard $(addsuffix /$(h),$(SRC_DIRS)))))
 
-.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean reports browsertest
+.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean reports browsertest operating-map
 .SECONDARY:
 
 all: $(PROG) $(LIB) $(SHLIB)
@@ -135,8 +136,14 @@ $(BUILD)/bench_emaref: $(BENCH_SRC) $(LIB) $(HEADERS) Makefile
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -o $@ $(BENCH_SRC) $(LIB) $(BENCH_LIBS) $(LIBS_ALL)
 
-bench: $(PROG) $(BUILD)/bench_emaref
+bench: $(PROG) $(BUILD)/bench_emaref $(BUILD)/perf_sweep
 	bash scripts/bench.sh $(PROG)
+	bash scripts/bench_sweep.sh $(PROG)
+
+# the sweep's per-point cost (scripts/bench_sweep.sh)
+$(BUILD)/perf_sweep: scripts/perf_sweep.c $(LIB) $(HEADERS) Makefile
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -o $@ scripts/perf_sweep.c $(LIB) $(LIBS_ALL)
 
 report: $(PROG)
 	$(PROG) report
@@ -150,6 +157,11 @@ browsertest: $(PROG)
 	bash tests/browser/run.sh $(PROG)
 
 install: $(PROG) $(LIB) $(SHLIB)
+# the operating map of record (reports/operating-map/, emaref sweep over MPI)
+operating-map: $(PROG)
+	bash scripts/operating-map.sh $(PROG)
+
+install: $(PROG) $(LIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
 		$(DESTDIR)$(PREFIX)/include/emaref
 	install -m 755 $(PROG) $(DESTDIR)$(PREFIX)/bin/emaref

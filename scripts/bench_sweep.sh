@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# bench_sweep.sh - the sweep's part of `make bench` (issue 12):
+#   1. the per-point cost at the paper's operating point (build/perf_sweep:
+#      fixed t_settle 0.25 s + 2 periods against the detected steady state),
+#      pinned to one core like scripts/bench.sh;
+#   2. the parallel efficiency of `emaref sweep` under mpirun --bind-to none
+#      (a shared machine: see scripts/operating-map.sh) at np = 2 on a
+#      grid of 16 points: T(1 rank) / (2 T(2 ranks)), from the sweeps' own
+#      wall times (sweep.json wall_time_s: MPI up to the last point
+#      journaled).
+#   bash scripts/bench_sweep.sh PROG
+set -euo pipefail
+if [ $# -lt 1 ]; then
+	echo "usage: bash scripts/bench_sweep.sh PROG" >&2
+	exit 2
+fi
+prog=$1
+perf="$(dirname "$prog")/perf_sweep"
+[ -x "$perf" ] || { echo "bench_sweep.sh: $perf not found; build it with make bench" >&2; exit 2; }
+echo
+echo "== emaref sweep (issue 12); load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
+pin=()
+if command -v taskset >/dev/null 2>&1 && taskset -c 0 true 2>/dev/null; then
+	pin=(taskset -c 0)
+fi
+${pin[@]+"${pin[@]}"} "$perf" -n "${SWEEP_BENCH_N:-5}"
+
+if ! command -v mpirun >/dev/null 2>&1; then
+	echo "parallel efficiency: mpirun not found (apt-get install openmpi-bin)"
+	exit 0
+fi
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+grid=(--grid operation.speed_rpm=150:195:4 --grid spall.width=0.0008:0.0011:4)
+root=()
+[ "$(id -u)" = 0 ] && root=(--allow-run-as-root)
+"$prog" sweep --quiet "${grid[@]}" --out "$tmp/np1"
+mpirun "${root[@]}" --bind-to none -np 2 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np2"
+wall() { sed -n 's/^  "wall_time_s": \([0-9.e+-]*\),*$/\1/p' "$1/sweep.json" | head -1; }
+t1=$(wall "$tmp/np1")
+t2=$(wall "$tmp/np2")
+# the points' own wall times summed (sweep.json statistics.point_wall_s.sum)
+psum() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["statistics"]["point_wall_s"]["sum"])' "$1/sweep.json"; }
+p1=$(psum "$tmp/np1")
+p2=$(psum "$tmp/np2")
+cmp <(cut -d, -f1-62 "$tmp/np1/sweep.csv") <(cut -d, -f1-62 "$tmp/np2/sweep.csv") >/dev/null &&
+	same="identical results" || same="RESULTS DIFFER"
+# control: what two independent processes get from this machine right now
+# (two copies of build/perf_sweep -n 1 at once against one alone: pure
+# computation, no MPI; another job sharing the cores lowers this, not the
+# sweep's hand-out)
+c0=$(date +%s.%N)
+"$perf" -n 1 >/dev/null
+c1=$(date +%s.%N)
+"$perf" -n 1 >/dev/null &
+"$perf" -n 1 >/dev/null
+wait
+c2=$(date +%s.%N)
+awk -v a="$c0" -v b="$c1" -v c="$c2" 'BEGIN {
+	printf "control: two independent runs of perf_sweep at once take %.3f s, one alone %.3f s: this machine now gives two processes %.1f %% of twice one\n",
+		c - b, b - a, 100 * (b - a) / (c - b)
+}'
+awk -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v same="$same" 'BEGIN {
+	e = t1 / (2 * t2);
+	printf "parallel efficiency at np = 2, 16 points: %.1f %% (1 rank %.3f s, 2 ranks %.3f s; %s); target >= 90 %%: %s\n",
+		100 * e, t1, t2, same, (e >= 0.9 ? "met" : "NOT met")
+	printf "  of which: load balance (sum of point times / (2 x wall)) %.1f %%; per-point time with 2 ranks / with 1 rank %.2f (above 1: the ranks slow each other or other jobs share the cores)\n",
+		100 * p2 / (2 * t2), p2 / p1
+}'
