@@ -503,17 +503,11 @@ void ema_sweep_design_free(ema_sweep_design *d)
 
 /* ---- one point ------------------------------------------------------ */
 
-void ema_sweep_run_point(const ema_sweep_design *d, const ema_params *base,
-			 const ema_sweep_settings *s, size_t i,
-			 ema_sweep_result *r)
+/* a point's fields before anything is known */
+static void result_init(ema_sweep_result *r, long point)
 {
-	const double t0 = now_s();
-	ema_params p;
-	ema_derived dd;
-	int rc;
-
 	memset(r, 0, sizeof *r);
-	r->point = (long)i;
+	r->point = point;
 	r->f_b = NAN;
 	for (int ch = 0; ch < EMA_NDOF; ch++)
 		r->fc[ch] = NAN;
@@ -523,12 +517,38 @@ void ema_sweep_run_point(const ema_sweep_design *d, const ema_params *base,
 			for (int h = 0; h < EMA_NHARM; h++)
 				r->cs[c].P[ch][h] = NAN;
 	}
+}
+
+void ema_sweep_run_point(const ema_sweep_design *d, const ema_params *base,
+			 const ema_sweep_settings *s, size_t i,
+			 ema_sweep_result *r)
+{
+	const double t0 = now_s();
+	ema_params p;
+
 	ema_error_clear();
-	if ((rc = ema_sweep_point_params(d, base, i, &p)) == EMA_OK) {
-		ema_params q = p;
-		if ((rc = ema_params_derive(&q, &dd)) == EMA_OK)
-			r->f_b = dd.f_b;
+	if (ema_sweep_point_params(d, base, i, &p) == EMA_OK) {
+		ema_sweep_run_params(&p, s, (long)i, r);
+		return;
 	}
+	result_init(r, (long)i);
+	r->status = ema_error_status() ? ema_error_status() : EMA_ECONFIG;
+	snprintf(r->message, sizeof r->message, "%s", ema_error_message());
+	r->wall_s = now_s() - t0;
+}
+
+void ema_sweep_run_params(const ema_params *p0, const ema_sweep_settings *s,
+			  long point, ema_sweep_result *r)
+{
+	const double t0 = now_s();
+	ema_params p = *p0, pd = *p0;
+	ema_derived dd;
+	int rc;
+
+	result_init(r, point);
+	ema_error_clear();
+	if ((rc = ema_params_derive(&pd, &dd)) == EMA_OK)
+		r->f_b = dd.f_b;
 	if (rc) {
 		r->status = rc;
 		snprintf(r->message, sizeof r->message, "%s", ema_error_message());

@@ -107,6 +107,11 @@ void ema_sweep_run_point(const ema_sweep_design *d, const ema_params *base,
 			 const ema_sweep_settings *s, size_t i,
 			 ema_sweep_result *r);
 
+/* The same for a parameter set p given directly (the uncertainty study's
+ * points); r->point = point. */
+void ema_sweep_run_params(const ema_params *p, const ema_sweep_settings *s,
+			  long point, ema_sweep_result *r);
+
 /* The sweep's signature (16 hex digits) over the design, base and s. */
 void ema_sweep_signature(const ema_sweep_design *d, const ema_params *base,
 			 const ema_sweep_settings *s, char out[17]);
