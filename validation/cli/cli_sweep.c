@@ -20,6 +20,7 @@
 #include "ema_error.h"
 #include "ema_params.h"
 #include "ema_sweep.h"
+#include "ema_sweep_exec.h"
 
 #include <math.h>
 #include <mpi.h>
@@ -51,8 +52,6 @@ static const char usage_text[] =
 	"Exit: 0 the sweep completed (failed points included), 1 it could not\n"
 	"complete, 2 usage, configuration or design error.\n";
 
-enum { TAG_RESULT = 1, TAG_DONE = 2 };
-
 /* rank 0's bookkeeping */
 typedef struct sweep_state {
 	int rank, nranks, quiet, tty;
@@ -63,7 +62,6 @@ typedef struct sweep_state {
 	long kill_after;
 	double t0;
 	int rc;			/* first journal error */
-	int waiting;		/* workers that have not said done */
 } sweep_state;
 
 static double now_s(void)
@@ -107,35 +105,6 @@ static void record(sweep_state *st, const ema_sweep_result *r)
 		raise(SIGKILL);
 }
 
-/* rank 0: take every result that has arrived (block: until one arrives) */
-static void poll_results(sweep_state *st, int block)
-{
-	for (;;) {
-		MPI_Status ms;
-		int flag = 1;
-		if (!block)
-			MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &ms);
-		if (!flag)
-			return;
-		if (block)
-			MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &ms);
-		if (ms.MPI_TAG == TAG_RESULT) {
-			ema_sweep_result r;
-			MPI_Recv(&r, (int)sizeof r, MPI_BYTE, ms.MPI_SOURCE, TAG_RESULT,
-				 MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-			record(st, &r);
-		} else {
-			MPI_Recv(NULL, 0, MPI_BYTE, ms.MPI_SOURCE, ms.MPI_TAG,
-				 MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-			st->waiting--;
-		}
-		if (block)
-			return;
-	}
-}
-
-static sweep_state *g_state;
-
 /* The rank before MPI_Init (from the launcher's environment), so that a
  * bad design is reported once, by rank 0, without starting MPI. */
 static int env_rank(void)
@@ -151,14 +120,31 @@ static int env_rank(void)
 	return 0;
 }
 
-/* after every period of rank 0's own points */
+/* after every period of a point: rank 0 takes the results that arrived */
 static void on_period(void *ctx, int period, double change)
 {
 	(void)ctx;
 	(void)period;
 	(void)change;
-	if (g_state && g_state->nranks > 1)
-		poll_results(g_state, 0);
+	ema_sweep_exec_poll();
+}
+
+/* the callbacks of ema_sweep_exec */
+typedef struct point_ctx {
+	const ema_sweep_design *d;
+	const ema_params *base;
+	const ema_sweep_settings *set;
+} point_ctx;
+
+static void run_cb(void *ctx, long point, ema_sweep_result *r)
+{
+	point_ctx *pc = ctx;
+	ema_sweep_run_point(pc->d, pc->base, pc->set, (size_t)point, r);
+}
+
+static void record_cb(void *ctx, const ema_sweep_result *r)
+{
+	record(ctx, r);
 }
 
 static int parse_cases(const char *s, int *cases)
@@ -195,8 +181,6 @@ static int run(int argc, char **argv)
 	char sig[17], command[8192];
 	int resume = 0, rc = EMA_OK, cmdlen, err = 0;
 	long *todo = NULL, ntodo = 0;
-	MPI_Win win;
-	long *counter = NULL;
 	double t_start = 0;
 
 	memset(&d, 0, sizeof d);
@@ -337,45 +321,15 @@ static int run(int argc, char **argv)
 		todo = malloc((size_t)(ntodo ? ntodo : 1) * sizeof *todo);
 	MPI_Bcast(todo, (int)ntodo, MPI_LONG, 0, MPI_COMM_WORLD);
 	st.ntodo = (size_t)ntodo;
-	st.waiting = nranks - 1;
-	g_state = rank == 0 ? &st : NULL;
-	/* the shared counter: a long on rank 0 */
-	MPI_Win_allocate(rank == 0 ? (MPI_Aint)sizeof(long) : 0, sizeof(long),
-			 MPI_INFO_NULL, MPI_COMM_WORLD, &counter, &win);
-	if (rank == 0) {
-		MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, win);
-		*counter = 0;
-		MPI_Win_unlock(0, win);
-	}
-	MPI_Barrier(MPI_COMM_WORLD);
 	st.t0 = now_s();
-	progress(&st);
-	for (;;) {
-		const long one = 1;
-		long k;
-		ema_sweep_result r;
-		MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, win);
-		MPI_Fetch_and_op(&one, &k, MPI_LONG, 0, 0, MPI_SUM, win);
-		MPI_Win_unlock(0, win);
-		if (k >= ntodo)
-			break;
-		ema_sweep_run_point(&d, &base, &set, (size_t)todo[k], &r);
-		r.rank = rank;
-		if (rank == 0) {
-			record(&st, &r);
-			if (nranks > 1)
-				poll_results(&st, 0);
-		} else {
-			MPI_Send(&r, (int)sizeof r, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
-		}
+	if (rank == 0)
+		progress(&st);
+	{
+		point_ctx pc = { &d, &base, &set };
+		int erc = ema_sweep_exec(todo, ntodo, run_cb, &pc, record_cb, &st);
+		if (erc && !st.rc)
+			st.rc = erc;
 	}
-	if (rank != 0) {
-		MPI_Send(NULL, 0, MPI_BYTE, 0, TAG_DONE, MPI_COMM_WORLD);
-	} else {
-		while (st.waiting > 0)
-			poll_results(&st, 1);
-	}
-	MPI_Win_free(&win);
 	free(todo);
 	if (rank != 0) {
 		ema_sweep_design_free(&d);
