@@ -112,7 +112,7 @@ static int eval_at(cal_case *c, const double *v, double *q)
 {
 	ema_params p = c->base;
 	char msg[512];
-	ema_uq_eval_opts eo = { .t_settle = 0.25, .periods = 1 };
+	ema_uq_eval_opts eo = { 0 };
 	for (int i = 0; i < 2; i++)
 		if (ema_range_set(&c->r[i], &p, v[i], "test"))
 			return -1;
@@ -270,13 +270,48 @@ START_TEST(peer_openturns)
 	snprintf(args, sizeof args, "--ishigami %s", path);
 	peer(args);
 	/* a small emaref design: three parameters, the rows emaref evaluated */
-	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quiet --method sobol --samples 16 "
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quiet --method sobol --samples 64 "
 		 "--ranges tests/uq/peer-ranges.ini --out %s/peer 2>&1", ema_test_src(), ema_test_bin(), dir);
 	int st = ema_test_run(cmd, out, sizeof out);
 	ck_assert_msg(st == 0, "uq exit %d: %s", st, out);
 	snprintf(args, sizeof args, "%s/peer/sobol-design.csv %s/peer/uq.json fc_y_n fc_theta_m normal_P1_y_n",
 		 dir, dir);
 	peer(args);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
+/* the same study serially and on two MPI ranks: the same numbers */
+START_TEST(mpi_identical)
+{
+	char *dir = ema_test_tmpdir(), cmd[8192], out[8192], path[4200];
+	json_t *j[2];
+	for (int np = 1; np <= 2; np++) {
+		if (np == 1)
+			snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local,mc --samples 4 "
+				 "--out %s/np1 2>&1", ema_test_src(), ema_test_bin(), dir);
+		else
+			snprintf(cmd, sizeof cmd, "cd %s && mpirun --allow-run-as-root --oversubscribe -np 2 "
+				 "%s uq --quick --quiet --method local,mc --samples 4 --out %s/np2 2>&1",
+				 ema_test_src(), ema_test_bin(), dir);
+		int st = ema_test_run(cmd, out, sizeof out);
+		ck_assert_msg(st == 0, "np %d: exit %d: %s", np, st, out);
+		snprintf(path, sizeof path, "%s/np%d/uq.json", dir, np);
+		json_error_t e;
+		j[np - 1] = json_load_file(path, 0, &e);
+		ck_assert_msg(j[np - 1] != NULL, "%s: %s", path, e.text);
+		const char *drop[] = { "date", "machine", "wall_time_s", "point_cost_s", "command", "settings" };
+		for (size_t k = 0; k < sizeof drop / sizeof drop[0]; k++)
+			json_object_del(j[np - 1], drop[k]);
+	}
+	ck_assert_int_eq(json_integer_value(json_object_get(j[1], "failed")), 0);
+	char *a = json_dumps(j[0], JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+	char *b = json_dumps(j[1], JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+	ck_assert_msg(a && b && !strcmp(a, b), "uq.json differs between 1 and 2 ranks");
+	free(a);
+	free(b);
+	json_decref(j[0]);
+	json_decref(j[1]);
 	ema_test_rmdir(dir);
 }
 END_TEST
@@ -289,6 +324,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "calibration_recovers", 0, 300), calibration_recovers);
 	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);
 	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
+	tcase_add_test(ema_tcase(s, "mpi_identical", 0, 300), mpi_identical);
 	return s;
 }
 

@@ -7,6 +7,7 @@
 #include "ema_uq.h"
 
 #include <errno.h>
+#include <mpi.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,6 +34,8 @@ static const char usage_text[] =
 	"                     (default: reports/verification/verification.json if\n"
 	"                     present, else tolerance refinement)\n"
 	"  --quick            a reduced study for CI (minutes)\n"
+	"Parallel: mpirun -np N emaref uq ... (every rank computes the study's\n"
+	"points through the sweep engine; rank 0 writes).\n"
 	"Exit: 0 success, 1 the nominal point failed, 2 usage or configuration\n"
 	"error (the ranges file's errors name file:line).\n";
 
@@ -124,7 +127,27 @@ int cli_uq(int argc, char **argv)
 	ema_derived d;
 	if ((rc = cli_config_load(&ca.cfg, &p, &d)))
 		return cli_fail("uq", rc);
-	if ((rc = ema_uq_run(&p, o)))
+	/* the study's points run on every MPI rank (ema_sweep_exec): a
+	 * singleton when started alone */
+	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
+		fprintf(stderr, "emaref uq: MPI_Init failed\n");
+		return 1;
+	}
+	int rank, nranks;
+	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+	if (nranks > 1) {
+		int n = snprintf(command, sizeof command, "mpirun -np %d emaref", nranks);
+		for (int i = 0; i < argc && n > 0 && (size_t)n < sizeof command; i++)
+			n += snprintf(command + n, sizeof command - (size_t)n, " %s", argv[i]);
+	}
+	if (rank != 0)
+		o->quiet = 1;
+	rc = ema_uq_run(&p, o);
+	MPI_Finalize();
+	if (rank != 0)
+		return ema_exit_code(rc);
+	if (rc)
 		return cli_fail("uq", rc);
 	printf("uncertainty report written: %s/uq.html, %s/uq.md, %s/uq.json, %s/figures/\n",
 	       o->out_dir, o->out_dir, o->out_dir, o->out_dir);

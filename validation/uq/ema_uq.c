@@ -4,6 +4,9 @@
 
 #include "ema_error.h"
 #include "ema_calib.h"
+#include "ema_sweep_exec.h"
+
+#include <mpi.h>
 
 #include <jansson.h>
 #include <math.h>
@@ -25,7 +28,7 @@ static void say(const uq_study *s, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 static void say(const uq_study *s, const char *fmt, ...)
 {
-	if (s->o->quiet)
+	if (s->o->quiet || ema_exec_rank() != 0)
 		return;
 	va_list ap;
 	va_start(ap, fmt);
@@ -35,62 +38,140 @@ static void say(const uq_study *s, const char *fmt, ...)
 	va_end(ap);
 }
 
-/* one evaluation; failures are counted and the first messages kept */
+/* ---- evaluations: batches of points through the sweep engine --------
+ * Every rank runs the same study: each batch is handed to ema_sweep_exec
+ * (every rank computes, rank 0 collects), then rank 0's results and
+ * bookkeeping are broadcast, so every rank continues with the same numbers
+ * and takes the same decisions (the calibration's next simplex point, the
+ * next batch).  Started alone this is a serial loop. */
+
+typedef struct batch_ctx {
+	uq_study *s;
+	const ema_params *P;	/* the points' parameters, or */
+	const double *U;	/* unit rows of the global inputs */
+	double *Q;
+	int *status;
+	size_t n, done;
+	const char *what;
+	double t0;
+} batch_ctx;
+
+/* the bookkeeping rank 0 broadcasts after a batch */
+typedef struct uq_book {
+	size_t evals, failed;
+	char fail_msg[3][512];
+	double eval_s;
+	unsigned long rhs;
+} uq_book;
+
+static void batch_point(batch_ctx *b, long point, ema_params *p, int *ok)
+{
+	*ok = 1;
+	if (b->P) {
+		*p = b->P[point];
+	} else if (ema_uq_point(&b->s->base, &b->s->R, b->s->idx, b->s->k,
+				b->U + (size_t)point * b->s->k, p, "uq sample")) {
+		*ok = 0;
+	}
+}
+
+static void batch_run(void *ctx, long point, ema_sweep_result *r)
+{
+	batch_ctx *b = ctx;
+	ema_params p;
+	int ok;
+	batch_point(b, point, &p, &ok);
+	if (ok) {
+		ema_sweep_run_params(&p, &b->s->set, point, r);
+		return;
+	}
+	memset(r, 0, sizeof *r);
+	r->point = point;
+	r->status = EMA_ECONFIG;
+	snprintf(r->message, sizeof r->message, "%s", ema_error_message());
+}
+
+static void batch_record(void *ctx, const ema_sweep_result *r)
+{
+	batch_ctx *b = ctx;
+	uq_study *s = b->s;
+	if (r->point < 0 || (size_t)r->point >= b->n)
+		return;
+	ema_uq_from_result(r, b->Q + (size_t)r->point * UQ_NQ);
+	if (b->status)
+		b->status[r->point] = r->status;
+	s->evals++;
+	s->eval_s += r->wall_s;
+	for (int c = 0; c < 2; c++)
+		s->rhs += r->cs[c].rhs_evals;
+	if (r->status) {
+		if (s->failed < 3)
+			snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%.500s", r->message);
+		s->failed++;
+	}
+	b->done++;
+	if (b->what && !s->o->quiet && isatty(2) && (b->done % 8 == 0 || b->done == b->n)) {
+		double el = now() - b->t0;
+		fprintf(stderr, "\remaref uq: %s %zu/%zu points, %.1f s, about %.0f s left   ",
+			b->what, b->done, b->n, el, el / b->done * (b->n - b->done));
+		if (b->done == b->n)
+			fputc('\n', stderr);
+	}
+}
+
+static int eval_batch(uq_study *s, const char *what, const ema_params *P,
+		      const double *U, size_t n, double *Q, int *status)
+{
+	batch_ctx b = { .s = s, .P = P, .U = U, .Q = Q, .status = status, .n = n,
+			.what = what, .t0 = now() };
+	long *todo = malloc((n ? n : 1) * sizeof *todo);
+	if (!todo)
+		return EMA_ERROR(EMA_ENOMEM, "a batch of %zu points", n);
+	for (size_t i = 0; i < n; i++)
+		todo[i] = (long)i;
+	for (size_t i = 0; i < n * UQ_NQ; i++)
+		Q[i] = NAN;
+	int rc = ema_sweep_exec(todo, (long)n, batch_run, &b, batch_record, &b);
+	free(todo);
+	if (rc)
+		return rc;
+	if (ema_exec_size() > 1) {
+		uq_book bk = { s->evals, s->failed, { { 0 } }, s->eval_s, s->rhs };
+		memcpy(bk.fail_msg, s->fail_msg, sizeof bk.fail_msg);
+		MPI_Bcast(Q, (int)(n * UQ_NQ), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+		if (status)
+			MPI_Bcast(status, (int)n, MPI_INT, 0, MPI_COMM_WORLD);
+		MPI_Bcast(&bk, (int)sizeof bk, MPI_BYTE, 0, MPI_COMM_WORLD);
+		s->evals = bk.evals;
+		s->failed = bk.failed;
+		memcpy(s->fail_msg, bk.fail_msg, sizeof bk.fail_msg);
+		s->eval_s = bk.eval_s;
+		s->rhs = bk.rhs;
+	}
+	for (size_t r = 0; r < n; r++)
+		for (size_t i = 0; i < UQ_NQ; i++) {
+			double v = Q[r * UQ_NQ + i];
+			if (isfinite(v)) {
+				s->qmin[i] = fmin(s->qmin[i], v);
+				s->qmax[i] = fmax(s->qmax[i], v);
+			}
+		}
+	return 0;
+}
+
+/* one point; its status (0, or the failure, the message in fail_msg) */
 static int eval_params(uq_study *s, const ema_params *p, double *q)
 {
-	char msg[512];
-	ema_uq_eval_opts eo = { .t_settle = s->t_settle, .periods = 1 };
-	ema_uq_stats st = { 0 };
-	double t0 = now();
-	int rc = ema_uq_eval(p, &eo, q, msg, sizeof msg, &st);
-	s->eval_s += now() - t0;
-	s->rhs += st.rhs_evals;
-	s->evals++;
-	if (rc) {
-		if (s->failed < 3)
-			snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%s", msg);
-		s->failed++;
-	}
-	for (size_t i = 0; i < UQ_NQ; i++)
-		if (isfinite(q[i])) {
-			s->qmin[i] = fmin(s->qmin[i], q[i]);
-			s->qmax[i] = fmax(s->qmax[i], q[i]);
-		}
-	return rc;
+	int st = 0;
+	int rc = eval_batch(s, NULL, p, NULL, 1, q, &st);
+	return rc ? rc : st;
 }
 
-/* evaluate the global inputs at unit point u (k values) */
-static int eval_unit(uq_study *s, const double *u, double *q)
-{
-	ema_params p;
-	if (ema_uq_point(&s->base, &s->R, s->idx, s->k, u, &p, "uq sample")) {
-		for (size_t i = 0; i < UQ_NQ; i++)
-			q[i] = NAN;
-		if (s->failed < 3)
-			snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%s", ema_error_message());
-		s->failed++;
-		s->evals++;
-		return EMA_ECONFIG;
-	}
-	return eval_params(s, &p, q);
-}
-
-/* the rows of a design, with progress */
+/* the rows of a design of the global inputs, with progress */
 static int eval_design(uq_study *s, const char *what, const double *U,
 		       size_t n, double *Q)
 {
-	double t0 = now();
-	for (size_t r = 0; r < n; r++) {
-		eval_unit(s, U + r * s->k, Q + r * UQ_NQ);
-		if (!s->o->quiet && isatty(2) && (r % 8 == 7 || r + 1 == n)) {
-			double el = now() - t0;
-			fprintf(stderr, "\remaref uq: %s %zu/%zu points, %.1f s, about %.0f s left   ",
-				what, r + 1, n, el, el / (r + 1) * (n - r - 1));
-			if (r + 1 == n)
-				fputc('\n', stderr);
-		}
-	}
-	return 0;
+	return eval_batch(s, what, NULL, U, n, Q, NULL);
 }
 
 double ema_uq_row_value(const vv_row *r, const double *q)
@@ -170,19 +251,20 @@ static int compute_u_num(uq_study *s)
 
 /* ---- local sensitivities ------------------------------------------- */
 
-static void local_one(uq_study *s, size_t ri)
+/* the step of range ri (0 with L->why set when there is none) */
+static double local_step(uq_study *s, size_t ri)
 {
 	const ema_range *r = &s->R.r[ri];
 	uq_local *L = &s->loc[ri];
 	L->p0 = r->nominal;
 	if (r->dist == EMA_DIST_DISCRETE) {
 		snprintf(L->why, sizeof L->why, "discrete: no derivative (see Morris and Sobol)");
-		return;
+		return 0;
 	}
 	if (!isfinite(r->nominal) || isnan(ema_range_unit(r, r->nominal))) {
 		snprintf(L->why, sizeof L->why, "nominal %g outside the range [%g, %g]: no derivative there "
 			 "(see Morris and Sobol)", r->nominal, r->lo, r->hi);
-		return;
+		return 0;
 	}
 	double range = r->hi - r->lo;
 	L->s = r->nominal != 0 ? fabs(r->nominal) : 0.5 * range;
@@ -199,36 +281,70 @@ static void local_one(uq_study *s, size_t ri)
 	double room = fmin(r->nominal - r->lo, r->hi - r->nominal) / 2;
 	if (room > 0 && h > room)
 		h = room;
-	if (!(h > 0)) {
+	if (!(h > 0))
 		snprintf(L->why, sizeof L->why, "nominal at the edge of the range: no central difference");
-		return;
+	return h > 0 ? h : 0;
+}
+
+/* every range's four points p0 -2h, -h, +h, +2h in one batch */
+static int run_local(uq_study *s)
+{
+	static const double off[4] = { -2, -1, 1, 2 };
+	size_t n = 4 * s->R.n;
+	ema_params *P = malloc(n * sizeof *P);
+	double *Q = malloc(n * UQ_NQ * sizeof *Q);
+	int *st = calloc(n, sizeof *st), rc = 0;
+	if (!P || !Q || !st) {
+		rc = EMA_ERROR(EMA_ENOMEM, "local sensitivities of %zu parameters", s->R.n);
+		goto out;
 	}
-	L->h = h;
-	double Q[4][UQ_NQ];
-	const double off[4] = { -2, -1, 1, 2 };
-	for (int j = 0; j < 4; j++) {
-		ema_params p = s->base;
-		if (ema_range_set(r, &p, r->nominal + off[j] * h, "uq local") ||
-		    eval_params(s, &p, Q[j])) {
-			snprintf(L->why, sizeof L->why, "a point at %s = %.6g failed", r->key,
-				 r->nominal + off[j] * h);
-			return;
+	for (size_t i = 0; i < s->R.n; i++) {
+		double h = local_step(s, i);
+		s->loc[i].h = h;
+		for (int j = 0; j < 4; j++) {
+			P[4 * i + j] = s->base;
+			if (h > 0 && (rc = ema_range_set(&s->R.r[i], &P[4 * i + j],
+							 s->R.r[i].nominal + off[j] * h, "uq local")))
+				goto out;
 		}
 	}
-	for (size_t q = 0; q < UQ_NQ; q++) {
-		double q0 = s->q0[q];
-		L->d1[q] = (Q[2][q] - Q[1][q]) / (2 * h);
-		L->d2[q] = (Q[3][q] - Q[0][q]) / (4 * h);
-		double m = fmax(fabs(L->d1[q]), fabs(L->d2[q]));
-		L->agree[q] = m > 0 ? fabs(L->d1[q] - L->d2[q]) / m : 0;
-		double c2 = (Q[2][q] - 2 * q0 + Q[1][q]) / (h * h);
-		L->e[q] = q0 != 0 ? L->d1[q] * L->s / q0 : NAN;
-		L->e2[q] = q0 != 0 ? 0.5 * c2 * L->s * L->s / q0 : NAN;
-		if (q >= EMA_UQ_Q_FC(0) && fabs(L->e2[q]) > fabs(L->e[q]) &&
-		    fabs(c2 * h * h) > 10 * s->u_num[q])
-			L->curvature = 1;
+	say(s, "local sensitivities of %zu parameters (%zu points)", s->R.n, n);
+	if ((rc = eval_batch(s, "local", P, NULL, n, Q, st)))
+		goto out;
+	for (size_t i = 0; i < s->R.n; i++) {
+		uq_local *L = &s->loc[i];
+		const double h = L->h, *q1 = Q + (4 * i + 1) * UQ_NQ, *q2 = Q + (4 * i + 2) * UQ_NQ;
+		const double *q0m = Q + 4 * i * UQ_NQ, *q3 = Q + (4 * i + 3) * UQ_NQ;
+		if (!(h > 0))
+			continue;
+		int failed = 0;
+		for (int j = 0; j < 4; j++)
+			failed |= st[4 * i + j] != 0;
+		if (failed) {
+			snprintf(L->why, sizeof L->why, "a point within 2h of %s = %.6g failed",
+				 s->R.r[i].key, s->R.r[i].nominal);
+			continue;
+		}
+		for (size_t q = 0; q < UQ_NQ; q++) {
+			double y0 = s->q0[q];
+			L->d1[q] = (q2[q] - q1[q]) / (2 * h);
+			L->d2[q] = (q3[q] - q0m[q]) / (4 * h);
+			double m = fmax(fabs(L->d1[q]), fabs(L->d2[q]));
+			L->agree[q] = m > 0 ? fabs(L->d1[q] - L->d2[q]) / m : 0;
+			double c2 = (q2[q] - 2 * y0 + q1[q]) / (h * h);
+			L->e[q] = y0 != 0 ? L->d1[q] * L->s / y0 : NAN;
+			L->e2[q] = y0 != 0 ? 0.5 * c2 * L->s * L->s / y0 : NAN;
+			if (q >= EMA_UQ_Q_FC(0) && fabs(L->e2[q]) > fabs(L->e[q]) &&
+			    fabs(c2 * h * h) > 10 * s->u_num[q])
+				L->curvature = 1;
+		}
+		L->done = 1;
 	}
-	L->done = 1;
+out:
+	free(P);
+	free(Q);
+	free(st);
+	return rc;
 }
 
 /* ---- global methods ------------------------------------------------ */
@@ -682,7 +798,10 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	int rc;
 	s->o = o;
 	s->base = *base;
-	s->t_settle = o->t_settle > 0 ? o->t_settle : 0.25;
+	{
+		ema_uq_eval_opts eo = { 0 };
+		ema_uq_settings(&eo, &s->set);
+	}
 	s->N = o->samples;
 	s->morris_r = o->morris_r;
 	s->rig_range = -1;
@@ -713,7 +832,8 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 			goto out;
 	}
 	/* the nominal point, at the paper's speed and at the rig's */
-	say(s, "nominal point (normal and faulty, t_settle %g s, one period, rtol %g)", s->t_settle, base->rtol);
+	say(s, "nominal point (normal and faulty, each to its detected steady state, %s at rtol %g)",
+	    base->method, base->rtol);
 	if ((rc = eval_params(s, &s->base, s->q0))) {
 		rc = EMA_ERROR(rc, "the nominal point failed: %s", s->fail_msg[0]);
 		goto out;
@@ -741,9 +861,8 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	if ((rc = compute_u_num(s)))
 		goto out;
 	if (o->methods & (EMA_UQ_LOCAL | EMA_UQ_CALIBRATE)) {
-		say(s, "local sensitivities of %zu parameters", s->R.n);
-		for (size_t i = 0; i < s->R.n; i++)
-			local_one(s, i);
+		if ((rc = run_local(s)))
+			goto out;
 		s->has_local = 1;
 		run_ident(s);
 	}

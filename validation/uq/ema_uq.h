@@ -33,8 +33,12 @@
  *            specification error indicated", and "outside the model's whole
  *            range over the assumed parameters" when D lies outside every
  *            value the study evaluated and calibration could not reach it).
- * Points are evaluated through ema_uq_eval (ema_uq_model.h); a failed
- * point is recorded (count and first messages) and left out.
+ * Points are evaluated in batches through the sweep engine (ema_sweep_exec:
+ * every MPI rank computes, rank 0 collects and broadcasts), each point a
+ * sweep point run to its detected steady state (ema_uq_model.h); a failed
+ * point is recorded (count and first messages) and left out.  The
+ * calibration's simplex steps are single points, so that phase runs on
+ * one rank at a time.
  * Outputs in out_dir: uq.json (schema emaref-uq/1), uq.md, uq.html,
  * figures/ (gnuplot .gp .dat .svg), sobol-design.csv (the Sobol rows,
  * their parameter values and quantities, for peer checks).
@@ -67,12 +71,13 @@ typedef struct ema_uq_opts {
 	size_t calib_starts;
 	unsigned long seed;
 	int quick;
-	double t_settle;		/* settling before the harmonics (s) */
 	const char *command;		/* recorded in the outputs */
 	int quiet;
 } ema_uq_opts;
 
-/* Run the study on base (the configuration); writes the outputs.
+/* Run the study on base (the configuration); writes the outputs (rank 0).
+ * MPI must be initialised (every rank calls this with the same arguments;
+ * started alone, the process is a singleton).
  * Returns 0, EMA_ECONFIG (bad ranges, options), EMA_EIO, or the failure
  * of the nominal point (the study cannot proceed without it). */
 int ema_uq_run(const ema_params *base, const ema_uq_opts *o);

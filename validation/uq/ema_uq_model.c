@@ -2,7 +2,6 @@
 #include "ema_uq_model.h"
 
 #include "ema_error.h"
-#include "ema_spec.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -39,59 +38,50 @@ int ema_uq_qindex(const char *name)
 	return -1;
 }
 
-int ema_uq_eval(const ema_params *p0, const ema_uq_eval_opts *o, double *q,
-		char *msg, size_t nmsg, ema_uq_stats *st)
+void ema_uq_settings(const ema_uq_eval_opts *o, ema_sweep_settings *set)
 {
-	double t_settle = o && o->t_settle > 0 ? o->t_settle : 0.25;
-	int K = o && o->periods > 0 ? o->periods : 1;
+	memset(set, 0, sizeof *set);
+	set->cases = 3;
+	if (o) {
+		set->steady.tol = o->steady_tol;
+		set->steady.max_periods = o->max_periods;
+	}
+}
+
+void ema_uq_from_result(const ema_sweep_result *r, double *q)
+{
 	for (size_t i = 0; i < EMA_UQ_NQ; i++)
 		q[i] = NAN;
+	if (r->status)
+		return;
+	q[EMA_UQ_Q_FB] = r->f_b;
+	for (int f = 0; f < 2; f++)
+		for (int ch = 0; ch < EMA_NDOF; ch++)
+			for (int h = 0; h < EMA_NHARM; h++)
+				q[EMA_UQ_Q_P(f, ch, h)] = r->cs[f].P[ch][h];
+	for (int ch = 0; ch < EMA_NDOF; ch++)
+		q[EMA_UQ_Q_FC(ch)] = r->fc[ch];
+}
+
+int ema_uq_eval(const ema_params *p, const ema_uq_eval_opts *o, double *q,
+		char *msg, size_t nmsg, ema_uq_stats *st)
+{
+	ema_sweep_settings set;
+	ema_sweep_result r;
+	ema_uq_settings(o, &set);
+	ema_sweep_run_params(p, &set, 0, &r);
+	ema_uq_from_result(&r, q);
 	if (msg && nmsg)
-		msg[0] = '\0';
-	int rc = 0;
-	for (int fault = 0; fault < 2 && !rc; fault++) {
-		ema_params p = *p0;
-		ema_derived d;
-		ema_case c;
-		char set[64];
-		snprintf(set, sizeof set, "model.fault=%s", fault ? "spall" : "none");
-		if ((rc = ema_params_set(&p, set, "uq")) || (rc = ema_params_derive(&p, &d))) {
-			snprintf(msg, nmsg, "%s", ema_error_message());
-			break;
+		snprintf(msg, nmsg, "%s", r.status ? r.message : "");
+	if (st) {
+		for (int c = 0; c < 2; c++) {
+			st->rhs_evals += r.cs[c].rhs_evals;
+			st->steps += r.cs[c].steps;
 		}
-		p.t_settle = t_settle;
-		ema_case_opts co = { .t_end = t_settle + (K + 0.5) * d.T_b, .harmonics = 1,
-				     .max_periods = K };
-		rc = ema_case_run(&p, &co, &c);
-		if (st) {
-			st->rhs_evals += c.st.rhs_evals + c.st.sample_evals;
-			st->steps += c.st.steps;
-			st->wall_s += c.wall_s;
-		}
-		if (rc) {
-			snprintf(msg, nmsg, "%s case: %s", fault ? "faulty" : "normal", c.message);
-		} else if (!c.harm_ok) {
-			rc = EMA_ERROR(EMA_ECONFIG, "%s case: no exact harmonics", fault ? "faulty" : "normal");
-			snprintf(msg, nmsg, "%s", ema_error_message());
-		} else {
-			q[EMA_UQ_Q_FB] = c.d.f_b;
-			for (int ch = 0; ch < EMA_NDOF; ch++)
-				for (int h = 0; h < EMA_NHARM; h++)
-					q[EMA_UQ_Q_P(fault, ch, h)] = c.P[ch][h];
-		}
-		ema_case_free(&c);
+		st->wall_s += r.wall_s;
 	}
-	if (!rc)
-		for (int ch = 0; ch < EMA_NDOF; ch++) {
-			double pn[3], pf[3], fc;
-			for (int h = 0; h < 3; h++) {
-				pn[h] = q[EMA_UQ_Q_P(0, ch, h)];
-				pf[h] = q[EMA_UQ_Q_P(1, ch, h)];
-			}
-			q[EMA_UQ_Q_FC(ch)] = ema_spec_fc(pn, pf, &fc) ? NAN : fc;
-		}
 	ema_error_clear();
-	return rc;
+	return r.status;
 }
 
 int ema_uq_point(const ema_params *base, const ema_ranges *R, const int *idx,

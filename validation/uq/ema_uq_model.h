@@ -4,13 +4,16 @@
  * The vector (EMA_UQ_NQ entries, names by ema_uq_qname): f_b; the exact
  * harmonics P1..P3 of the eight channels, normal then faulty
  * ("normal_P1_x_s" ... "faulty_P3_theta_m", the sweep's column names);
- * FC of the eight channels ("fc_x_s" ...).  A point is evaluated by
- * running the normal and the faulty case through ema_case_run with the
- * exact harmonics over K whole ball-passage periods after t_settle (the
- * periodic steady state: MODEL_SPEC §10; the measured settling of the
- * paper case is 0.25 s, reference/solutions/README.md).  A failed case
- * (divergence, a rejected parameter) gives NaN quantities and its message:
- * the study records it and goes on.
+ * FC of the eight channels ("fc_x_s" ...).  A point is evaluated as a
+ * point of a sweep (ema_sweep_run_params): the normal and the faulty case
+ * each to its periodic steady state, detected (ema_steady.h: whole periods
+ * until the period-to-period change of the state is below the
+ * integrator's absolute tolerance), and the exact harmonics of the
+ * converged period (MODEL_SPEC §10).  So every parameter point settles as
+ * long as it needs (a softer bearing decays more slowly), and the study's
+ * points run through the same engine as `emaref sweep`, on MPI ranks.  A
+ * failed case (divergence, a rejected parameter, no steady state) gives
+ * NaN quantities and its message: the study records it and goes on.
  */
 #ifndef EMA_UQ_MODEL_H
 #define EMA_UQ_MODEL_H
@@ -19,6 +22,7 @@
 #include "ema_params.h"
 #include "ema_ranges.h"
 #include "ema_run.h"
+#include "ema_sweep.h"
 
 #define EMA_UQ_NQ (1 + 2 * EMA_NDOF * EMA_NHARM + EMA_NDOF)
 #define EMA_UQ_Q_FB 0
@@ -31,8 +35,8 @@ const char *ema_uq_qname(size_t q);
 int ema_uq_qindex(const char *name);
 
 typedef struct ema_uq_eval_opts {
-	double t_settle;	/* s (0 = 0.25) */
-	int periods;		/* K (0 = 1) */
+	double steady_tol;	/* <= 0: atol_scale * rtol (ema_steady.h) */
+	int max_periods;	/* 0: 200 */
 } ema_uq_eval_opts;
 
 typedef struct ema_uq_stats {
@@ -45,6 +49,11 @@ typedef struct ema_uq_stats {
  * where not computed). */
 int ema_uq_eval(const ema_params *p, const ema_uq_eval_opts *o, double *q,
 		char *msg, size_t nmsg, ema_uq_stats *st);
+
+/* The quantity vector of a sweep point's result (NaN where it failed). */
+void ema_uq_from_result(const ema_sweep_result *r, double *q);
+/* The sweep settings of an evaluation. */
+void ema_uq_settings(const ema_uq_eval_opts *o, ema_sweep_settings *set);
 
 /* p = base with the ranges' parameters set from the unit point u (nr
  * values; ranges[i] of R, i in idx[0..nr)).  origin names the point in

@@ -8,6 +8,7 @@
 #include "ema_io.h"
 #include "ema_plot.h"
 #include "ema_results.h"
+#include "ema_sweep_exec.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -273,11 +274,14 @@ static int write_json(const uq_study *s, const char *path, const char *date,
 		json_array_append_new(fm, json_string(s->fail_msg[i]));
 	json_object_set_new(j, "failures", fm);
 	json_object_set_new(j, "settings",
-			    json_pack("{s:s,s:I,s:I,s:I,s:b,s:f,s:f,s:f,s:i}", "ranges", o->ranges,
+			    json_pack("{s:s,s:I,s:I,s:I,s:b,s:s,s:f,s:f,s:s,s:i}", "ranges", o->ranges,
 				      "samples", (json_int_t)o->samples, "morris_trajectories",
 				      (json_int_t)o->morris_r, "seed", (json_int_t)o->seed, "quick", o->quick,
-				      "t_settle", s->t_settle, "rtol", s->base.rtol,
-				      "speed_rpm", s->speed0, "periods", 1));
+				      "solver", s->base.method, "rtol", s->base.rtol,
+				      "speed_rpm", s->speed0, "settling",
+				      "each case to its detected periodic steady state (ema_steady.h: "
+				      "period-to-period change below atol_scale rtol)",
+				      "ranks", ema_exec_size()));
 	json_object_set_new(j, "ranges", ranges_json(s));
 	json_object_set_new(j, "nominal", qvec(s->q0));
 	json_t *rig = json_pack("{s:f,s:f}", "speed_rpm", s->rig_speed, "f_b_observed", s->rig_fb);
@@ -829,9 +833,11 @@ int ema_uq_write(uq_study *s)
 
 	ema_doc *d = ema_doc_new("emaref: uncertainty, sensitivity and V&V 20 validation");
 	char b[32];
-	ema_doc_p(d, "Command: `%s`. Date %s on %s. %zu model evaluations (each the normal and the faulty "
-		  "case to t_settle %g s plus one period), %s s per point, %.1f s in all%s.",
-		  o->command ? o->command : "emaref uq", date, mach, s->evals, s->t_settle,
+	ema_doc_p(d, "Command: `%s`. Date %s on %s, %d MPI rank%s. %zu model evaluations (each the normal "
+		  "and the faulty case to its detected periodic steady state, %s at rtol %g), %s s of "
+		  "integration per point, %.1f s in all%s.",
+		  o->command ? o->command : "emaref uq", date, mach, ema_exec_size(),
+		  ema_exec_size() == 1 ? "" : "s", s->evals, s->base.method, s->base.rtol,
 		  g(s->evals ? s->eval_s / s->evals : NAN, b), s->wall_s,
 		  s->failed ? "" : ", none failed");
 	if (s->failed)

@@ -95,7 +95,7 @@ typedef struct uq_study {
 	char fail_msg[3][512];
 	double wall_s, eval_s;
 	unsigned long rhs;
-	double t_settle;
+	ema_sweep_settings set;	/* every point: both cases to their steady state */
 } uq_study;
 
 /* the row's value from a quantity vector */
