@@ -18,6 +18,7 @@ static const struct {
 	{ "verify", cli_verify, "the verification report: orders, tolerances, u_num of every published number" },
 	{ "compare", cli_compare, "compare another implementation's results with a reference" },
 	{ "sweep", cli_sweep, "many cases (serial or under mpirun): FC maps over operating conditions" },
+	{ "uq", cli_uq, "uncertainty, sensitivity, calibration and the V&V 20 validation table" },
 };
 
 static void usage(FILE *f)
