@@ -3,7 +3,11 @@
 #   bash scripts/reports.sh [EMAREF]          (make reports)
 #   reports/verification/   emaref verify   (first: the paper-case report
 #                                            takes its u_num from it)
+#   reports/uncertainty/    emaref uq under mpirun (its u_num from the
+#                           verification report; the paper-case report
+#                           shows its V&V 20 table)
 #   reports/paper-case/     emaref report
+#   reports/operating-map/  scripts/operating-map.sh (full settings only)
 # each records the command, the git revision (EMAREF_REVISION: HEAD, with
 # "-dirty" when the source outside reports/ differs from it), the date and
 # the machine.  With Chromium installed, also report.pdf and
@@ -27,7 +31,20 @@ status=0
 "$bin" verify "${quick[@]}" --out "$root/verification" || status=$?
 # verify exits 1 when one of its checks failed: the report says which; go on
 [ "$status" -le 1 ] || exit "$status"
+np=${EMAREF_NP:-$(nproc 2>/dev/null || echo 2)}
+launch=()
+if command -v mpirun >/dev/null 2>&1 && [ "$np" -gt 1 ]; then
+	launch=(mpirun --bind-to none -np "$np")
+	[ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
+fi
+start=$(date +%s)
+"${launch[@]}" "$bin" uq "${quick[@]}" --quiet --verification "$root/verification/verification.json" \
+	--out "$root/uncertainty"
+echo "reports: uncertainty study on $np rank(s): $(( $(date +%s) - start )) s"
 "$bin" report "${quick[@]}" --quiet --out "$root/paper-case"
+if [ "${REPORTS_QUICK:-0}" != 1 ] && [ "$root" = reports ]; then
+	bash scripts/operating-map.sh "$bin"
+fi
 
 chromium=$(command -v chromium || command -v chromium-browser || true)
 [ "${REPORTS_PDF:-1}" = 0 ] && chromium=

@@ -221,6 +221,22 @@ START_TEST(quick_study_schema)
 		free(t);
 	}
 	json_decref(j);
+	/* the paper-case report beside it carries the verdict of every
+	 * published quantity (its validation section reads ../uncertainty) */
+	snprintf(cmd, sizeof cmd, "mv %s/uq %s/uncertainty && cd %s && %s report --quick --quiet "
+		 "--out %s/paper-case 2>&1", dir, dir, ema_test_src(), ema_test_bin(), dir);
+	st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 0, "report --quick exit %d: %s", st, out);
+	snprintf(path, sizeof path, "%s/paper-case/results.json", dir);
+	j = json_load_file(path, 0, &e);
+	ck_assert_msg(j != NULL, "%s: %s", path, e.text);
+	json_t *val = need(j, "validation");
+	ck_assert_uint_eq(json_array_size(need(val, "rows")), 2 + 3 + 4 + 12);
+	snprintf(path, sizeof path, "%s/paper-case/report.html", dir);
+	char *html = ema_test_slurp(path);
+	ck_assert(html && strstr(html, "Validation (ASME V&amp;V 20)") && strstr(html, "../uncertainty/uq.html"));
+	free(html);
+	json_decref(j);
 	ema_test_rmdir(dir);
 }
 END_TEST

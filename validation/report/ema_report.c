@@ -292,6 +292,7 @@ static int write_all(report *r)
 		ema_doc_p(doc, "QUICK MODE: spectral resolution and the number of periods are "
 			  "reduced accordingly.");
 	ema_report_section_findings(r, doc);
+	ema_report_section_validation(r, doc, res);
 	ema_report_section_setup(r, doc);
 	ema_report_section_fb(r, doc, res);
 	ema_report_section_harmonics(r, doc, res);

@@ -23,6 +23,9 @@ typedef struct ema_report_opts {
 	/* the verification report whose u_num the summary uses (NULL:
 	 * OUT/../verification/verification.json, when readable) */
 	const char *verification;
+	/* the uncertainty report whose V&V 20 table the validation section
+	 * shows (NULL: OUT/../uncertainty/uq.json, when readable) */
+	const char *uq;
 	/* progress lines (may be NULL) */
 	void (*say)(void *ctx, const char *msg);
 	void *say_ctx;

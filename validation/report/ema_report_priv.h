@@ -105,6 +105,7 @@ void ema_report_section_harmonics(report *r, ema_doc *doc, json_t *res);
 void ema_report_section_fc(report *r, ema_doc *doc, json_t *res);
 void ema_report_section_errata(report *r, ema_doc *doc, json_t *res);
 void ema_report_section_agreement(report *r, ema_doc *doc, json_t *res);
+void ema_report_section_validation(report *r, ema_doc *doc, json_t *res);
 
 /* figures into dir; a missing gnuplot is noted in r->fig_error, not failed */
 int ema_report_fig_spectra(report *r, const char *dir);
