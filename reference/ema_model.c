@@ -18,6 +18,7 @@
  */
 #include "ema_model.h"
 #include "ema_error.h"
+#include "ema_scales.h"
 
 #include <float.h>
 #include <gsl/gsl_linalg.h>
@@ -758,24 +759,15 @@ void ema_model_scales(const ema_model *m, double *scale)
  * accelerations 3e-6 of their RMS off at rtol 1e-10 against the MPFR
  * reference, while these give 1.4e-7 at the price of about twice the
  * steps at equal rtol.  When the equilibrium cannot be formed (an
- * initial state at rest with unbalanced torques), delta_p is used. */
+ * initial state at rest with unbalanced torques), delta_p is used.
+ * The rule itself is ema_tol_scales() (ema_scales.h), shared with the
+ * MPFR model. */
 static void set_scales(ema_model *m)
 {
-	const double jump = m->p.F_p / m->d.n_loaded / m->d.k_lin;
-	const double w = sqrt(m->d.k_lin / m->p.m_n);
-	double q[EMA_NSTATE] = { 0 }, ang;
+	double q[EMA_NSTATE] = { 0 };
 	int ok = equilibrium(m, q) == EMA_OK;
 
 	ema_error_clear();
-	if (!ok)
-		for (int i = 0; i < EMA_NDOF; i++)
-			q[i] = (i == EMA_THS || i == EMA_THM) ? m->d.delta_p / m->d.eta :
-			       m->d.delta_p;
-	ang = fmax(fmax(fabs(q[EMA_THS]), fabs(q[EMA_THM])), jump / m->d.eta);
-	for (int i = 0; i < EMA_NDOF; i++) {
-		double s = (i == EMA_THS || i == EMA_THM) ? ang : fmax(fabs(q[i]), jump);
-		m->scale[i] = s;
-		m->scale[EMA_NDOF + i] = s * w;
-	}
+	ema_tol_scales(&m->p, &m->d, ok ? q : NULL, m->scale);
 	m->res_force = m->res_torque = 0.0;
 }

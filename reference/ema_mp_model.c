@@ -41,6 +41,7 @@
 
 #include "ema_error.h"
 #include "ema_model.h"	/* enum ema_event_kind only */
+#include "ema_scales.h"
 
 #define N8 EMA_MP_NDOF
 #define NEQ 7			/* equilibrium unknowns q0..q6 (theta~_m = 0) */
@@ -76,6 +77,7 @@ struct ema_mp_model {
 	mpfr_ptr J, res, res2, dq;
 	double res_force, res_torque;
 	int newton_iters;
+	double scale[EMA_MP_NSTATE];	/* tolerance scales, ema_tol_scales() */
 };
 
 const char *ema_mp_paramset_name(enum ema_mp_paramset s)
@@ -742,6 +744,7 @@ int ema_mp_model_create(ema_mp_model **out, const ema_params *p,
 		return EMA_ERROR(EMA_ENOMEM, "mpfr model: out of memory");
 	m->p = *p;
 	m->d = *d;
+	ema_tol_scales(p, d, NULL, m->scale);
 	m->prec = prec;
 	m->set = set;
 	m->abs_dx = p->errata.E2 == 0;
@@ -1273,12 +1276,15 @@ int ema_mp_model_initial(ema_mp_model *m, mpfr_ptr y0)
 		mpfr_set_zero(y0 + i, 1);
 	m->res_force = m->res_torque = 0;
 	m->newton_iters = 0;
+	ema_tol_scales(&m->p, &m->d, NULL, m->scale);
 	mpfr_set_zero(t0, 1);
 	ema_mp_model_next_event(m, t0, t1, NULL);
 	ema_mp_model_segment(m, t0, t1);
 	if (m->p.initial == EMA_INITIAL_REST)
 		goto done;
-	ema_mp_model_scales(m, scale);
+	/* the Newton's own step and convergence scales: the uniform delta_p
+	 * ones (the tolerance scales need the equilibrium being solved) */
+	ema_tol_scales(&m->p, &m->d, NULL, scale);
 	for (int i = 0; i < EMA_MP_NSTATE; i++)
 		mpfr_set_zero(q + i, 1);
 	for (it = 1; it <= NEWTON_MAX; it++) {
@@ -1330,6 +1336,13 @@ int ema_mp_model_initial(ema_mp_model *m, mpfr_ptr y0)
 	}
 	for (int i = 0; i < NEQ; i++)
 		mpfr_set(y0 + i, q + i, MPFR_RNDN);
+	{
+		/* the tolerance scales from this equilibrium (ema_scales.h) */
+		double qd[EMA_MP_NDOF];
+		for (int i = 0; i < EMA_MP_NDOF; i++)
+			qd[i] = mpfr_get_d(y0 + i, MPFR_RNDN);
+		ema_tol_scales(&m->p, &m->d, qd, m->scale);
+	}
 done:
 	rc = 0;
 out:
@@ -1377,12 +1390,5 @@ int ema_mp_model_check(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y)
 
 void ema_mp_model_scales(const ema_mp_model *m, double *scale)
 {
-	const double L = m->d.delta_p;
-	const double w = sqrt(m->d.k_lin / m->p.m_n);
-
-	for (int i = 0; i < N8; i++) {
-		double s = (i == 6 || i == 7) ? L / m->d.eta : L;
-		scale[i] = s;
-		scale[N8 + i] = s * w;
-	}
+	memcpy(scale, m->scale, sizeof m->scale);
 }

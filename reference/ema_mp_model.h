@@ -160,8 +160,10 @@ void ema_mp_model_residual(const ema_mp_model *m, double *force,
 /* Physical range of §12: EMA_EDIVERGE naming the quantity, else 0. */
 int ema_mp_model_check(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y);
 
-/* Tolerance scales per state component: positions delta_p, angles
- * delta_p/eta, velocities those times sqrt(k_lin/m_n). */
+/* Tolerance scales per state component, the rule of the double model
+ * (ema_tol_scales of ema_scales.h): after a successful
+ * ema_mp_model_initial() from this model's equilibrium, before it (or
+ * with an initial state at rest) the uniform delta_p scales. */
 void ema_mp_model_scales(const ema_mp_model *m, double *scale);
 
 #endif
