@@ -2,7 +2,8 @@
  * in MPFR at a run-time precision: a second, independent implementation
  * of the equations (it shares only the parameter set with the double code
  * of ema_model.h, and is checked against it and against its own event
- * times), exposed as an ema_mp_system of dimension 16 for ema_mp_gbs.
+ * times), exposed as an ema_mp_system (common/ema_mp_system.h) of dimension 16
+ * for the MPFR integrators; it includes no solver header.
  *
  * State (co-moving frame, §1): y[0..7] = (x_s, x_n, y_s, y_n, z_s, z~_n,
  * theta~_s, theta~_m), y[8..15] their time derivatives, as in ema_model.h.
@@ -40,7 +41,7 @@
  * Ownership: ema_mp_model_create() copies p and d and allocates every
  * MPFR temporary once at the precision given; ema_mp_model_free() (NULL
  * accepted) releases them.  Vectors passed in and out are arrays of
- * __mpfr_struct owned by the caller (ema_mp_vec_new of ema_mp_gbs.h).
+ * __mpfr_struct owned by the caller (ema_mp_vec_new of ema_mp_system.h).
  * The ema_mp_system returned by ema_mp_model_system() points into the
  * model.
  */
@@ -50,7 +51,7 @@
 #include <mpfr.h>
 
 #include "ema_params.h"
-#include "ema_mp_gbs.h"
+#include "ema_mp_system.h"
 
 #define EMA_MP_NDOF 8
 #define EMA_MP_NSTATE 16

@@ -21,19 +21,14 @@
  * falls.  The table is taken as divergent (step reduced by safe3) when
  * err_j grows for j > 2, as in ODEX.
  *
- * Departures from ODEX: no dense output; instead the driver stops exactly
- * on every sample time and event, so every output is a step end point.
+ * Departures from ODEX: no dense output; instead the driver
+ * (ema_mp_drive.c) stops exactly on every sample time and event, so every
+ * output is a step end point, and the type object's dense output is a
+ * fixed-column re-step (used to locate state events).
  * All arithmetic of the solution is MPFR at the workspace precision; only
  * the error norm and step-size factors (which need no more) are doubles.
  * The midpoint substeps never evaluate f at t + H, so a segment's right
  * end point is reached only as the step's result, never as a stage.
- *
- * State events (ema_mp_gbs.h, ema_mp_gbs_drive): zeros of the system's
- * switching functions are located by re-stepping rather than on an
- * interpolant (the method has no dense output, and a re-step to s before
- * the zero is exactly as accurate as an accepted step), with the Illinois
- * modification of regula falsi (Dowell & Jarratt, BIT 11 (1971) 168-174):
- * bracketing, superlinear (order about 1.44), at working precision.
  */
 #include "ema_mp_gbs.h"
 
@@ -49,14 +44,9 @@ struct ema_mp_gbs {
 	ema_mp_gbs_opts o;
 	mpfr_ptr *T;		/* T[1..kmax]: the extrapolation table */
 	mpfr_ptr f0, fz, za, zb;
-	mpfr_t hh, h2, ts, tmp, hstep, tnext, tev, tsamp, tstop, rem;
+	mpfr_t hh, h2, ts, tmp;
 	double *err, *HH, *W, *A;	/* by column 1..kmax+1 */
 	int first;		/* next attempt is a first step */
-	/* state events */
-	mpfr_ptr yn, yr;	/* accepted step end, root-finder re-step */
-	mpfr_ptr g0, g1, gr;	/* switching values at t, t + H, a trial */
-	mpfr_t ra, rb, rs, fa, fb, fs, tcr, tnew, rtmp, best;
-	int s0[EMA_MP_MAX_SWITCHES];	/* signs at t (0: not yet known) */
 };
 
 void ema_mp_gbs_opts_default(ema_mp_gbs_opts *o)
@@ -74,28 +64,6 @@ void ema_mp_gbs_opts_default(ema_mp_gbs_opts *o)
 int ema_mp_gbs_seq(int j)
 {
 	return 2 * j;
-}
-
-mpfr_ptr ema_mp_vec_new(size_t n, mpfr_prec_t prec)
-{
-	mpfr_ptr v = malloc((n ? n : 1) * sizeof *v);
-
-	if (!v)
-		return NULL;
-	for (size_t i = 0; i < n; i++) {
-		mpfr_init2(v + i, prec);
-		mpfr_set_zero(v + i, 1);
-	}
-	return v;
-}
-
-void ema_mp_vec_free(mpfr_ptr v, size_t n)
-{
-	if (!v)
-		return;
-	for (size_t i = 0; i < n; i++)
-		mpfr_clear(v + i);
-	free(v);
 }
 
 int ema_mp_gbs_create(ema_mp_gbs **wp, size_t dim, mpfr_prec_t prec,
@@ -125,8 +93,7 @@ int ema_mp_gbs_create(ema_mp_gbs **wp, size_t dim, mpfr_prec_t prec,
 	}
 	w->dim = dim;
 	w->prec = prec;
-	mpfr_inits2(prec, w->hh, w->h2, w->ts, w->tmp, w->hstep, w->tnext,
-		    w->tev, w->tsamp, w->tstop, w->rem, (mpfr_ptr)0);
+	mpfr_inits2(prec, w->hh, w->h2, w->ts, w->tmp, (mpfr_ptr)0);
 	w->T = calloc((size_t)w->o.kmax + 2, sizeof *w->T);
 	w->err = calloc((size_t)w->o.kmax + 3, sizeof *w->err);
 	w->HH = calloc((size_t)w->o.kmax + 3, sizeof *w->HH);
@@ -136,16 +103,8 @@ int ema_mp_gbs_create(ema_mp_gbs **wp, size_t dim, mpfr_prec_t prec,
 	w->fz = ema_mp_vec_new(dim, prec);
 	w->za = ema_mp_vec_new(dim, prec);
 	w->zb = ema_mp_vec_new(dim, prec);
-	w->yn = ema_mp_vec_new(dim, prec);
-	w->yr = ema_mp_vec_new(dim, prec);
-	w->g0 = ema_mp_vec_new(EMA_MP_MAX_SWITCHES, prec);
-	w->g1 = ema_mp_vec_new(EMA_MP_MAX_SWITCHES, prec);
-	w->gr = ema_mp_vec_new(EMA_MP_MAX_SWITCHES, prec);
-	mpfr_inits2(prec, w->ra, w->rb, w->rs, w->fa, w->fb, w->fs, w->tcr,
-		    w->tnew, w->rtmp, w->best, (mpfr_ptr)0);
 	if (!w->T || !w->err || !w->HH || !w->W || !w->A || !w->f0 ||
-	    !w->fz || !w->za || !w->zb || !w->yn || !w->yr || !w->g0 ||
-	    !w->g1 || !w->gr) {
+	    !w->fz || !w->za || !w->zb) {
 		ema_mp_gbs_free(w);
 		return EMA_ERROR(EMA_ENOMEM, "mpfr gbs: out of memory");
 	}
@@ -176,19 +135,11 @@ void ema_mp_gbs_free(ema_mp_gbs *w)
 	ema_mp_vec_free(w->fz, w->dim);
 	ema_mp_vec_free(w->za, w->dim);
 	ema_mp_vec_free(w->zb, w->dim);
-	ema_mp_vec_free(w->yn, w->dim);
-	ema_mp_vec_free(w->yr, w->dim);
-	ema_mp_vec_free(w->g0, EMA_MP_MAX_SWITCHES);
-	ema_mp_vec_free(w->g1, EMA_MP_MAX_SWITCHES);
-	ema_mp_vec_free(w->gr, EMA_MP_MAX_SWITCHES);
-	mpfr_clears(w->ra, w->rb, w->rs, w->fa, w->fb, w->fs, w->tcr, w->tnew,
-		    w->rtmp, w->best, (mpfr_ptr)0);
 	free(w->err);
 	free(w->HH);
 	free(w->W);
 	free(w->A);
-	mpfr_clears(w->hh, w->h2, w->ts, w->tmp, w->hstep, w->tnext, w->tev,
-		    w->tsamp, w->tstop, w->rem, (mpfr_ptr)0);
+	mpfr_clears(w->hh, w->h2, w->ts, w->tmp, (mpfr_ptr)0);
 	free(w);
 }
 
@@ -211,7 +162,7 @@ int ema_mp_gbs_initial_column(const ema_mp_gbs *w, double rtol)
  * in w->f0, then the Aitken-Neville update of row j: afterwards T[1] holds
  * T_{j,j} and T[2] holds T_{j,j-1}. */
 static int gbs_row(ema_mp_gbs *w, const ema_mp_system *sys, mpfr_srcptr t,
-		   mpfr_srcptr H, mpfr_srcptr y, int j, ema_mp_stats *st)
+		   mpfr_srcptr H, mpfr_srcptr y, int j, ema_stats *st)
 {
 	size_t n = w->dim;
 	int nj = ema_mp_gbs_seq(j);
@@ -257,7 +208,7 @@ static int gbs_row(ema_mp_gbs *w, const ema_mp_system *sys, mpfr_srcptr t,
 }
 
 /* err_j, H_j and W_j after row j >= 2; returns 1 if the table diverges. */
-static int gbs_control(ema_mp_gbs *w, const ema_mp_tol *tol, mpfr_srcptr y,
+static int gbs_control(ema_mp_gbs *w, const ema_tol *tol, mpfr_srcptr y,
 		       int j, double habs, double hmax, double *errold)
 {
 	size_t n = w->dim;
@@ -290,7 +241,7 @@ static int gbs_control(ema_mp_gbs *w, const ema_mp_tol *tol, mpfr_srcptr y,
 
 int ema_mp_gbs_fixed_step(ema_mp_gbs *w, const ema_mp_system *sys,
 			  mpfr_srcptr t, mpfr_srcptr h, int k, mpfr_srcptr y,
-			  mpfr_ptr y1, ema_mp_stats *st)
+			  mpfr_ptr y1, ema_stats *st)
 {
 	int rc;
 
@@ -317,10 +268,10 @@ int ema_mp_gbs_fixed_step(ema_mp_gbs *w, const ema_mp_system *sys,
  * *k and *hnew are the next column and step.  *reject carries ODEX's
  * REJECT flag between attempts.  Returns 0 or an rhs status. */
 static int gbs_step(ema_mp_gbs *w, const ema_mp_system *sys,
-		    const ema_mp_tol *tol, mpfr_srcptr t, mpfr_srcptr H,
+		    const ema_tol *tol, mpfr_srcptr t, mpfr_srcptr H,
 		    double habs, double hmax, mpfr_srcptr y, int *kp,
 		    int *reject, int *accepted, double *hnew, int *kacc,
-		    ema_mp_stats *st)
+		    ema_stats *st)
 {
 	const int kmax = w->o.kmax;
 	int k = *kp, kc = 0, kopt, j, rc;
@@ -439,393 +390,136 @@ diverge:
 	return 0;
 }
 
-/* Next sample time n / rate >= t (index in *n): into w->tsamp. */
-static void sample_time(ema_mp_gbs *w, unsigned long n, double rate)
+
+/* The stepper type object (ema_mp_ode.h).  One attempt is one basic step
+ * of ODEX with its order control: the column k, ODEX's REJECT flag and
+ * the proposed step travel in the state between attempts; the error norm
+ * handed back is the accepted column's (<= 1) or +Inf for a rejection.
+ * The dense output is a fixed-column re-step from the attempt's start with
+ * its accepted column (the method has no interpolant; such a re-step to a
+ * point before a zero of a switching function is exactly as accurate as
+ * the accepted step).  The step-size cap hmax is the driver's: the
+ * candidate steps H_j of the order control are not capped here, only the
+ * proposal by the driver (the same as ODEX's cap whenever no H_j exceeds
+ * hmax, i.e. whenever steps are shorter than the interval). */
+typedef struct gbs_state {
+	ema_mp_gbs *w;
+	int k, reject, kacc;
+	double hnew, ksum;
+	mpfr_srcptr t0, y0;	/* the last attempt's start (the caller's) */
+	const ema_mp_system *sys;
+	mpfr_t dt;
+} gbs_state;
+
+static int gbs_alloc(void **state, size_t dim, mpfr_prec_t prec)
 {
-	mpfr_set_ui(w->tsamp, n, MPFR_RNDN);
-	mpfr_div_d(w->tsamp, w->tsamp, rate, MPFR_RNDN);
+	gbs_state *s = calloc(1, sizeof *s);
+	int rc;
+
+	*state = NULL;
+	if (!s)
+		return EMA_ERROR(EMA_ENOMEM, "mpfr gbs: out of memory");
+	if ((rc = ema_mp_gbs_create(&s->w, dim, prec, NULL))) {
+		free(s);
+		return rc;
+	}
+	mpfr_init2(s->dt, prec);
+	*state = s;
+	return 0;
 }
 
-static int emit_sample(ema_mp_gbs *w, const ema_mp_system *sys,
-		       const ema_mp_drive_opts *o, mpfr_srcptr t, mpfr_srcptr y,
-		       ema_mp_stats *st)
+static int gbs_type_step(void *state, const ema_mp_system *sys,
+			 const ema_tol *tol, mpfr_srcptr t, mpfr_srcptr h,
+			 double h_d, mpfr_srcptr y, mpfr_ptr y_new, double *err,
+			 ema_stats *st)
 {
-	int rc = sys->rhs(sys->params, t, y, w->fz);
+	gbs_state *s = state;
+	int accepted = 0, rc;
 
-	st->sample_evals++;
+	if (s->k == 0)
+		s->k = ema_mp_gbs_initial_column(s->w, tol->rtol);
+	s->t0 = t;
+	s->y0 = y;
+	s->sys = sys;
+	rc = gbs_step(s->w, sys, tol, t, h, h_d, INFINITY, y, &s->k,
+		      &s->reject, &accepted, &s->hnew, &s->kacc, st);
 	if (rc)
 		return rc;
-	return o->on_sample ? o->on_sample(o->ctx, t, y, w->fz) : 0;
-}
-
-/* Event after t (capped at t1) into w->tev; *is_event = 0 when capped. */
-static int next_stop_event(ema_mp_gbs *w, const ema_mp_system *sys,
-			   mpfr_srcptr t, mpfr_srcptr t1, int *is_event)
-{
-	int rc = 0;
-
-	if (sys->next_event) {
-		rc = sys->next_event(sys->params, t, w->tev);
-		if (rc)
-			return rc;
-	} else {
-		mpfr_set_inf(w->tev, 1);
+	*err = INFINITY;
+	if (accepted) {
+		for (size_t i = 0; i < s->w->dim; i++)
+			mpfr_set(y_new + i, s->w->T[1] + i, MPFR_RNDN);
+		*err = fmin(s->w->err[s->kacc], 1.0);
 	}
-	if (mpfr_less_p(w->tev, t1)) {
-		*is_event = 1;
-	} else {
-		mpfr_set(w->tev, t1, MPFR_RNDN);
-		*is_event = 0;
-	}
-	if (sys->segment)
-		rc = sys->segment(sys->params, t, w->tev);
-	return rc;
+	return 0;
 }
 
-#define ROOT_MAXIT 200		/* Illinois iterations before taking the bracket */
-#define ROOT_TBITS 8		/* bracket below 2^-(prec - 8) max(|t|, H) */
-#define ROOT_GBITS 16		/* |G| below 2^-(prec - 16) of its end values */
-
-static int sign_of(mpfr_srcptr x)
+static void gbs_accept(void *state, ema_stats *st)
 {
-	int s = mpfr_sgn(x);
+	gbs_state *s = state;
 
-	return s > 0 ? 1 : s < 0 ? -1 : 0;
+	s->ksum += s->kacc;
+	if (st->steps == 1 || s->kacc < st->column_min)
+		st->column_min = s->kacc;
+	if (s->kacc > st->column_max)
+		st->column_max = s->kacc;
+	st->column_mean = s->ksum / (double)st->steps;
 }
 
-/* G(s) = g_i(s, y_s), y_s a re-step from (t, y) to s with column k, into
- * out.  Its right-hand sides are counted in root_rhs_evals. */
-static int root_G(ema_mp_gbs *w, const ema_mp_system *sys, mpfr_srcptr t,
-		  mpfr_srcptr y, mpfr_srcptr s, int k, int i, mpfr_ptr out,
-		  ema_mp_stats *st)
+static int gbs_dense(void *state, mpfr_srcptr t, mpfr_ptr y, ema_stats *st)
 {
+	gbs_state *s = state;
 	unsigned long before = st->rhs_evals;
 	int rc;
 
-	mpfr_sub(w->rtmp, s, t, MPFR_RNDN);
-	rc = ema_mp_gbs_fixed_step(w, sys, t, w->rtmp, k, y, w->yr, st);
+	mpfr_sub(s->dt, t, s->t0, MPFR_RNDN);
+	rc = ema_mp_gbs_fixed_step(s->w, s->sys, s->t0, s->dt, s->kacc, s->y0,
+				   y, st);
 	st->root_rhs_evals += st->rhs_evals - before;
 	st->rhs_evals = before;
 	st->root_steps++;
-	if (rc)
-		return rc;
-	rc = sys->switches(sys->params, s, w->yr, w->gr);
-	if (rc)
-		return rc;
-	mpfr_set(out, w->gr + i, MPFR_RNDN);
-	return 0;
-}
-
-/* The zero of G_i in (t, tn), G(t) = g0[i] and G(tn) = g1[i] of opposite
- * signs, by Illinois regula falsi; into w->best a point at the zero or
- * just past it (the end of the final bracket on the side of tn). */
-static int locate_zero(ema_mp_gbs *w, const ema_mp_system *sys, mpfr_srcptr t,
-		       mpfr_srcptr y, mpfr_srcptr tn, int k, int i,
-		       ema_mp_stats *st)
-{
-	double span = fmax(fabs(mpfr_get_d(t, MPFR_RNDN)),
-			   mpfr_get_d(tn, MPFR_RNDN) - mpfr_get_d(t, MPFR_RNDN));
-	double tol_t = ldexp(span, ROOT_TBITS - (int)w->prec);
-	double tol_g = ldexp(fmax(fabs(mpfr_get_d(w->g0 + i, MPFR_RNDN)),
-				  fabs(mpfr_get_d(w->g1 + i, MPFR_RNDN))),
-			     ROOT_GBITS - (int)w->prec);
-	int sb = sign_of(w->g1 + i), side = 0, it, rc;
-
-	mpfr_set(w->ra, t, MPFR_RNDN);
-	mpfr_set(w->fa, w->g0 + i, MPFR_RNDN);
-	mpfr_set(w->rb, tn, MPFR_RNDN);
-	mpfr_set(w->fb, w->g1 + i, MPFR_RNDN);
-	mpfr_set(w->best, tn, MPFR_RNDN);
-	for (it = 1; it <= ROOT_MAXIT; it++) {
-		int sg;
-		/* s = b - fb (b - a) / (fb - fa) */
-		mpfr_sub(w->rs, w->rb, w->ra, MPFR_RNDN);
-		mpfr_mul(w->rs, w->rs, w->fb, MPFR_RNDN);
-		mpfr_sub(w->rtmp, w->fb, w->fa, MPFR_RNDN);
-		mpfr_div(w->rs, w->rs, w->rtmp, MPFR_RNDN);
-		mpfr_sub(w->rs, w->rb, w->rs, MPFR_RNDN);
-		if (!mpfr_number_p(w->rs) || !mpfr_greater_p(w->rs, w->ra) ||
-		    !mpfr_less_p(w->rs, w->rb)) {
-			mpfr_add(w->rs, w->ra, w->rb, MPFR_RNDN);
-			mpfr_div_2ui(w->rs, w->rs, 1, MPFR_RNDN);
-			if (!mpfr_greater_p(w->rs, w->ra) || !mpfr_less_p(w->rs, w->rb))
-				break;	/* bracket at the last bit */
-		}
-		rc = root_G(w, sys, t, y, w->rs, k, i, w->fs, st);
-		if (rc)
-			return rc;
-		sg = sign_of(w->fs);
-		if (sg == 0 || fabs(mpfr_get_d(w->fs, MPFR_RNDN)) <= tol_g) {
-			mpfr_set(w->rb, w->rs, MPFR_RNDN);
-			break;
-		}
-		if (sg == sb) {
-			mpfr_set(w->rb, w->rs, MPFR_RNDN);
-			mpfr_set(w->fb, w->fs, MPFR_RNDN);
-			if (side == -1)
-				mpfr_div_2ui(w->fa, w->fa, 1, MPFR_RNDN);
-			side = -1;
-		} else {
-			mpfr_set(w->ra, w->rs, MPFR_RNDN);
-			mpfr_set(w->fa, w->fs, MPFR_RNDN);
-			if (side == 1)
-				mpfr_div_2ui(w->fb, w->fb, 1, MPFR_RNDN);
-			side = 1;
-		}
-		mpfr_sub(w->rtmp, w->rb, w->ra, MPFR_RNDN);
-		if (mpfr_get_d(w->rtmp, MPFR_RNDN) <= tol_t)
-			break;
-	}
-	if (it > st->root_iter_max)
-		st->root_iter_max = it > ROOT_MAXIT ? ROOT_MAXIT : it;
-	mpfr_set(w->best, w->rb, MPFR_RNDN);
-	return 0;
-}
-
-/* Signs of the switching functions at (t, y) into w->s0 (0 if exactly 0). */
-static int switch_signs(ema_mp_gbs *w, const ema_mp_system *sys, size_t nsw,
-			mpfr_srcptr t, mpfr_srcptr y)
-{
-	int rc;
-
-	if (!nsw)
-		return 0;
-	rc = sys->switches(sys->params, t, y, w->g0);
-	if (rc)
-		return rc;
-	for (size_t i = 0; i < nsw; i++)
-		w->s0[i] = sign_of(w->g0 + i);
-	return 0;
-}
-
-int ema_mp_gbs_drive(ema_mp_gbs *w, const ema_mp_system *sys,
-		     const ema_mp_tol *tol, const ema_mp_drive_opts *o,
-		     mpfr_ptr y, ema_mp_stats *st)
-{
-	mpfr_t t;
-	double span, hmax, h, hnew = 0;
-	unsigned long max_steps = o->max_steps ? o->max_steps : 10000000UL;
-	unsigned long nsamp = 0;
-	int k, reject = 0, accepted, kacc = 0, is_event = 0, have_samp = 0, snapped;
-	int rc = 0;
-	double ksum = 0;
-	mpfr_srcptr send = o->sample_end ? o->sample_end : o->t1;
-	size_t nsw = sys->switches && !o->no_switches ? sys->nswitch : 0;
-	int pending = 0, icr = -1, scr = 0;	/* a located zero at w->tcr */
-
-	*st = (ema_mp_stats){0};
-	st->h_min_used = INFINITY;
-	if (sys->dim != w->dim)
-		return EMA_ERROR(EMA_ECONFIG, "mpfr gbs: system dimension %zu, workspace %zu",
-				 sys->dim, w->dim);
-	if (!mpfr_less_p(o->t0, o->t1))
-		return EMA_ERROR(EMA_ECONFIG, "mpfr gbs: t1 = %.17g must exceed t0 = %.17g",
-				 mpfr_get_d(o->t1, MPFR_RNDN), mpfr_get_d(o->t0, MPFR_RNDN));
-	if (nsw > EMA_MP_MAX_SWITCHES)
-		return EMA_ERROR(EMA_ECONFIG, "mpfr gbs: %zu switching functions, at most %d",
-				 nsw, EMA_MP_MAX_SWITCHES);
-	mpfr_init2(t, w->prec);
-	mpfr_set(t, o->t0, MPFR_RNDN);
-	span = mpfr_get_d(o->t1, MPFR_RNDN) - mpfr_get_d(o->t0, MPFR_RNDN);
-	hmax = o->hmax > 0 ? fmin(o->hmax, span) : span;
-	h = o->h0 > 0 ? fmin(o->h0, hmax) : fmin(span / 64, hmax);
-	k = ema_mp_gbs_initial_column(w, tol->rtol);
-	w->first = 1;
-
-	rc = next_stop_event(w, sys, t, o->t1, &is_event);
-	if (!rc)
-		rc = switch_signs(w, sys, nsw, t, y);
-	if (rc)
-		goto out;
-	if (o->sample_rate > 0) {
-		/* first n with n / rate >= t0 */
-		double x = ceil(mpfr_get_d(o->t0, MPFR_RNDN) * o->sample_rate);
-		nsamp = x > 0 ? (unsigned long)x : 0;
-		sample_time(w, nsamp, o->sample_rate);
-		while (mpfr_less_p(w->tsamp, o->t0))
-			sample_time(w, ++nsamp, o->sample_rate);
-		while (nsamp > 0) {	/* guard against the double ceil overshooting */
-			mpfr_set_ui(w->tmp, nsamp - 1, MPFR_RNDN);
-			mpfr_div_d(w->tmp, w->tmp, o->sample_rate, MPFR_RNDN);
-			if (mpfr_less_p(w->tmp, o->t0))
-				break;
-			sample_time(w, --nsamp, o->sample_rate);
-		}
-		have_samp = mpfr_less_p(w->tsamp, send);
-		if (have_samp && mpfr_equal_p(w->tsamp, t)) {
-			rc = emit_sample(w, sys, o, t, y, st);
-			if (rc)
-				goto out;
-			sample_time(w, ++nsamp, o->sample_rate);
-			have_samp = mpfr_less_p(w->tsamp, send);
-		}
-	}
-
-	while (mpfr_less_p(t, o->t1)) {
-		int hit;
-		mpfr_set(w->tstop, w->tev, MPFR_RNDN);
-		if (have_samp && mpfr_less_p(w->tsamp, w->tstop))
-			mpfr_set(w->tstop, w->tsamp, MPFR_RNDN);
-		if (pending && mpfr_less_p(w->tcr, w->tstop))
-			mpfr_set(w->tstop, w->tcr, MPFR_RNDN);
-		if (st->steps >= max_steps) {
-			rc = EMA_ERROR(EMA_EMAXSTEP,
-				       "mpfr gbs: %lu steps reached at t = %.17g s",
-				       max_steps, mpfr_get_d(t, MPFR_RNDN));
-			goto out;
-		}
-		/* ODEX: land on the stop when 1.01 h would pass it */
-		mpfr_sub(w->rem, w->tstop, t, MPFR_RNDN);
-		snapped = 0;
-		if (!(mpfr_get_d(w->rem, MPFR_RNDN) >
-		      ldexp(fmax(fabs(mpfr_get_d(t, MPFR_RNDN)), span), 8 - (int)w->prec))) {
-			/* a stop within rounding of t (a window end computed
-			 * otherwise than an event time next to it): snap onto it */
-			for (size_t i = 0; i < w->dim; i++)
-				mpfr_set(w->yn + i, y + i, MPFR_RNDN);
-			hit = 1;
-			snapped = 1;
-			kacc = k;
-			goto landed;
-		}
-		if (1.01 * h >= mpfr_get_d(w->rem, MPFR_RNDN)) {
-			mpfr_set(w->hstep, w->rem, MPFR_RNDN);
-			hit = 1;
-		} else {
-			mpfr_set_d(w->hstep, h, MPFR_RNDN);
-			hit = 0;
-		}
-		{
-			double hd = mpfr_get_d(w->hstep, MPFR_RNDN);
-			double tabs = fabs(mpfr_get_d(t, MPFR_RNDN));
-			if (!(hd > ldexp(fmax(tabs, span), 8 - (int)w->prec))) {
-				rc = EMA_ERROR(EMA_ESTEP,
-					       "mpfr gbs: step size %.3g s underflows at t = %.17g s",
-					       hd, mpfr_get_d(t, MPFR_RNDN));
-				goto out;
-			}
-			rc = gbs_step(w, sys, tol, t, w->hstep, hd, hmax, y, &k,
-				      &reject, &accepted, &hnew, &kacc, st);
-			if (rc)
-				goto out;
-			if (!accepted) {
-				h = hnew;
-				continue;
-			}
-		}
-		for (size_t i = 0; i < w->dim; i++) {
-			if (!mpfr_number_p(w->T[1] + i)) {
-				rc = EMA_ERROR(EMA_EDIVERGE,
-					       "mpfr gbs: component %zu not finite at t = %.17g s",
-					       i, mpfr_get_d(t, MPFR_RNDN));
-				goto out;
-			}
-			mpfr_set(w->yn + i, w->T[1] + i, MPFR_RNDN);
-		}
-landed:
-		if (hit)
-			mpfr_set(w->tnew, w->tstop, MPFR_RNDN);
-		else
-			mpfr_add(w->tnew, t, w->hstep, MPFR_RNDN);
-		if (nsw) {
-			/* state events: a sign change of g_i across the step */
-			int landing = pending && hit && mpfr_equal_p(w->tnew, w->tcr);
-			int found = -1, sfound = 0;
-			rc = sys->switches(sys->params, w->tnew, w->yn, w->g1);
-			if (rc)
-				goto out;
-			for (size_t i = 0; i < nsw; i++) {
-				int s1 = sign_of(w->g1 + i);
-				if ((landing && (int)i == icr) || w->s0[i] == 0 || s1 == 0 ||
-				    s1 == w->s0[i])
-					continue;
-				rc = locate_zero(w, sys, t, y, w->tnew, kacc, (int)i, st);
-				if (rc)
-					goto out;
-				if (found < 0 || mpfr_less_p(w->best, w->tnext)) {
-					mpfr_set(w->tnext, w->best, MPFR_RNDN);
-					found = (int)i;
-					sfound = s1;
-				}
-			}
-			if (found >= 0) {
-				/* discard the step; the zero becomes a stop */
-				double tiny = ldexp(fmax(fabs(mpfr_get_d(t, MPFR_RNDN)), span),
-						    16 - (int)w->prec);
-				mpfr_sub(w->rem, w->tnext, t, MPFR_RNDN);
-				if (mpfr_get_d(w->rem, MPFR_RNDN) <= tiny) {
-					/* the zero is at t to working precision */
-					w->s0[found] = sfound;
-					pending = 0;
-				} else {
-					mpfr_set(w->tcr, w->tnext, MPFR_RNDN);
-					pending = 1;
-					icr = found;
-					scr = sfound;
-				}
-				h = fmin(h, hnew);
-				continue;
-			}
-			/* new signs and values at the step end (G(t) of the next
-			 * location); the landed component takes its new sign, and a
-			 * value of the other sign there (the zero is within the
-			 * bracket) is taken as 0 */
-			for (size_t i = 0; i < nsw; i++) {
-				int s1 = sign_of(w->g1 + i);
-				mpfr_set(w->g0 + i, w->g1 + i, MPFR_RNDN);
-				if (landing && (int)i == icr) {
-					w->s0[i] = scr;
-					if (s1 != scr)
-						mpfr_set_zero(w->g0 + i, 1);
-				} else if (s1 != 0) {
-					w->s0[i] = s1;
-				}
-			}
-			if (landing) {
-				pending = 0;
-				st->crossings++;
-				if (o->on_crossing) {
-					rc = o->on_crossing(o->ctx, w->tnew, icr, scr);
-					if (rc)
-						goto out;
-				}
-			}
-		}
-		if (!snapped) {
-			double hd = mpfr_get_d(w->hstep, MPFR_RNDN);
-			st->steps++;
-			ksum += kacc;
-			if (st->steps == 1 || kacc < st->k_min_used)
-				st->k_min_used = kacc;
-			if (kacc > st->k_max_used)
-				st->k_max_used = kacc;
-			st->h_min_used = fmin(st->h_min_used, hd);
-			st->h_max_used = fmax(st->h_max_used, hd);
-		}
-		for (size_t i = 0; i < w->dim; i++)
-			mpfr_set(y + i, w->yn + i, MPFR_RNDN);
-		mpfr_set(t, w->tnew, MPFR_RNDN);
-		/* a clipped step must not shrink the next proposal */
-		if (!snapped)
-			h = hit ? fmax(hnew, fmin(h, hmax)) : hnew;
-		if (hit && is_event && mpfr_equal_p(t, w->tev)) {
-			st->events++;
-			rc = next_stop_event(w, sys, t, o->t1, &is_event);
-			if (!rc)
-				rc = switch_signs(w, sys, nsw, t, y);
-			if (rc)
-				goto out;
-		}
-		if (have_samp && mpfr_equal_p(t, w->tsamp)) {
-			rc = emit_sample(w, sys, o, t, y, st);
-			if (rc)
-				goto out;
-			sample_time(w, ++nsamp, o->sample_rate);
-			have_samp = mpfr_less_p(w->tsamp, send);
-		}
-	}
-	st->k_mean = st->steps ? ksum / (double)st->steps : 0;
-out:
-	mpfr_clear(t);
 	return rc;
 }
+
+static void gbs_reset(void *state)
+{
+	gbs_state *s = state;
+
+	s->w->first = 1;
+	s->reject = 0;
+}
+
+static double gbs_propose(void *state, double h, double err, int accepted)
+{
+	gbs_state *s = state;
+
+	(void)h;
+	(void)err;
+	(void)accepted;
+	return s->hnew;
+}
+
+static void gbs_free(void *state)
+{
+	gbs_state *s = state;
+
+	if (!s)
+		return;
+	ema_mp_gbs_free(s->w);
+	mpfr_clear(s->dt);
+	free(s);
+}
+
+const ema_mp_stepper_type ema_mp_gbs_type = {
+	.name = "mpfr-gbs",
+	.order = 0,		/* 2 k, k chosen per step */
+	.err_order = 0,
+	.alloc = gbs_alloc,
+	.step = gbs_type_step,
+	.accept = gbs_accept,
+	.dense = gbs_dense,
+	.reset = gbs_reset,
+	.propose = gbs_propose,
+	.free = gbs_free,
+	.nodes = NULL,		/* quadratures ride along as extra components */
+};

@@ -26,7 +26,9 @@
 
 #include "ema_system.h"
 
-/* Work counters.  Every stepper fills those that apply to it. */
+/* Work counters, one record for every integrator, double and MPFR
+ * (ema_mp_ode.h).  Every stepper and driver fills those that apply to it
+ * and leaves the others 0. */
 typedef struct ema_stats {
 	unsigned long steps;		/* accepted steps */
 	unsigned long rejected;		/* rejected step attempts */
@@ -38,13 +40,41 @@ typedef struct ema_stats {
 	unsigned long events;		/* event times stepped onto */
 	unsigned long crossings;	/* switching zeros stepped onto */
 	double h_min_used, h_max_used;
+	/* MPFR driver: the root finder's re-steps on the dense output and
+	 * their right-hand sides (not in rhs_evals), the most iterations for
+	 * one zero */
+	unsigned long root_steps, root_rhs_evals;
+	int root_iter_max;
+	/* variable-order steppers: the extrapolation column (order 2 column
+	 * for GBS) of the accepted steps, smallest, largest and mean */
+	int column_min, column_max;
+	double column_mean;
 } ema_stats;
 
-/* Tolerances: error_i is scaled by atol[i] + rtol * max(|y_i|, |ynew_i|). */
+/* s += p for the statistics of two pieces of one run (counts summed,
+ * extremes and the mean column combined). */
+void ema_stats_add(ema_stats *s, const ema_stats *p);
+
+/* Tolerances: error_i is scaled by atol[i] + rtol * max(|y_i|, |ynew_i|).
+ * The same record serves the MPFR integrators. */
 typedef struct ema_tol {
 	double rtol;
 	const double *atol;	/* dim values, owned by the caller */
 } ema_tol;
+
+/* A stepper's natural quadrature: the nodes c_i in (0, 1] and weights b_i
+ * of the quadrature its step applies to a component whose derivative does
+ * not depend on the state's own components (Q' = g(t, y)), so that
+ * Q(t1) = Q(t0) + h sum_i b_i g(t0 + c_i h, y(t0 + c_i h)) with y from
+ * the step's dense output is exactly the solution the stepper would give
+ * for Q as an extra component (e.g. Radau IIA for radau5: the collocation
+ * polynomial is the dense output).  NULL in a type object: the stepper has
+ * none that its dense output reproduces, so such integrals ride along as
+ * extra ODE components (validation/run/ema_quad.h). */
+typedef struct ema_quad_nodes {
+	int n;
+	const double *c, *b;
+} ema_quad_nodes;
 
 /* Weighted RMS norm of err against the scale built from y0 and y1. */
 double ema_err_norm(size_t n, const double *err, const double *y0,
@@ -72,6 +102,8 @@ typedef struct ema_stepper_type {
 	/* new step size after an attempt of size h with error norm err */
 	double (*propose)(void *state, double h, double err, int accepted);
 	void (*free)(void *state);
+	/* its natural quadrature, or NULL (ema_quad_nodes above) */
+	const ema_quad_nodes *nodes;
 } ema_stepper_type;
 
 /* A view of the last accepted step, handed to step observers. */

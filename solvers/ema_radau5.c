@@ -829,6 +829,21 @@ static double radau_propose(void *vs, double h, double err, int accepted)
 	return hnew;
 }
 
+/* The Radau IIA (s = 3) nodes and weights [HW Table IV.5.6], c_{1,2} =
+ * (4 -+ sqrt 6)/10, c_3 = 1, b_{1,2} = (16 -+ sqrt 6)/36, b_3 = 1/9: the
+ * doubles those expressions give (as ema_radau_coefficients computes c),
+ * written exactly in hexadecimal (tests/test_radau5.c checks them).  The
+ * collocation polynomial, the dense output, interpolates the stage values
+ * at these nodes, so this quadrature of g(t, y(t)) on the dense output is
+ * the collocation solution of Q' = g. */
+static const double radau_node_c[3] = {
+	0x1.3d8b64657caeap-3, 0x1.4a36c0803a6dfp-1, 1.0
+};
+static const double radau_node_b[3] = {
+	0x1.816fcdf1a6a67p-2, 0x1.06648ace491e9p-1, 0x1.c71c71c71c71cp-4
+};
+static const ema_quad_nodes radau_nodes = { 3, radau_node_c, radau_node_b };
+
 const ema_stepper_type ema_radau5_type = {
 	.name = "radau5",
 	.order = 5,
@@ -840,4 +855,5 @@ const ema_stepper_type ema_radau5_type = {
 	.reset = radau_reset,
 	.propose = radau_propose,
 	.free = radau_free,
+	.nodes = &radau_nodes,
 };

@@ -201,4 +201,5 @@ const ema_stepper_type ema_rk45_type = {
 	.reset = rk45_reset,
 	.propose = rk45_propose,
 	.free = rk45_free,
+	.nodes = NULL,		/* quadratures ride along as extra components */
 };

@@ -30,6 +30,7 @@
 #include "ema_error.h"
 #include "ema_model.h"
 #include "ema_mp_gbs.h"
+#include "ema_scales.h"
 #include "ema_mp_model.h"
 
 static unsigned long long rng_state;
@@ -264,7 +265,7 @@ END_TEST
  * prec bits; the final state divided by the scales into yk (256 bits). */
 static void run_window_set(mpfr_prec_t prec, double rtol, double T, int spall,
 			   enum ema_mp_paramset set, mpfr_ptr yk, mpfr_ptr ak,
-			   ema_mp_stats *st)
+			   ema_stats *st)
 {
 	ema_params p;
 	ema_derived d;
@@ -277,9 +278,12 @@ static void run_window_set(mpfr_prec_t prec, double rtol, double T, int spall,
 	make_params(&p, &d, "paper", spall);
 	ck_assert_int_eq(ema_mp_model_create(&m, &p, &d, prec, set), 0);
 	ck_assert_int_eq(ema_mp_model_initial(m, y), 0);
-	ema_mp_model_scales(m, scale);
+	ema_mp_model_scales(m, atol);
 	for (int i = 0; i < 16; i++)
-		atol[i] = rtol * scale[i];
+		atol[i] *= rtol;
+	/* kicks and results in the uniform delta_p scales (the units this
+	 * test's bounds were set in; ema_scales.h without an equilibrium) */
+	ema_tol_scales(&p, &d, NULL, scale);
 	/* kick the state off equilibrium so the window is not trivial, but
 	 * by so little that no ball loses contact (the force is only C^1
 	 * there and no integrator without root finding keeps its order) */
@@ -289,10 +293,10 @@ static void run_window_set(mpfr_prec_t prec, double rtol, double T, int spall,
 	mpfr_set_zero(t0, 1);
 	mpfr_set_d(t1, T, MPFR_RNDN);
 	{
-		ema_mp_tol tol = { rtol, atol };
+		ema_tol tol = { rtol, atol };
 		ema_mp_drive_opts o = { .t0 = t0, .t1 = t1 };
 		ck_assert_int_eq(ema_mp_gbs_create(&w, 16, prec, NULL), 0);
-		ck_assert_msg(ema_mp_gbs_drive(w, ema_mp_model_system(m), &tol, &o, y, st) == 0,
+		ck_assert_msg(ema_mp_drive(&ema_mp_gbs_type, ema_mp_model_system(m), &tol, &o, y, st) == 0,
 			      "%s", ema_error_message());
 	}
 	for (int i = 0; i < 16; i++) {
@@ -314,14 +318,14 @@ static void run_window_set(mpfr_prec_t prec, double rtol, double T, int spall,
 }
 
 static void run_window_mp(mpfr_prec_t prec, double rtol, double T, int spall,
-			  mpfr_ptr yk, ema_mp_stats *st)
+			  mpfr_ptr yk, ema_stats *st)
 {
 	run_window_set(prec, rtol, T, spall, EMA_MP_PARAMS_BINARY64, yk, NULL, st);
 }
 
 /* As run_window_mp, the state rounded to doubles into yout. */
 static void run_window(mpfr_prec_t prec, double rtol, double T, int spall,
-		       double *yout, ema_mp_stats *st)
+		       double *yout, ema_stats *st)
 {
 	mpfr_ptr yk = ema_mp_vec_new(16, 256);
 
@@ -336,7 +340,7 @@ START_TEST(test_precision_ladder)
 	const double T = 1e-3;
 	mpfr_ptr a = ema_mp_vec_new(16, 256), b = ema_mp_vec_new(16, 256);
 	mpfr_t dd;
-	ema_mp_stats sa, sb;
+	ema_stats sa, sb;
 	double worst = 0;
 
 	mpfr_init2(dd, 256);
@@ -349,7 +353,7 @@ START_TEST(test_precision_ladder)
 	fprintf(stderr, "mp ladder over %.3g s (spall): 128 vs 192 bits differ by %.3g scales "
 		"(%.1f digits); %lu/%lu steps, %lu/%lu f, mean column %.2f/%.2f, %lu events\n",
 		T, worst, -log10(worst), sa.steps, sb.steps, sa.rhs_evals, sb.rhs_evals,
-		sa.k_mean, sb.k_mean, sb.events);
+		sa.column_mean, sb.column_mean, sb.events);
 	ck_assert_msg(worst <= 1e-30, "128 vs 192 bits: %.17g scales", worst);
 	mpfr_clear(dd);
 	ema_mp_vec_free(a, 16);
@@ -363,17 +367,17 @@ START_TEST(test_vs_double_trajectory)
 	 * and at 1e-30 agree to about the tolerance (a sanity check of the
 	 * error control on the model) */
 	double y1[16], y2[16], worst = 0;
-	ema_mp_stats s1, s2;
+	ema_stats s1, s2;
 
 	run_window(128, 1e-12, 2e-3, 0, y1, &s1);
 	run_window(128, 1e-30, 2e-3, 0, y2, &s2);
 	for (int i = 0; i < 16; i++)
 		worst = fmax(worst, fabs(y1[i] - y2[i]));
 	fprintf(stderr, "mp rtol 1e-12 vs 1e-30 over 2 ms: %.3g scales (%lu vs %lu steps, "
-		"mean column %.2f vs %.2f)\n", worst, s1.steps, s2.steps, s1.k_mean, s2.k_mean);
+		"mean column %.2f vs %.2f)\n", worst, s1.steps, s2.steps, s1.column_mean, s2.column_mean);
 	ck_assert_msg(worst <= 1e-9, "%.17g", worst);
-	ck_assert_msg(s2.k_mean > s1.k_mean, "order did not rise: %.17g <= %.17g",
-		      s2.k_mean, s1.k_mean);
+	ck_assert_msg(s2.column_mean > s1.column_mean, "order did not rise: %.17g <= %.17g",
+		      s2.column_mean, s1.column_mean);
 }
 END_TEST
 
@@ -381,7 +385,7 @@ END_TEST
 START_TEST(test_tiny)
 {
 	double y[16];
-	ema_mp_stats st;
+	ema_stats st;
 
 	run_window(96, 1e-15, 1e-4, 1, y, &st);
 	ck_assert(st.steps > 0);
@@ -429,7 +433,7 @@ static int log_crossing(void *ctx, mpfr_srcptr t, int i, int dir)
 }
 
 static void run_spall(mpfr_prec_t prec, double rtol, double span, int no_sw,
-		      mpfr_ptr yk, ema_mp_stats *st, cross_log *cl)
+		      mpfr_ptr yk, ema_stats *st, cross_log *cl)
 {
 	ema_params p;
 	ema_derived d;
@@ -451,12 +455,12 @@ static void run_spall(mpfr_prec_t prec, double rtol, double span, int no_sw,
 	mpfr_set_d(t0, ts - 1e-5, MPFR_RNDN);
 	mpfr_set_d(t1, ts + span * d.T_b, MPFR_RNDN);
 	{
-		ema_mp_tol tol = { rtol, atol };
+		ema_tol tol = { rtol, atol };
 		ema_mp_drive_opts o = { .t0 = t0, .t1 = t1, .h0 = 1e-6, .no_switches = no_sw,
 					.on_crossing = log_crossing, .ctx = cl };
 		cl->n = 0;
 		ck_assert_int_eq(ema_mp_gbs_create(&w, 16, prec, NULL), 0);
-		ck_assert_msg(ema_mp_gbs_drive(w, ema_mp_model_system(m), &tol, &o, y, st) == 0,
+		ck_assert_msg(ema_mp_drive(&ema_mp_gbs_type, ema_mp_model_system(m), &tol, &o, y, st) == 0,
 			      "%s", ema_error_message());
 	}
 	for (int i = 0; i < 16; i++) {
@@ -490,7 +494,7 @@ START_TEST(test_contact_crossings)
 	const double r1 = quick ? 1e-12 : 1e-20, r2 = quick ? 1e-16 : 1e-26;
 	const double span = 0.02;
 	mpfr_ptr ya = ema_mp_vec_new(16, 256), yb = ema_mp_vec_new(16, 256);
-	ema_mp_stats sa, sb;
+	ema_stats sa, sb;
 	cross_log la, lb;
 	double e_on;
 
@@ -674,7 +678,7 @@ START_TEST(test_decimal_vs_binary64)
 	mpfr_ptr yb = ema_mp_vec_new(16, 256), yd = ema_mp_vec_new(16, 256);
 	mpfr_ptr ab = ema_mp_vec_new(8, 256), ad = ema_mp_vec_new(8, 256);
 	mpfr_ptr y2 = ema_mp_vec_new(16, 256);
-	ema_mp_stats s1, s2, s3;
+	ema_stats s1, s2, s3;
 	double dy, da, lad;
 	mpfr_t x;
 

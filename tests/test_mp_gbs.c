@@ -112,22 +112,22 @@ START_TEST(test_adaptive)
 	mpfr_set_ui(t1, 10, MPFR_RNDN);
 	for (int r = 0; r < 3; r++) {
 		double atol[3] = { rtols[r], rtols[r], rtols[r] };
-		ema_mp_tol tol = { rtols[r], atol };
+		ema_tol tol = { rtols[r], atol };
 		ema_mp_drive_opts o = { .t0 = t0, .t1 = t1 };
-		ema_mp_stats st;
+		ema_stats st;
 		ema_mp_gbs *w;
 		double e;
 		ck_assert_int_eq(ema_mp_gbs_create(&w, 3, prec, NULL), 0);
 		toy_init(y);
-		ck_assert_int_eq(ema_mp_gbs_drive(w, &sys, &tol, &o, y, &st), 0);
+		ck_assert_int_eq(ema_mp_drive(&ema_mp_gbs_type, &sys, &tol, &o, y, &st), 0);
 		e = toy_error(y, t1, prec);
 		fprintf(stderr, "gbs rtol %.0e: error %.3e, %lu steps, %lu rejected, "
 			"%lu f, mean column %.2f (max %d)\n", rtols[r], e, st.steps,
-			st.rejected, st.rhs_evals, st.k_mean, st.k_max_used);
+			st.rejected, st.rhs_evals, st.column_mean, st.column_max);
 		ck_assert_msg(e <= 1e3 * rtols[r], "rtol %.3g: error %.17g", rtols[r], e);
-		ck_assert_msg(st.k_mean > kprev, "mean column %.17g did not rise (prev %.17g)",
-			      st.k_mean, kprev);
-		kprev = st.k_mean;
+		ck_assert_msg(st.column_mean > kprev, "mean column %.17g did not rise (prev %.17g)",
+			      st.column_mean, kprev);
+		kprev = st.column_mean;
 		ema_mp_gbs_free(w);
 	}
 	ema_mp_vec_free(y, 3);
@@ -186,9 +186,9 @@ START_TEST(test_events_samples)
 	step_ctx c = { .segs = 0, .ns = 0 };
 	ema_mp_system sys = { 1, &c, st_rhs, st_segment, st_next, 0, NULL };
 	double atol = 1e-30;
-	ema_mp_tol tol = { 1e-30, &atol };
+	ema_tol tol = { 1e-30, &atol };
 	ema_mp_gbs *w;
-	ema_mp_stats st;
+	ema_stats st;
 	mpfr_ptr y = ema_mp_vec_new(1, prec);
 	mpfr_t t0, t1;
 
@@ -201,7 +201,7 @@ START_TEST(test_events_samples)
 		ema_mp_drive_opts o = { .t0 = t0, .t1 = t1, .sample_rate = 10,
 					.on_sample = st_sample, .ctx = &c };
 		ck_assert_int_eq(ema_mp_gbs_create(&w, 1, prec, NULL), 0);
-		ck_assert_int_eq(ema_mp_gbs_drive(w, &sys, &tol, &o, y, &st), 0);
+		ck_assert_int_eq(ema_mp_drive(&ema_mp_gbs_type, &sys, &tol, &o, y, &st), 0);
 	}
 	ck_assert_int_eq(c.ns, 10);
 	ck_assert_int_eq(c.segs, 2);
@@ -382,16 +382,16 @@ START_TEST(test_kink_adaptive)
 	for (int r = 0; r < 4; r++) {
 		for (int off = 0; off <= (r == 3); off++) {
 			double atol = rtols[r];
-			ema_mp_tol tol = { rtols[r], &atol };
+			ema_tol tol = { rtols[r], &atol };
 			ema_mp_drive_opts o = { .t0 = t0, .t1 = t1, .on_crossing = kink_crossing,
 						.ctx = &c, .no_switches = off };
-			ema_mp_stats st;
+			ema_stats st;
 			ema_mp_gbs *w;
 			double e, et = 0;
 			c.n = 0;
 			ck_assert_int_eq(ema_mp_gbs_create(&w, 1, prec, NULL), 0);
 			kink_init(y);
-			ck_assert_msg(ema_mp_gbs_drive(w, &sys, &tol, &o, y, &st) == 0, "%s",
+			ck_assert_msg(ema_mp_drive(&ema_mp_gbs_type, &sys, &tol, &o, y, &st) == 0, "%s",
 				      ema_error_message());
 			e = kink_error(y, t1, prec);
 			if (!off) {
@@ -414,7 +414,7 @@ START_TEST(test_kink_adaptive)
 				"(max %d iterations), mean column %.2f\n", rtols[r],
 				off ? "no switches" : "switches", e, off ? NAN : et, st.steps,
 				st.rejected, st.rhs_evals, st.root_rhs_evals, st.root_steps,
-				st.root_iter_max, st.k_mean);
+				st.root_iter_max, st.column_mean);
 			ema_mp_gbs_free(w);
 		}
 	}

@@ -215,7 +215,7 @@ static int fixed_mp(const ema_mp_system *sys, mpfr_prec_t prec, const double *y0
 		    double t0, double t1, unsigned long N, double *y)
 {
 	ema_mp_gbs *w = NULL;
-	ema_mp_stats st;
+	ema_stats st;
 	size_t n = sys->dim;
 	mpfr_ptr a = ema_mp_vec_new(n, prec), b = ema_mp_vec_new(n, prec);
 	mpfr_t t, h;
@@ -287,12 +287,16 @@ static int section_order(vctx *v, json_t *out)
 	double Y[MAXLEV][EMA_NSTATE];
 	const double T = 10.0;
 	const ema_stepper_type *rk = ema_stepper_lookup("rk45"), *ra = ema_stepper_lookup("radau5");
+	/* the three integrators of the order study, named by their types */
+	const ema_stepper_type *const dbl[2] = { rk, ra };
+	char mp_name[24];
 	ema_model *m = NULL;
 	ema_mp_model *mm = NULL;
 	double y0[EMA_NSTATE], scale[EMA_NSTATE], atol[EMA_NSTATE], t0, t1;
 	ema_params p = v->p;
 	const int lev = 6;	/* 5 halvings */
 
+	snprintf(mp_name, sizeof mp_name, "%s k=%d", ema_mp_gbs_type.name, MP_COLUMN);
 	say(v, "order of accuracy: toy problem");
 	toy_exact(T, ex);
 	/* toy, rk45: h = 0.2 .. 0.00625 */
@@ -301,13 +305,13 @@ static int section_order(vctx *v, json_t *out)
 		order_row *r = &rows[nr++];
 		unsigned long N0 = s == 0 ? 25 : s == 1 ? 50 : 10;
 		snprintf(r->problem, sizeof r->problem, "toy (exact solution)");
-		snprintf(r->method, sizeof r->method, "%s", s == 0 ? "rk45" : s == 1 ? "radau5" : "mpfr-gbs k=3");
+		snprintf(r->method, sizeof r->method, "%s", s < 2 ? dbl[s]->name : mp_name);
 		r->formal = s == 2 ? 2 * MP_COLUMN : 5;
 		r->asserted = 1;
 		for (int k = 0; k < lev; k++) {
 			unsigned long N = N0 << k;
 			if (s < 2)
-				rc = fixed_double(s == 0 ? rk : ra, &toy, y0t, 0, T, N, Y[k], atol3, 1e-13);
+				rc = fixed_double(dbl[s], &toy, y0t, 0, T, N, Y[k], atol3, 1e-13);
 			else {
 				mp_toy mt;
 				mpfr_init2(mt.c, MP_BITS);
@@ -358,7 +362,7 @@ static int section_order(vctx *v, json_t *out)
 			/* rk45 is stability-limited near h = 4e-5 s */
 			unsigned long N0 = s == 0 ? 512 : s == 1 ? 256 : 128;
 			snprintf(r->problem, sizeof r->problem, "paper case, event-free window");
-			snprintf(r->method, sizeof r->method, "%s", s == 0 ? "rk45" : s == 1 ? "radau5" : "mpfr-gbs k=3");
+			snprintf(r->method, sizeof r->method, "%s", s < 2 ? dbl[s]->name : mp_name);
 			r->formal = s == 2 ? 2 * MP_COLUMN : 5;
 			r->asserted = s != 1;
 			if (s == 1)
@@ -372,7 +376,7 @@ static int section_order(vctx *v, json_t *out)
 			for (int k = 0; k < lev + 1; k++) {
 				unsigned long N = N0 << k;
 				if (s < 2)
-					rc = fixed_double(s == 0 ? rk : ra, sys, y0, t0, t1, N, Y[k], atol, 1e-13);
+					rc = fixed_double(dbl[s], sys, y0, t0, t1, N, Y[k], atol, 1e-13);
 				else {
 					const ema_mp_system *ms;
 					if (!mm && (rc = ema_mp_model_create(&mm, &p, &v->d, MP_BITS,

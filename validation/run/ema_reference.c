@@ -1,0 +1,445 @@
+/* ema_reference.c - the two runs of a certified reference solution and
+ * their certification (ema_reference.h).
+ *
+ * Structure: the model's MPFR system is wrapped with the Fourier
+ * integrals of the accelerations appended (the "aug" system below: 48
+ * quadrature components whose derivative is the integrand inside the
+ * window [t_a, t_b] and 0 outside, decided per segment since both ends
+ * are stops), integrated by the spec's MPFR stepper through ema_mp_drive
+ * (solvers/ema_mp_ode.h) in one piece, or, for harmonics only, piece by
+ * piece ([0, t_a], then each period).  The tolerance of every component
+ * is rtol times its scale (ema_mp_model_scales, the rule of ema_scales.h
+ * shared with the double model); a Fourier integral (acceleration x
+ * time) has its channel's velocity scale.
+ *
+ * The state change over a period is measured on the gauge-free state:
+ * the free rotation (theta_s = theta_m, z_n = eta theta_s, undamped) is
+ * left out, i.e. delta_z = z~_n - z_s - eta theta~_s and theta~_s -
+ * theta~_m replace z~_n and theta~_s, and theta~_m is skipped.
+ */
+#include "ema_reference.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ema_error.h"
+#include "ema_mp_gbs.h"
+
+#define NQ EMA_REF_NQ
+#define NH EMA_REF_NH
+#define NFOUR (EMA_MP_NDOF * NH * 2)
+#define DIM_AUG (EMA_MP_NSTATE + NFOUR)
+/* state indices within a block of EMA_MP_NDOF (positions or velocities) */
+#define I_ZS 4
+#define I_ZN 5
+#define I_THS 6
+#define I_THM 7
+
+const char *const ema_reference_channels[EMA_MP_NDOF] = {
+	"x_s", "x_n", "y_s", "y_n", "z_s", "z_n", "theta_s", "theta_m"
+};
+
+void ema_reference_quantity(int q, char *buf, size_t n)
+{
+	snprintf(buf, n, "%s%s", q < 8 ? "" : q < 16 ? "v_" : "a_",
+		 ema_reference_channels[q % 8]);
+}
+
+double ema_reference_clock(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The model with the Fourier integrals appended (dimension 64, or 16). */
+typedef struct aug {
+	ema_mp_model *m;
+	const ema_mp_system *ms;
+	ema_mp_system sys;
+	int harm;		/* Fourier components present */
+	int active;		/* current segment lies in [t_a, t_b] */
+	mpfr_t ta, tb, Tb, w1, ang, c[EMA_REF_NH + 1], s[EMA_REF_NH + 1], tmp, ev;
+} aug;
+
+static int aug_rhs(void *p, mpfr_srcptr t, mpfr_srcptr y, mpfr_ptr f)
+{
+	aug *a = p;
+	int rc = a->ms->rhs(a->ms->params, t, y, f);
+
+	if (rc || !a->harm)
+		return rc;
+	if (!a->active) {
+		for (int i = EMA_MP_NSTATE; i < DIM_AUG; i++)
+			mpfr_set_zero(f + i, 1);
+		return 0;
+	}
+	/* angle 2 pi (t - t_a)/T_b; harmonics 2, 3 by the addition theorem */
+	mpfr_sub(a->ang, t, a->ta, MPFR_RNDN);
+	mpfr_mul(a->ang, a->ang, a->w1, MPFR_RNDN);
+	mpfr_sin_cos(a->s[1], a->c[1], a->ang, MPFR_RNDN);
+	for (int h = 2; h <= EMA_REF_NH; h++) {
+		mpfr_fmms(a->c[h], a->c[h - 1], a->c[1], a->s[h - 1], a->s[1], MPFR_RNDN);
+		mpfr_fmma(a->s[h], a->s[h - 1], a->c[1], a->c[h - 1], a->s[1], MPFR_RNDN);
+	}
+	for (int ch = 0; ch < EMA_MP_NDOF; ch++) {
+		mpfr_srcptr acc = f + EMA_MP_NDOF + ch;
+		for (int h = 1; h <= EMA_REF_NH; h++) {
+			int k = EMA_MP_NSTATE + 2 * (EMA_REF_NH * ch + h - 1);
+			mpfr_mul(f + k, acc, a->c[h], MPFR_RNDN);
+			mpfr_mul(f + k + 1, acc, a->s[h], MPFR_RNDN);
+		}
+	}
+	return 0;
+}
+
+static int aug_segment(void *p, mpfr_srcptr t0, mpfr_srcptr t1)
+{
+	aug *a = p;
+
+	if (a->harm) {
+		/* t_a, t_b are stops: a segment lies wholly inside or outside */
+		a->active = !mpfr_less_p(t0, a->ta) && mpfr_less_p(t0, a->tb);
+	}
+	return a->ms->segment(a->ms->params, t0, t1);
+}
+
+static int aug_next(void *p, mpfr_srcptr t, mpfr_ptr tn)
+{
+	aug *a = p;
+	int rc = a->ms->next_event(a->ms->params, t, tn);
+
+	if (rc || !a->harm)
+		return rc;
+	if (mpfr_less_p(t, a->ta) && mpfr_less_p(a->ta, tn))
+		mpfr_set(tn, a->ta, MPFR_RNDN);
+	if (mpfr_less_p(t, a->tb) && mpfr_less_p(a->tb, tn))
+		mpfr_set(tn, a->tb, MPFR_RNDN);
+	return 0;
+}
+
+/* The model's switching functions (contact crossings, MODEL_SPEC §7) on
+ * the state part of the augmented vector. */
+static int aug_switches(void *p, mpfr_srcptr t, mpfr_srcptr y, mpfr_ptr g)
+{
+	aug *a = p;
+
+	return a->ms->switches(a->ms->params, t, y, g);
+}
+
+static int on_sample(void *ctx, mpfr_srcptr t, mpfr_srcptr y, mpfr_srcptr f)
+{
+	ema_ref_run *r = ctx;
+	mpfr_ptr row;
+
+	if (r->ns >= r->cap)
+		return EMA_ERROR(EMA_ECONFIG, "reference: more samples than expected at t = %.17g s",
+				 mpfr_get_d(t, MPFR_RNDN));
+	row = r->samp + NQ * r->ns;
+	for (int i = 0; i < EMA_MP_NSTATE; i++)
+		mpfr_set(row + i, y + i, MPFR_RNDN);
+	for (int i = 0; i < EMA_MP_NDOF; i++)
+		mpfr_set(row + EMA_MP_NSTATE + i, f + EMA_MP_NDOF + i, MPFR_RNDN);
+	r->ns++;
+	return 0;
+}
+
+/* Decimal digits a precision can hold, less one guard digit. */
+static int digits_cap(mpfr_prec_t prec)
+{
+	return (int)floor((double)prec * 0.30102999566398120) - 1;
+}
+
+/* |a - b| as a double (exponent range suffices for any difference here). */
+static double absdiff(mpfr_srcptr a, mpfr_srcptr b, mpfr_ptr tmp)
+{
+	mpfr_sub(tmp, a, b, MPFR_RNDN);
+	return fabs(mpfr_get_d(tmp, MPFR_RNDN));
+}
+
+/* v with its digits above the decimal place of the error bound e (> 0),
+ * at most cap significant digits; "0" when no digit is certified. */
+void ema_reference_format(char *buf, size_t n, mpfr_srcptr v, double e, int cap)
+{
+	long lv, pe, nd;
+
+	if (mpfr_zero_p(v)) {
+		snprintf(buf, n, "0");
+		return;
+	}
+	lv = (long)floor(log10(fabs(mpfr_get_d(v, MPFR_RNDN))));
+	nd = cap;
+	if (e > 0) {
+		pe = (long)floor(log10(e)) + 1;	/* first decimal place e can touch */
+		nd = lv - pe + 1;
+		if (nd > cap)
+			nd = cap;
+	}
+	if (nd < 1) {
+		snprintf(buf, n, "0");
+		return;
+	}
+	mpfr_snprintf(buf, n, "%.*Re", (int)(nd - 1), v);
+}
+
+static void run_free(ema_ref_run *r)
+{
+	ema_mp_vec_free(r->samp, r->cap * NQ);
+	ema_mp_vec_free(r->P, EMA_MP_NDOF * NH);
+	ema_mp_vec_free(r->Pk, (size_t)r->nper * EMA_MP_NDOF * NH);
+	free(r->dstate);
+	r->samp = r->P = r->Pk = NULL;
+	r->dstate = NULL;
+}
+
+void ema_reference_free(ema_reference *r)
+{
+	if (!r)
+		return;
+	run_free(&r->ra);
+	run_free(&r->rb);
+}
+
+static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec *rs,
+		  const ema_mp_stepper_type *type, mpfr_prec_t prec, double rtol,
+		  ema_ref_run *r)
+{
+	ema_mp_model *m = NULL;
+		aug a;
+	mpfr_ptr y = NULL;
+	mpfr_t t0, t1, tw;
+	double scale[EMA_MP_NSTATE], atol[DIM_AUG];
+	size_t dim;
+	int rc;
+	double t_start = ema_reference_clock();
+
+	memset(r, 0, sizeof *r);
+	r->prec = prec;
+	r->rtol = rtol;
+	r->cap = rs->window > 0 ? (size_t)ceil(rs->window * p->sample_rate) + 2 : 0;
+	r->samp = ema_mp_vec_new(r->cap * NQ, prec);
+	r->P = ema_mp_vec_new(EMA_MP_NDOF * NH, prec);
+	memset(&a, 0, sizeof a);
+	a.harm = rs->periods > 0;
+	dim = a.harm ? DIM_AUG : EMA_MP_NSTATE;
+	mpfr_inits2(prec, t0, t1, tw, a.ta, a.tb, a.Tb, a.w1, a.ang, a.tmp, a.ev,
+		    (mpfr_ptr)0);
+	for (int h = 0; h <= NH; h++)
+		mpfr_inits2(prec, a.c[h], a.s[h], (mpfr_ptr)0);
+	y = ema_mp_vec_new(dim, prec);
+	if (!r->samp || !r->P || !y) {
+		rc = EMA_ERROR(EMA_ENOMEM, "reference: out of memory");
+		goto out;
+	}
+	rc = ema_mp_model_create(&m, p, d, prec, rs->set);
+	if (rc)
+		goto out;
+	rc = ema_mp_model_initial(m, y);
+	if (rc)
+		goto out;
+	ema_mp_model_residual(m, &r->res_force, &r->res_torque, &r->newton);
+	ema_mp_model_scales(m, scale);
+	for (size_t i = 0; i < dim; i++) {
+		/* Fourier integrals: acceleration x time ~ the velocity scale */
+		double s = i < EMA_MP_NSTATE ? scale[i]
+			: scale[EMA_MP_NDOF + (i - EMA_MP_NSTATE) / (2 * NH)];
+		atol[i] = rtol * s;
+	}
+	a.m = m;
+	a.ms = ema_mp_model_system(m);
+	a.sys = (ema_mp_system){ dim, &a, aug_rhs, aug_segment, aug_next,
+				  a.ms->nswitch, a.ms->switches ? aug_switches : NULL };
+	/* T_b = theta / omega_bs of the chosen parameter set, in MPFR */
+	ema_mp_model_value(m, "T_b", a.Tb);
+	mpfr_const_pi(a.w1, MPFR_RNDN);
+	mpfr_mul_2ui(a.w1, a.w1, 1, MPFR_RNDN);
+	mpfr_div(a.w1, a.w1, a.Tb, MPFR_RNDN);
+	mpfr_set_d(a.ta, rs->t_settle, MPFR_RNDN);
+	mpfr_mul_ui(a.tb, a.Tb, (unsigned long)(rs->periods > 0 ? rs->periods : 0), MPFR_RNDN);
+	mpfr_add(a.tb, a.tb, a.ta, MPFR_RNDN);
+	mpfr_set_zero(t0, 1);
+	mpfr_set_d(tw, rs->window, MPFR_RNDN);
+	mpfr_set(t1, tw, MPFR_RNDN);
+	if (a.harm && mpfr_less_p(t1, a.tb))
+		mpfr_set(t1, a.tb, MPFR_RNDN);
+	if (a.harm && rs->window <= rs->t_settle) {
+		/* harmonics only: drive in pieces [0, t_a], then period by period,
+		 * to record each period's harmonics and the state change over it
+		 * (periodicity of the steady state) */
+		ema_tol tol = { rtol, atol };
+		ema_stats sp;
+		mpfr_ptr yprev = ema_mp_vec_new(dim, prec), cprev = ema_mp_vec_new(dim, prec);
+		mpfr_t pa, pb;
+		int K = rs->periods;
+		r->Pk = ema_mp_vec_new((size_t)K * EMA_MP_NDOF * NH, prec);
+		r->dstate = calloc((size_t)K, sizeof *r->dstate);
+		mpfr_inits2(prec, pa, pb, (mpfr_ptr)0);
+		if (!yprev || !cprev || !r->Pk || !r->dstate) {
+			rc = EMA_ERROR(EMA_ENOMEM, "reference: out of memory");
+		} else {
+			r->nper = K;
+			mpfr_set_zero(pa, 1);
+			mpfr_set(pb, a.ta, MPFR_RNDN);
+		}
+		for (int k = 0; !rc && k <= K; k++) {
+			ema_mp_drive_opts o = { .t0 = pa, .t1 = pb, .h0 = 1e-6 };
+			if (mpfr_less_p(pa, pb)) {
+				rc = ema_mp_drive(type, &a.sys, &tol, &o, y, &sp);
+				if (rc)
+					break;
+				ema_stats_add(&r->st, &sp);
+			}
+			if (k > 0) {
+				double dm = 0;
+				for (int i = 0; i < EMA_MP_NSTATE; i++) {
+					int b = i < EMA_MP_NDOF ? 0 : EMA_MP_NDOF, j = i - b;
+					if (j == I_THM)
+						continue;
+					mpfr_sub(a.tmp, y + i, yprev + i, MPFR_RNDN);
+					/* the free rotation (theta_s = theta_m, z_n = eta
+					 * theta_s, undamped) is a gauge: use delta_z =
+					 * z~_n - z_s - eta theta~_s and theta~_s - theta~_m */
+					if (j == I_ZN) {
+						mpfr_sub(a.ang, y + b + I_ZS, yprev + b + I_ZS, MPFR_RNDN);
+						mpfr_sub(a.tmp, a.tmp, a.ang, MPFR_RNDN);
+						mpfr_sub(a.ang, y + b + I_THS, yprev + b + I_THS, MPFR_RNDN);
+						mpfr_mul_d(a.ang, a.ang, d->eta, MPFR_RNDN);
+						mpfr_sub(a.tmp, a.tmp, a.ang, MPFR_RNDN);
+					} else if (j == I_THS) {
+						mpfr_sub(a.ang, y + b + I_THM, yprev + b + I_THM, MPFR_RNDN);
+						mpfr_sub(a.tmp, a.tmp, a.ang, MPFR_RNDN);
+					}
+					dm = fmax(dm, fabs(mpfr_get_d(a.tmp, MPFR_RNDN)) / scale[i]);
+				}
+				r->dstate[k - 1] = dm;
+				for (int ch = 0; ch < EMA_MP_NDOF; ch++)
+					for (int h = 1; h <= NH; h++) {
+						int j = EMA_MP_NSTATE + 2 * (NH * ch + h - 1);
+						mpfr_ptr P = r->Pk + (size_t)(k - 1) * EMA_MP_NDOF * NH +
+							     NH * ch + h - 1;
+						mpfr_sub(a.ang, y + j, cprev + j, MPFR_RNDN);
+						mpfr_sub(a.ev, y + j + 1, cprev + j + 1, MPFR_RNDN);
+						mpfr_hypot(P, a.ang, a.ev, MPFR_RNDN);
+						mpfr_mul_2ui(P, P, 1, MPFR_RNDN);
+						mpfr_div(P, P, a.Tb, MPFR_RNDN);
+					}
+			}
+			for (size_t i = 0; i < dim; i++) {
+				mpfr_set(yprev + i, y + i, MPFR_RNDN);
+				mpfr_set(cprev + i, y + i, MPFR_RNDN);
+			}
+			mpfr_set(pa, pb, MPFR_RNDN);
+			mpfr_add(pb, pb, a.Tb, MPFR_RNDN);
+			if (k + 1 == K)
+				mpfr_set(pb, a.tb, MPFR_RNDN);
+		}
+		ema_mp_vec_free(yprev, dim);
+		ema_mp_vec_free(cprev, dim);
+		mpfr_clears(pa, pb, (mpfr_ptr)0);
+		if (rc)
+			goto out;
+	} else {
+		ema_tol tol = { rtol, atol };
+		ema_mp_drive_opts o = {
+			.t0 = t0, .t1 = t1,
+			.h0 = 1e-6,
+			.sample_rate = rs->window > 0 ? p->sample_rate : 0,
+			.sample_end = tw,
+			.on_sample = on_sample, .ctx = r
+		};
+		rc = ema_mp_drive(type, &a.sys, &tol, &o, y, &r->st);
+		if (rc)
+			goto out;
+	}
+	if (a.harm) {
+		/* P_h = 2 |C + i S| / (K T_b) */
+		mpfr_mul_ui(a.tmp, a.Tb, (unsigned long)rs->periods, MPFR_RNDN);
+		for (int ch = 0; ch < EMA_MP_NDOF; ch++)
+			for (int h = 1; h <= NH; h++) {
+				int k = EMA_MP_NSTATE + 2 * (NH * ch + h - 1);
+				mpfr_ptr P = r->P + NH * ch + h - 1;
+				mpfr_hypot(P, y + k, y + k + 1, MPFR_RNDN);
+				mpfr_mul_2ui(P, P, 1, MPFR_RNDN);
+				mpfr_div(P, P, a.tmp, MPFR_RNDN);
+			}
+	}
+out:
+	r->wall = ema_reference_clock() - t_start;
+	ema_mp_model_free(m);
+	ema_mp_vec_free(y, dim);
+	mpfr_clears(t0, t1, tw, a.ta, a.tb, a.Tb, a.w1, a.ang, a.tmp, a.ev,
+		    (mpfr_ptr)0);
+	for (int h = 0; h <= NH; h++)
+		mpfr_clears(a.c[h], a.s[h], (mpfr_ptr)0);
+	return rc;
+}
+
+int ema_reference_compute(const ema_params *p, const ema_derived *d,
+			  const ema_ref_spec *s, ema_reference *r)
+{
+	const ema_mp_stepper_type *type = s->type ? s->type : &ema_mp_gbs_type;
+	const int check = s->check;
+	const ema_ref_run *best;
+	mpfr_t tmp;
+	int rc;
+
+	memset(r, 0, sizeof *r);
+	r->spec = *s;
+	if (s->window < 0 || s->periods < 0 || s->t_settle < 0)
+		return EMA_ERROR(EMA_ECONFIG, "reference: window %g s, periods %d and "
+				 "t_settle %g s must not be negative", s->window,
+				 s->periods, s->t_settle);
+	if (s->window == 0 && s->periods == 0)
+		return EMA_ERROR(EMA_ECONFIG, "reference: nothing to compute: window 0 "
+				 "and no whole period after t_settle");
+	if (check && (s->bits_check <= s->bits || s->rtol_check >= s->rtol))
+		return EMA_ERROR(EMA_ECONFIG, "reference: the check run must tighten "
+				 "both: bits_check %ld > bits %ld and rtol_check %g < rtol %g",
+				 s->bits_check, s->bits, s->rtol_check, s->rtol);
+	rc = do_run(p, d, s, type, (mpfr_prec_t)s->bits, s->rtol, &r->ra);
+	if (!rc && check)
+		rc = do_run(p, d, s, type, (mpfr_prec_t)s->bits_check, s->rtol_check, &r->rb);
+	if (rc)
+		return rc;
+	if (check && r->ra.ns != r->rb.ns)
+		return EMA_ERROR(EMA_ETOL, "reference: the runs gave %zu and %zu samples",
+				 r->ra.ns, r->rb.ns);
+	best = r->best = check ? &r->rb : &r->ra;
+	r->cap = digits_cap((mpfr_prec_t)s->bits);
+	mpfr_init2(tmp, best->prec + 64);
+	for (int q = 0; q < NQ; q++) {
+		r->err[q] = 0;
+		r->smax[q] = 0;
+		for (size_t n = 0; n < best->ns; n++) {
+			mpfr_srcptr b = best->samp + NQ * n + q;
+			r->smax[q] = fmax(r->smax[q], fabs(mpfr_get_d(b, MPFR_RNDN)));
+			if (check)
+				r->err[q] = fmax(r->err[q], absdiff(r->ra.samp + NQ * n + q, b, tmp));
+		}
+		if (!check || best->ns == 0)
+			r->digits[q] = -1;
+		else if (r->err[q] == 0 || r->smax[q] == 0)
+			r->digits[q] = r->cap;
+		else {
+			r->digits[q] = (int)floor(-log10(r->err[q] / r->smax[q]));
+			if (r->digits[q] > r->cap)
+				r->digits[q] = r->cap;
+		}
+	}
+	for (int k = 0; k < EMA_MP_NDOF * NH; k++) {
+		double pv = s->periods > 0 ? mpfr_get_d(best->P + k, MPFR_RNDN) : 0;
+		int dg = r->cap;
+		r->perr[k] = check && s->periods > 0 ? absdiff(r->ra.P + k, best->P + k, tmp) : 0;
+		if (check && r->perr[k] > 0 && pv != 0) {
+			dg = (int)floor(-log10(r->perr[k] / fabs(pv)));
+			if (dg > r->cap)
+				dg = r->cap;
+		}
+		r->hdigits[k] = check && s->periods > 0 ? dg : -1;
+	}
+	mpfr_clear(tmp);
+	return 0;
+}
