@@ -103,9 +103,9 @@ static int emit_sample(mp_drive *c, mpfr_srcptr t, mpfr_srcptr y)
 }
 
 /* The next stop after t: the system's next event or the next tstop,
- * capped at t1, into c->tev; *is_stop = 0 when capped, *is_event = 1 when
- * it is an event of the system.  Then segment(t, stop). */
-static int next_stop(mp_drive *c, mpfr_srcptr t, int *is_stop, int *is_event)
+ * capped at t1, into c->tev; *is_stop = 0 when capped.  Then
+ * segment(t, stop). */
+static int next_stop(mp_drive *c, mpfr_srcptr t, int *is_stop)
 {
 	const ema_mp_system *sys = c->sys;
 	const ema_mp_drive_opts *o = c->o;
@@ -118,19 +118,16 @@ static int next_stop(mp_drive *c, mpfr_srcptr t, int *is_stop, int *is_event)
 	} else {
 		mpfr_set_inf(c->tev, 1);
 	}
-	*is_event = 1;
 	while (c->itstop < o->n_tstops && !mpfr_greater_p(o->tstops + c->itstop, t))
 		c->itstop++;
 	if (c->itstop < o->n_tstops && mpfr_less_p(o->tstops + c->itstop, c->tev)) {
 		mpfr_set(c->tev, o->tstops + c->itstop, MPFR_RNDN);
-		*is_event = 0;
 	}
 	if (mpfr_less_p(c->tev, o->t1)) {
 		*is_stop = 1;
 	} else {
 		mpfr_set(c->tev, o->t1, MPFR_RNDN);
 		*is_stop = 0;
-		*is_event = 0;
 	}
 	if (sys->segment)
 		rc = sys->segment(sys->params, t, c->tev);
@@ -268,7 +265,7 @@ int ema_mp_drive(const ema_mp_stepper_type *type, const ema_mp_system *sys,
 	double span, hmax, h, hnew = 0, err;
 	unsigned long max_steps = o->max_steps ? o->max_steps : 10000000UL;
 	unsigned long nsamp = 0;
-	int is_stop = 0, is_event = 0, have_samp = 0, snapped, rc = 0;
+	int is_stop = 0, have_samp = 0, snapped, rc = 0;
 	mpfr_srcptr send = o->sample_end ? o->sample_end : o->t1;
 	size_t nsw = sys->switches && !o->no_switches ? sys->nswitch : 0;
 	int pending = 0, icr = -1, scr = 0;	/* a located zero at c.tcr */
@@ -301,7 +298,7 @@ int ema_mp_drive(const ema_mp_stepper_type *type, const ema_mp_system *sys,
 	hmax = o->hmax > 0 ? fmin(o->hmax, span) : span;
 	h = o->h0 > 0 ? fmin(o->h0, hmax) : fmin(span / 64, hmax);
 
-	rc = next_stop(&c, t, &is_stop, &is_event);
+	rc = next_stop(&c, t, &is_stop);
 	if (!rc)
 		rc = switch_signs(&c, nsw, t, y);
 	if (rc)
@@ -469,9 +466,8 @@ landed:
 		if (!snapped)
 			h = hit ? fmax(hnew, fmin(h, hmax)) : hnew;
 		if (hit && is_stop && mpfr_equal_p(t, c.tev)) {
-			if (is_event)
-				st->events++;
-			rc = next_stop(&c, t, &is_stop, &is_event);
+			st->events++;	/* an event or a tstop, as ema_drive counts */
+			rc = next_stop(&c, t, &is_stop);
 			if (!rc)
 				rc = switch_signs(&c, nsw, t, y);
 			if (rc)

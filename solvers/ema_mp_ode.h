@@ -75,7 +75,7 @@ typedef struct ema_mp_drive_opts {
 	double hmax;		/* 0: t1 - t0 */
 	unsigned long max_steps;	/* 0: 10 000 000 */
 	/* extra stop times, sorted, n_tstops values (stepped onto like
-	 * events, not counted as events) */
+	 * events, and counted in events as ema_drive counts them) */
 	mpfr_srcptr tstops;
 	size_t n_tstops;
 	/* samples at t = n / sample_rate in [t0, sample_end) (sample_end NULL:

@@ -3,7 +3,9 @@
  * Layers: (1) the coefficients computed from sqrt(6) against the decimals
  * of the RADAU5 code and against their defining identities; (2) fixed-step
  * order of the solution and of the dense output on a smooth nonlinear toy
- * problem with an exact solution; the failure contract; reset(); (3) the
+ * problem with an exact solution; the Newton failure; the type object's
+ * quadrature nodes (the generic stepper contract is tests/test_steppers.c);
+ * (3) the
  * stiff Van der Pol problem of the Test Set for IVP Solvers through
  * ema_drive against its published reference values, with the work
  * compared with rk45.
@@ -283,7 +285,9 @@ static int blowup_rhs(void *p, double t, const double *y, double *f)
 	return 0;
 }
 
-START_TEST(failure_contract)
+/* RADAU5's own failure: the simplified Newton diverges at a large step
+ * (EMA_ERETRY); the generic failure contract is tests/test_steppers.c */
+START_TEST(newton_failure_retry)
 {
 	const ema_stepper_type *T = &ema_radau5_type;
 	ema_system sys = { .dim = 1, .params = NULL, .rhs = blowup_rhs, .jac = NULL };
@@ -346,6 +350,24 @@ static int lin_rhs(void *p, double t, const double *y, double *f)
 	return 0;
 }
 
+/* the natural quadrature of the type object (ema_quad.h uses it) is the
+ * Radau IIA one: nodes bit for bit those of the coefficients, weights the
+ * last row of A (stiffly accurate) */
+START_TEST(type_nodes)
+{
+	const ema_quad_nodes *q = ema_radau5_type.nodes;
+	ema_radau_coef k;
+
+	ema_radau_coefficients(&k);
+	ck_assert_ptr_nonnull(q);
+	ck_assert_int_eq(q->n, 3);
+	for (int i = 0; i < 3; i++) {
+		ck_assert_msg(q->c[i] == k.c[i], "c[%d] = %.17g, coefficients %.17g", i, q->c[i], k.c[i]);
+		ck_assert_msg(q->b[i] == k.a[2][i], "b[%d] = %.17g, a[2][%d] = %.17g", i, q->b[i], i, k.a[2][i]);
+	}
+}
+END_TEST
+
 START_TEST(singular_matrix)
 {
 	const ema_stepper_type *T = &ema_radau5_type;
@@ -368,66 +390,6 @@ START_TEST(singular_matrix)
 		      ema_error_message());
 	ck_assert_rel(T->propose(s, 1.0, INFINITY, 0), 0.5, 0);
 	T->free(s);
-}
-END_TEST
-
-START_TEST(rejected_step_leaves_y)
-{
-	/* an attempt with err > 1 (too large h on the toy problem at tight
-	 * tolerance) returns 0 and leaves y bit for bit */
-	const ema_stepper_type *T = &ema_radau5_type;
-	counts c = { 0, 0 };
-	ema_system sys = { .dim = 3, .params = &c, .rhs = toy_rhs, .jac = NULL };
-	double atol[3] = { 1e-12, 1e-12, 1e-12 };
-	ema_tol tol = { 1e-12, atol };
-	double y[3] = { 1, 1, 0 }, ycopy[3], y1[3], err = 0;
-	ema_stats st = { 0 };
-	void *s;
-	int rc;
-
-	memcpy(ycopy, y, sizeof y);
-	ck_assert_int_eq(T->alloc(&s, 3), 0);
-	T->reset(s);
-	rc = T->step(s, &sys, &tol, 0.0, 0.5, y, y1, &err, &st);
-	ck_assert_int_eq(rc, 0);
-	ck_assert_msg(err > 1, "err = %.17g, expected a rejection", err);
-	ck_assert(memcmp(y, ycopy, sizeof y) == 0);
-	T->free(s);
-}
-END_TEST
-
-START_TEST(reset_forgets)
-{
-	/* after reset() a used stepper reproduces a fresh one bit for bit:
-	 * no Newton starting values, Jacobian or LU survive */
-	const ema_stepper_type *T = &ema_radau5_type;
-	counts c = { 0, 0 };
-	ema_system sys = { .dim = 3, .params = &c, .rhs = toy_rhs, .jac = NULL };
-	double atol[3] = { 1e-10, 1e-10, 1e-10 };
-	ema_tol tol = { 1e-8, atol };
-	double y[3] = { 1, 1, 0 }, y1[3], ya[3], yb[3], ea, eb;
-	ema_stats st = { 0 }, sta = { 0 }, stb = { 0 };
-	void *s, *f;
-
-	ck_assert_int_eq(T->alloc(&s, 3), 0);
-	T->reset(s);
-	for (int k = 0; k < 5; k++) {
-		ck_assert_int_eq(T->step(s, &sys, &tol, 0.1 * k, 0.1, y, y1, &ea, &st), 0);
-		T->accept(s);
-		memcpy(y, y1, sizeof y);
-	}
-	T->reset(s);
-	ck_assert_int_eq(T->step(s, &sys, &tol, 0.5, 0.1, y, ya, &ea, &sta), 0);
-	ck_assert_int_eq(T->alloc(&f, 3), 0);
-	T->reset(f);
-	ck_assert_int_eq(T->step(f, &sys, &tol, 0.5, 0.1, y, yb, &eb, &stb), 0);
-	ck_assert(memcmp(ya, yb, sizeof ya) == 0);
-	ck_assert(ea == eb);
-	ck_assert_uint_eq(sta.jac_evals, 1);
-	ck_assert_uint_eq(sta.rhs_evals, stb.rhs_evals);
-	ck_assert_uint_eq(sta.newton_iters, stb.newton_iters);
-	T->free(s);
-	T->free(f);
 }
 END_TEST
 
@@ -628,10 +590,9 @@ Suite *make_suite(void)
 	tcase_add_test(tc, fixed_order);
 	tcase_add_test(tc, fixed_fd_jacobian);
 	tc = ema_tcase(s, "contract", 1, 10);
-	tcase_add_test(tc, failure_contract);
-	tcase_add_test(tc, rejected_step_leaves_y);
+	tcase_add_test(tc, newton_failure_retry);
 	tcase_add_test(tc, singular_matrix);
-	tcase_add_test(tc, reset_forgets);
+	tcase_add_test(tc, type_nodes);
 	tc = ema_tcase(s, "adaptive", 0, 60);
 	tcase_add_test(tc, adaptive_toy);
 	tc = ema_tcase(s, "stiff", 0, 120);

@@ -16,7 +16,9 @@
  * (the model at the dense state, in the step's segment); the tests check
  * that both agree.
  *
- * Two ways to evaluate those integrals (opts.harm_method):
+ * Two ways to evaluate those integrals (opts.harm_method; the quadrature
+ * components are the module ema_quad.h, which asks the stepper type for
+ * its nodes):
  *
  *   dense       Gauss-Legendre quadrature of each step's dense output, as
  *               above: as accurate as the dense output (order 4 for rk45,
@@ -87,6 +89,7 @@
 #include "ema_run.h"
 #include "ema_error.h"
 #include "ema_harm.h"
+#include "ema_quad.h"
 
 #include <float.h>
 #include <math.h>
@@ -97,167 +100,7 @@
 
 #define EMA_TWO_PI 6.283185307179586476925286766559005768
 
-/* quadrature components: Q_{ch,h} (re, im) at EMA_NSTATE + quad_index() */
-#define EMA_QUAD_N (2 * EMA_NDOF * EMA_NHARM)
-#define EMA_QUAD_DIM (EMA_NSTATE + EMA_QUAD_N)
-/* absolute tolerance of a quadrature component: its scaled error squared
- * underflows to exactly 0 (see the top) */
-#define EMA_QUAD_ATOL 1e200
-/* the RMS norm over EMA_QUAD_DIM components equals the plain one over
- * EMA_NSTATE when every scaled state error is doubled: ratio 4 */
-_Static_assert(EMA_QUAD_DIM == 4 * EMA_NSTATE,
-	       "the exact norm compensation needs 4 x EMA_NSTATE components");
-
-static size_t quad_index(int ch, int h)
-{
-	return 2 * ((size_t)ch * EMA_NHARM + (size_t)h);
-}
-
-/* the augmented system's parameters: the model's system plus the window */
-typedef struct quad_sys {
-	const ema_system *in;
-	double t_a, t_b, f_b;
-	int in_window;		/* the current segment lies in [t_a, t_b] */
-	int direct;		/* integrand: acceleration (else velocity) */
-	double J[EMA_NSTATE * EMA_NSTATE];	/* model Jacobian workspace */
-} quad_sys;
-
-/* exp(-2 pi i k u), k = 1 .. EMA_NHARM, u = (t - t_a) f_b, the phase
- * reduced exactly to whole cycles as in ema_harm.c */
-static void kernels(double t, double t_a, double f_b, double *cr, double *ci)
-{
-	const double u = (t - t_a) * f_b;
-
-	for (int k = 1; k <= EMA_NHARM; k++) {
-		double v = k * u, ang = EMA_TWO_PI * (v - nearbyint(v));
-		cr[k - 1] = cos(ang);
-		ci[k - 1] = -sin(ang);
-	}
-}
-
-/* the integrands x_ch exp(-i w_h (t - t_a)) into g[EMA_QUAD_N] */
-static void quad_integrands(const quad_sys *q, double t, const double *x,
-			    double *g)
-{
-	double cr[EMA_NHARM], ci[EMA_NHARM];
-
-	kernels(t, q->t_a, q->f_b, cr, ci);
-	for (int ch = 0; ch < EMA_NDOF; ch++)
-		for (int h = 0; h < EMA_NHARM; h++) {
-			double *p = g + quad_index(ch, h);
-			p[0] = x[ch] * cr[h];
-			p[1] = x[ch] * ci[h];
-		}
-}
-
-static int quad_rhs(void *p, double t, const double *y, double *f)
-{
-	quad_sys *q = p;
-	int rc = q->in->rhs(q->in->params, t, y, f);
-
-	if (rc)
-		return rc;
-	if (q->in_window)
-		quad_integrands(q, t, q->direct ? f + EMA_NDOF : y + EMA_NDOF,
-				f + EMA_NSTATE);
-	else
-		memset(f + EMA_NSTATE, 0, EMA_QUAD_N * sizeof(double));
-	return EMA_OK;
-}
-
-/* d(integrand)/dy: the kernel times the velocity's unit row or times the
- * model Jacobian's acceleration row; zero columns for the components */
-static int quad_jac(void *p, double t, const double *y, double *J)
-{
-	quad_sys *q = p;
-	const size_t n = EMA_QUAD_DIM;
-	double cr[EMA_NHARM], ci[EMA_NHARM];
-	int rc = q->in->jac(q->in->params, t, y, q->J);
-
-	if (rc)
-		return rc;
-	memset(J, 0, n * n * sizeof(double));
-	for (size_t i = 0; i < EMA_NSTATE; i++)
-		memcpy(J + i * n, q->J + i * EMA_NSTATE, EMA_NSTATE * sizeof(double));
-	if (!q->in_window)
-		return EMA_OK;
-	kernels(t, q->t_a, q->f_b, cr, ci);
-	for (int ch = 0; ch < EMA_NDOF; ch++)
-		for (int h = 0; h < EMA_NHARM; h++) {
-			double *r0 = J + (EMA_NSTATE + quad_index(ch, h)) * n;
-			double *r1 = r0 + n;
-			if (q->direct) {
-				const double *a = q->J + (EMA_NDOF + (size_t)ch) * EMA_NSTATE;
-				for (size_t j = 0; j < EMA_NSTATE; j++) {
-					r0[j] = a[j] * cr[h];
-					r1[j] = a[j] * ci[h];
-				}
-			} else {
-				r0[EMA_NDOF + ch] = cr[h];
-				r1[EMA_NDOF + ch] = ci[h];
-			}
-		}
-	return EMA_OK;
-}
-
-/* the window switch, per segment: both window ends are stops */
-static int quad_segment(void *p, double t0, double t1)
-{
-	quad_sys *q = p;
-
-	q->in_window = t0 >= q->t_a && t1 <= q->t_b;
-	return q->in->segment ? q->in->segment(q->in->params, t0, t1) : EMA_OK;
-}
-
-static double quad_next_event(void *p, double t)
-{
-	quad_sys *q = p;
-
-	return q->in->next_event(q->in->params, t);
-}
-
-static int quad_check(void *p, double t, const double *y)
-{
-	quad_sys *q = p;
-
-	return q->in->check(q->in->params, t, y);
-}
-
-static int quad_switches(void *p, double t, const double *y, double *g)
-{
-	quad_sys *q = p;
-
-	return q->in->switches(q->in->params, t, y, g);
-}
-
-/* The augmented system of the model's system in (ema_run.c top). */
-static ema_system quad_system(const ema_system *in, quad_sys *q)
-{
-	ema_system s = *in;
-
-	s.dim = EMA_QUAD_DIM;
-	s.params = q;
-	s.rhs = quad_rhs;
-	s.jac = in->jac ? quad_jac : NULL;
-	s.segment = quad_segment;
-	s.next_event = in->next_event ? quad_next_event : NULL;
-	s.check = in->check ? quad_check : NULL;
-	s.switches = in->switches ? quad_switches : NULL;
-	return s;
-}
-
-/* Radau IIA (s = 3) nodes and weights [HW Table IV.5.6], from sqrt(6) */
-static void radau_nodes(double *c, double *b)
-{
-	const double s6 = sqrt(6.0);
-
-	c[0] = (4.0 - s6) / 10.0;
-	c[1] = (4.0 + s6) / 10.0;
-	c[2] = 1.0;
-	b[0] = (16.0 - s6) / 36.0;
-	b[1] = (16.0 + s6) / 36.0;
-	b[2] = 1.0 / 9.0;
-}
+_Static_assert(EMA_NHARM == EMA_QUAD_NHARM, "one harmonic count");
 
 typedef struct run_ctx {
 	ema_case *c;
@@ -269,24 +112,10 @@ typedef struct run_ctx {
 	double next_progress;
 	double v_a[EMA_NDOF], v_b[EMA_NDOF];	/* velocities at t_a, t_b */
 	/* quadrature method */
-	int quad;		/* 0 dense, 1 augmented system, 2 Radau nodes */
-	quad_sys qs;
-	double rc_c[3], rc_b[3];		/* Radau IIA nodes, weights */
-	double qsum[EMA_QUAD_N], qcomp[EMA_QUAD_N];	/* Neumaier */
+	int quad;		/* 0 dense, else an ema_quad_mode */
+	ema_quad qs;
 	double covered, covered_c;	/* window length covered by steps */
 } run_ctx;
-
-/* Neumaier's compensated s += v. */
-static void neumaier(double *s, double *c, double v)
-{
-	double t = *s + v;
-
-	if (fabs(*s) >= fabs(v))
-		*c += (*s - t) + v;
-	else
-		*c += (v - t) + *s;
-	*s = t;
-}
 
 static const char *const harm_method_names[] = { "none", "dense", "quadrature" };
 
@@ -379,27 +208,10 @@ static int on_step(void *ctx, const ema_step_view *v)
 	if (r->harm)
 		return ema_harm_add(r->harm, v->t0, v->t1,
 				    r->o->harm_direct ? harm_eval_a : harm_eval_v, r);
-	neumaier(&r->covered, &r->covered_c, v->t1 - v->t0);
-	if (r->quad == 2) {
-		/* the augmented collocation solution of Q' = g (ema_run.c top) */
-		const double hs = v->t1 - v->t0;
-		double g[EMA_QUAD_N], x[EMA_NDOF];
-		int rc;
-
-		for (int i = 0; i < 3; i++) {
-			double t = i == 2 ? v->t1 : v->t0 + r->rc_c[i] * hs;
-			if (r->o->harm_direct) {
-				if ((rc = harm_eval_a(r, t, x)))
-					return rc;
-			} else {
-				harm_eval_v(r, t, x);
-			}
-			quad_integrands(&r->qs, t, x, g);
-			for (size_t k = 0; k < EMA_QUAD_N; k++)
-				neumaier(&r->qsum[k], &r->qcomp[k],
-					 hs * r->rc_b[i] * g[k]);
-		}
-	}
+	ema_neumaier(&r->covered, &r->covered_c, v->t1 - v->t0);
+	if (r->quad == EMA_QUAD_NODES)
+		return ema_quad_step(&r->qs, v->t0, v->t1, r->o->harm_direct ?
+				     harm_eval_a : harm_eval_v, r);
 	return EMA_OK;
 }
 
@@ -424,15 +236,12 @@ static void harm_finish(run_ctx *r, const double *yq)
 	for (int ch = 0; ch < EMA_NDOF; ch++)
 		for (int h = 0; h < EMA_NHARM; h++) {
 			double re, im, w = EMA_TWO_PI * (h + 1) * c->d.f_b;
-			const size_t k = quad_index(ch, h);
 			if (r->harm) {
 				ema_harm_coeff(r->harm, (size_t)ch, h + 1, &re, &im);
-			} else if (r->quad == 1) {
-				re = scale * yq[k];
-				im = scale * yq[k + 1];
 			} else {
-				re = scale * (r->qsum[k] + r->qcomp[k]);
-				im = scale * (r->qsum[k + 1] + r->qcomp[k + 1]);
+				ema_quad_integral(&r->qs, yq, ch, h, &re, &im);
+				re *= scale;
+				im *= scale;
 			}
 			if (!r->o->harm_direct) {
 				double jr = -w * im + 2.0 * (r->v_b[ch] - r->v_a[ch]) / KT;
@@ -553,26 +362,11 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 		}
 	}
 	if (c->harm_method == EMA_HARM_QUADRATURE) {
-		r.qs.in = sys;
-		r.qs.t_a = c->harm_ta;
-		r.qs.t_b = c->harm_tb;
-		r.qs.f_b = c->d.f_b;
-		r.qs.direct = o->harm_direct;
-		if (strcmp(type->name, "radau5") == 0 && !o->harm_augment) {
-			r.quad = 2;
-			radau_nodes(r.rc_c, r.rc_b);
-		} else {
-			/* the exact norm compensation of the top: rk45 only (for
-			 * radau5, measurements only, the norms are diluted) */
-			const double f = strcmp(type->name, "radau5") ? 0.5 : 1.0;
-			r.quad = 1;
-			qsys = quad_system(sys, &r.qs);
+		r.quad = ema_quad_setup(&r.qs, type, sys, c->harm_ta, c->harm_tb,
+					c->d.f_b, o->harm_direct, o->harm_augment,
+					&tol, qatol, &qsys);
+		if (r.quad == EMA_QUAD_AUGMENTED)
 			sys = &qsys;
-			for (int i = 0; i < EMA_QUAD_DIM; i++)
-				qatol[i] = i < EMA_NSTATE ? f * c->atol[i] : EMA_QUAD_ATOL;
-			tol.rtol = f * c->rtol;
-			tol.atol = qatol;
-		}
 	}
 	if ((rc = ema_model_initial(m, c->y0)))
 		goto fail;
