@@ -276,9 +276,14 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	c->p = *ema_model_params(m);
 	type = ema_case_stepper(p->method, &c->fixed);
 	if (!type) {
+		/* the allowed values: the registry's names and the fixed setup */
+		char names[256] = "";
+		for (size_t i = 0; ema_steppers[i]; i++) {
+			size_t len = strlen(names);
+			snprintf(names + len, sizeof names - len, "%s, ", ema_steppers[i]->name);
+		}
 		rc = EMA_ERROR(EMA_ECONFIG, "solver.method = %s has no double-precision "
-			       "integrator here (allowed: rk45, rk45-fixed%s)", p->method,
-			       ema_stepper_lookup("radau5") ? ", radau5" : "");
+			       "integrator here (allowed: %srk45-fixed)", p->method, names);
 		goto fail;
 	}
 	c->method = c->fixed ? "rk45-fixed" : type->name;
