@@ -7,15 +7,27 @@
  * step's dense output or appends them to the system as extra components
  * (ema_quad.c explains both and why the steps do not change).
  *
+ * The MPFR path (ema_mp_quad, ema_quad_mp.c) appends the Fourier
+ * integrals of the accelerations, C + i S = int a_ch exp(+i w_h (t - t_a))
+ * dt with the kernel in MPFR, as extra components for a stepper without
+ * natural quadrature (every registered MPFR stepper: the GBS extrapolation
+ * has no interpolant to put nodes on); the component layout is the
+ * double one (ema_quad_index).
+ *
  * Ownership: an ema_quad is the caller's (no allocation); the augmented
- * system it builds points into it and into the model's system.
+ * system it builds points into it and into the model's system.  An
+ * ema_mp_quad's MPFR numbers are initialised by ema_mp_quad_init and
+ * released by ema_mp_quad_clear (a zeroed record accepted).
  */
 #ifndef EMA_QUAD_H
 #define EMA_QUAD_H
 
 #include <stddef.h>
 
+#include <mpfr.h>
+
 #include "ema_model.h"
+#include "ema_mp_ode.h"
 #include "ema_ode.h"
 
 #define EMA_QUAD_NHARM 3
@@ -69,6 +81,29 @@ void ema_quad_integral(const ema_quad *q, const double *yq, int ch, int h,
 void ema_quad_integrands(const ema_quad *q, double t, const double *x,
 			 double *g);
 size_t ema_quad_index(int ch, int h);
+
+/* ---- MPFR ---------------------------------------------------------- */
+
+#define EMA_MP_QUAD_DIM (EMA_NSTATE + EMA_QUAD_N)
+
+typedef struct ema_mp_quad {
+	const ema_mp_system *in;	/* the model's system, dimension 16 */
+	ema_mp_system sys;		/* the augmented one, EMA_MP_QUAD_DIM */
+	int active;			/* the current segment lies in the window */
+	int init;
+	mpfr_t ta, tb, Tb, w1, ang;	/* window, period, 2 pi / T_b */
+	mpfr_t c[EMA_QUAD_NHARM + 1], s[EMA_QUAD_NHARM + 1];	/* kernels */
+} ema_mp_quad;
+
+/* Append the integrals over [t_a, t_a + K T_b] (window ends are made
+ * events of the augmented system, so they are stops) to the model's
+ * system in, at prec bits, for the stepper type.  Returns 0, or
+ * EMA_ECONFIG for a stepper with natural quadrature nodes (not
+ * implemented on the MPFR path), a system of another dimension, or K < 1. */
+int ema_mp_quad_init(ema_mp_quad *q, const ema_mp_stepper_type *type,
+		     const ema_mp_system *in, mpfr_prec_t prec, double t_a,
+		     mpfr_srcptr Tb, int K);
+void ema_mp_quad_clear(ema_mp_quad *q);
 
 /* Neumaier's compensated *s += v (*c the compensation). */
 void ema_neumaier(double *s, double *c, double v);

@@ -2,7 +2,7 @@
  * their certification (ema_reference.h).
  *
  * Structure: the model's MPFR system is wrapped with the Fourier
- * integrals of the accelerations appended (the "aug" system below: 48
+ * integrals of the accelerations appended (ema_mp_quad of ema_quad.h: 48
  * quadrature components whose derivative is the integrand inside the
  * window [t_a, t_b] and 0 outside, decided per segment since both ends
  * are stops), integrated by the spec's MPFR stepper through ema_mp_drive
@@ -27,11 +27,10 @@
 
 #include "ema_error.h"
 #include "ema_mp_gbs.h"
+#include "ema_quad.h"
 
 #define NQ EMA_REF_NQ
 #define NH EMA_REF_NH
-#define NFOUR (EMA_MP_NDOF * NH * 2)
-#define DIM_AUG (EMA_MP_NSTATE + NFOUR)
 /* state indices within a block of EMA_MP_NDOF (positions or velocities) */
 #define I_ZS 4
 #define I_ZN 5
@@ -53,81 +52,6 @@ double ema_reference_clock(void)
 	struct timespec ts;
 	clock_gettime(CLOCK_MONOTONIC, &ts);
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* The model with the Fourier integrals appended (dimension 64, or 16). */
-typedef struct aug {
-	ema_mp_model *m;
-	const ema_mp_system *ms;
-	ema_mp_system sys;
-	int harm;		/* Fourier components present */
-	int active;		/* current segment lies in [t_a, t_b] */
-	mpfr_t ta, tb, Tb, w1, ang, c[EMA_REF_NH + 1], s[EMA_REF_NH + 1], tmp, ev;
-} aug;
-
-static int aug_rhs(void *p, mpfr_srcptr t, mpfr_srcptr y, mpfr_ptr f)
-{
-	aug *a = p;
-	int rc = a->ms->rhs(a->ms->params, t, y, f);
-
-	if (rc || !a->harm)
-		return rc;
-	if (!a->active) {
-		for (int i = EMA_MP_NSTATE; i < DIM_AUG; i++)
-			mpfr_set_zero(f + i, 1);
-		return 0;
-	}
-	/* angle 2 pi (t - t_a)/T_b; harmonics 2, 3 by the addition theorem */
-	mpfr_sub(a->ang, t, a->ta, MPFR_RNDN);
-	mpfr_mul(a->ang, a->ang, a->w1, MPFR_RNDN);
-	mpfr_sin_cos(a->s[1], a->c[1], a->ang, MPFR_RNDN);
-	for (int h = 2; h <= EMA_REF_NH; h++) {
-		mpfr_fmms(a->c[h], a->c[h - 1], a->c[1], a->s[h - 1], a->s[1], MPFR_RNDN);
-		mpfr_fmma(a->s[h], a->s[h - 1], a->c[1], a->c[h - 1], a->s[1], MPFR_RNDN);
-	}
-	for (int ch = 0; ch < EMA_MP_NDOF; ch++) {
-		mpfr_srcptr acc = f + EMA_MP_NDOF + ch;
-		for (int h = 1; h <= EMA_REF_NH; h++) {
-			int k = EMA_MP_NSTATE + 2 * (EMA_REF_NH * ch + h - 1);
-			mpfr_mul(f + k, acc, a->c[h], MPFR_RNDN);
-			mpfr_mul(f + k + 1, acc, a->s[h], MPFR_RNDN);
-		}
-	}
-	return 0;
-}
-
-static int aug_segment(void *p, mpfr_srcptr t0, mpfr_srcptr t1)
-{
-	aug *a = p;
-
-	if (a->harm) {
-		/* t_a, t_b are stops: a segment lies wholly inside or outside */
-		a->active = !mpfr_less_p(t0, a->ta) && mpfr_less_p(t0, a->tb);
-	}
-	return a->ms->segment(a->ms->params, t0, t1);
-}
-
-static int aug_next(void *p, mpfr_srcptr t, mpfr_ptr tn)
-{
-	aug *a = p;
-	int rc = a->ms->next_event(a->ms->params, t, tn);
-
-	if (rc || !a->harm)
-		return rc;
-	if (mpfr_less_p(t, a->ta) && mpfr_less_p(a->ta, tn))
-		mpfr_set(tn, a->ta, MPFR_RNDN);
-	if (mpfr_less_p(t, a->tb) && mpfr_less_p(a->tb, tn))
-		mpfr_set(tn, a->tb, MPFR_RNDN);
-	return 0;
-}
-
-/* The model's switching functions (contact crossings, MODEL_SPEC §7) on
- * the state part of the augmented vector. */
-static int aug_switches(void *p, mpfr_srcptr t, mpfr_srcptr y, mpfr_ptr g)
-{
-	aug *a = p;
-
-	return a->ms->switches(a->ms->params, t, y, g);
 }
 
 static int on_sample(void *ctx, mpfr_srcptr t, mpfr_srcptr y, mpfr_srcptr f)
@@ -208,10 +132,12 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 		  ema_ref_run *r)
 {
 	ema_mp_model *m = NULL;
-		aug a;
+		ema_mp_quad q;
+	const ema_mp_system *sys;
+	int harm;
 	mpfr_ptr y = NULL;
-	mpfr_t t0, t1, tw;
-	double scale[EMA_MP_NSTATE], atol[DIM_AUG];
+	mpfr_t t0, t1, tw, Tb, u, v, tmp;
+	double scale[EMA_MP_NSTATE], atol[EMA_MP_QUAD_DIM];
 	size_t dim;
 	int rc;
 	double t_start = ema_reference_clock();
@@ -222,13 +148,10 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 	r->cap = rs->window > 0 ? (size_t)ceil(rs->window * p->sample_rate) + 2 : 0;
 	r->samp = ema_mp_vec_new(r->cap * NQ, prec);
 	r->P = ema_mp_vec_new(EMA_MP_NDOF * NH, prec);
-	memset(&a, 0, sizeof a);
-	a.harm = rs->periods > 0;
-	dim = a.harm ? DIM_AUG : EMA_MP_NSTATE;
-	mpfr_inits2(prec, t0, t1, tw, a.ta, a.tb, a.Tb, a.w1, a.ang, a.tmp, a.ev,
-		    (mpfr_ptr)0);
-	for (int h = 0; h <= NH; h++)
-		mpfr_inits2(prec, a.c[h], a.s[h], (mpfr_ptr)0);
+	memset(&q, 0, sizeof q);
+	harm = rs->periods > 0;
+	dim = harm ? EMA_MP_QUAD_DIM : EMA_MP_NSTATE;
+	mpfr_inits2(prec, t0, t1, tw, Tb, u, v, tmp, (mpfr_ptr)0);
 	y = ema_mp_vec_new(dim, prec);
 	if (!r->samp || !r->P || !y) {
 		rc = EMA_ERROR(EMA_ENOMEM, "reference: out of memory");
@@ -248,24 +171,23 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 			: scale[EMA_MP_NDOF + (i - EMA_MP_NSTATE) / (2 * NH)];
 		atol[i] = rtol * s;
 	}
-	a.m = m;
-	a.ms = ema_mp_model_system(m);
-	a.sys = (ema_mp_system){ dim, &a, aug_rhs, aug_segment, aug_next,
-				  a.ms->nswitch, a.ms->switches ? aug_switches : NULL };
 	/* T_b = theta / omega_bs of the chosen parameter set, in MPFR */
-	ema_mp_model_value(m, "T_b", a.Tb);
-	mpfr_const_pi(a.w1, MPFR_RNDN);
-	mpfr_mul_2ui(a.w1, a.w1, 1, MPFR_RNDN);
-	mpfr_div(a.w1, a.w1, a.Tb, MPFR_RNDN);
-	mpfr_set_d(a.ta, rs->t_settle, MPFR_RNDN);
-	mpfr_mul_ui(a.tb, a.Tb, (unsigned long)(rs->periods > 0 ? rs->periods : 0), MPFR_RNDN);
-	mpfr_add(a.tb, a.tb, a.ta, MPFR_RNDN);
+	ema_mp_model_value(m, "T_b", Tb);
+	sys = ema_mp_model_system(m);
+	if (harm) {
+		/* the Fourier integrals appended (ema_quad.h), window
+		 * [t_settle, t_settle + K T_b] */
+		rc = ema_mp_quad_init(&q, type, sys, prec, rs->t_settle, Tb, rs->periods);
+		if (rc)
+			goto out;
+		sys = &q.sys;
+	}
 	mpfr_set_zero(t0, 1);
 	mpfr_set_d(tw, rs->window, MPFR_RNDN);
 	mpfr_set(t1, tw, MPFR_RNDN);
-	if (a.harm && mpfr_less_p(t1, a.tb))
-		mpfr_set(t1, a.tb, MPFR_RNDN);
-	if (a.harm && rs->window <= rs->t_settle) {
+	if (harm && mpfr_less_p(t1, q.tb))
+		mpfr_set(t1, q.tb, MPFR_RNDN);
+	if (harm && rs->window <= rs->t_settle) {
 		/* harmonics only: drive in pieces [0, t_a], then period by period,
 		 * to record each period's harmonics and the state change over it
 		 * (periodicity of the steady state) */
@@ -282,12 +204,12 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 		} else {
 			r->nper = K;
 			mpfr_set_zero(pa, 1);
-			mpfr_set(pb, a.ta, MPFR_RNDN);
+			mpfr_set(pb, q.ta, MPFR_RNDN);
 		}
 		for (int k = 0; !rc && k <= K; k++) {
 			ema_mp_drive_opts o = { .t0 = pa, .t1 = pb, .h0 = 1e-6 };
 			if (mpfr_less_p(pa, pb)) {
-				rc = ema_mp_drive(type, &a.sys, &tol, &o, y, &sp);
+				rc = ema_mp_drive(type, sys, &tol, &o, y, &sp);
 				if (rc)
 					break;
 				ema_stats_add(&r->st, &sp);
@@ -298,33 +220,33 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 					int b = i < EMA_MP_NDOF ? 0 : EMA_MP_NDOF, j = i - b;
 					if (j == I_THM)
 						continue;
-					mpfr_sub(a.tmp, y + i, yprev + i, MPFR_RNDN);
+					mpfr_sub(tmp, y + i, yprev + i, MPFR_RNDN);
 					/* the free rotation (theta_s = theta_m, z_n = eta
 					 * theta_s, undamped) is a gauge: use delta_z =
 					 * z~_n - z_s - eta theta~_s and theta~_s - theta~_m */
 					if (j == I_ZN) {
-						mpfr_sub(a.ang, y + b + I_ZS, yprev + b + I_ZS, MPFR_RNDN);
-						mpfr_sub(a.tmp, a.tmp, a.ang, MPFR_RNDN);
-						mpfr_sub(a.ang, y + b + I_THS, yprev + b + I_THS, MPFR_RNDN);
-						mpfr_mul_d(a.ang, a.ang, d->eta, MPFR_RNDN);
-						mpfr_sub(a.tmp, a.tmp, a.ang, MPFR_RNDN);
+						mpfr_sub(u, y + b + I_ZS, yprev + b + I_ZS, MPFR_RNDN);
+						mpfr_sub(tmp, tmp, u, MPFR_RNDN);
+						mpfr_sub(u, y + b + I_THS, yprev + b + I_THS, MPFR_RNDN);
+						mpfr_mul_d(u, u, d->eta, MPFR_RNDN);
+						mpfr_sub(tmp, tmp, u, MPFR_RNDN);
 					} else if (j == I_THS) {
-						mpfr_sub(a.ang, y + b + I_THM, yprev + b + I_THM, MPFR_RNDN);
-						mpfr_sub(a.tmp, a.tmp, a.ang, MPFR_RNDN);
+						mpfr_sub(u, y + b + I_THM, yprev + b + I_THM, MPFR_RNDN);
+						mpfr_sub(tmp, tmp, u, MPFR_RNDN);
 					}
-					dm = fmax(dm, fabs(mpfr_get_d(a.tmp, MPFR_RNDN)) / scale[i]);
+					dm = fmax(dm, fabs(mpfr_get_d(tmp, MPFR_RNDN)) / scale[i]);
 				}
 				r->dstate[k - 1] = dm;
 				for (int ch = 0; ch < EMA_MP_NDOF; ch++)
 					for (int h = 1; h <= NH; h++) {
-						int j = EMA_MP_NSTATE + 2 * (NH * ch + h - 1);
+						size_t j = EMA_MP_NSTATE + ema_quad_index(ch, h - 1);
 						mpfr_ptr P = r->Pk + (size_t)(k - 1) * EMA_MP_NDOF * NH +
 							     NH * ch + h - 1;
-						mpfr_sub(a.ang, y + j, cprev + j, MPFR_RNDN);
-						mpfr_sub(a.ev, y + j + 1, cprev + j + 1, MPFR_RNDN);
-						mpfr_hypot(P, a.ang, a.ev, MPFR_RNDN);
+						mpfr_sub(u, y + j, cprev + j, MPFR_RNDN);
+						mpfr_sub(v, y + j + 1, cprev + j + 1, MPFR_RNDN);
+						mpfr_hypot(P, u, v, MPFR_RNDN);
 						mpfr_mul_2ui(P, P, 1, MPFR_RNDN);
-						mpfr_div(P, P, a.Tb, MPFR_RNDN);
+						mpfr_div(P, P, Tb, MPFR_RNDN);
 					}
 			}
 			for (size_t i = 0; i < dim; i++) {
@@ -332,9 +254,9 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 				mpfr_set(cprev + i, y + i, MPFR_RNDN);
 			}
 			mpfr_set(pa, pb, MPFR_RNDN);
-			mpfr_add(pb, pb, a.Tb, MPFR_RNDN);
+			mpfr_add(pb, pb, Tb, MPFR_RNDN);
 			if (k + 1 == K)
-				mpfr_set(pb, a.tb, MPFR_RNDN);
+				mpfr_set(pb, q.tb, MPFR_RNDN);
 		}
 		ema_mp_vec_free(yprev, dim);
 		ema_mp_vec_free(cprev, dim);
@@ -350,30 +272,28 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 			.sample_end = tw,
 			.on_sample = on_sample, .ctx = r
 		};
-		rc = ema_mp_drive(type, &a.sys, &tol, &o, y, &r->st);
+		rc = ema_mp_drive(type, sys, &tol, &o, y, &r->st);
 		if (rc)
 			goto out;
 	}
-	if (a.harm) {
+	if (harm) {
 		/* P_h = 2 |C + i S| / (K T_b) */
-		mpfr_mul_ui(a.tmp, a.Tb, (unsigned long)rs->periods, MPFR_RNDN);
+		mpfr_mul_ui(tmp, Tb, (unsigned long)rs->periods, MPFR_RNDN);
 		for (int ch = 0; ch < EMA_MP_NDOF; ch++)
 			for (int h = 1; h <= NH; h++) {
-				int k = EMA_MP_NSTATE + 2 * (NH * ch + h - 1);
+				size_t k = EMA_MP_NSTATE + ema_quad_index(ch, h - 1);
 				mpfr_ptr P = r->P + NH * ch + h - 1;
 				mpfr_hypot(P, y + k, y + k + 1, MPFR_RNDN);
 				mpfr_mul_2ui(P, P, 1, MPFR_RNDN);
-				mpfr_div(P, P, a.tmp, MPFR_RNDN);
+				mpfr_div(P, P, tmp, MPFR_RNDN);
 			}
 	}
 out:
 	r->wall = ema_reference_clock() - t_start;
+	ema_mp_quad_clear(&q);
 	ema_mp_model_free(m);
 	ema_mp_vec_free(y, dim);
-	mpfr_clears(t0, t1, tw, a.ta, a.tb, a.Tb, a.w1, a.ang, a.tmp, a.ev,
-		    (mpfr_ptr)0);
-	for (int h = 0; h <= NH; h++)
-		mpfr_clears(a.c[h], a.s[h], (mpfr_ptr)0);
+	mpfr_clears(t0, t1, tw, Tb, u, v, tmp, (mpfr_ptr)0);
 	return rc;
 }
 
