@@ -3,6 +3,7 @@
  * The models in reference/ include this header and nothing of solvers/; the
  * integrators in solvers/ integrate any system handed to them through it.
  * Piecewise-smooth systems and their events are described in ema_ode.h.
+ * The MPFR counterpart is ema_mp_system.h.
  */
 #ifndef EMA_SYSTEM_H
 #define EMA_SYSTEM_H

@@ -16,6 +16,9 @@
  * segment(NAN, NAN) asks the system to decide its structure from t on every
  * evaluation instead (used only by the paper's fixed-step setup).
  *
+ * The MPFR integrators have the same shape over MPFR vectors
+ * (ema_mp_ode.h) and share ema_tol, ema_stats and ema_quad_nodes with it.
+ *
  * Ownership: the driver allocates nothing the caller must free; steppers
  * are allocated by type->alloc and freed by type->free (NULL accepted).
  */
