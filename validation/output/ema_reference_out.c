@@ -14,6 +14,7 @@
 
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_model.h"	/* ema_channel_names */
 
 #define NQ EMA_REF_NQ
 #define NH EMA_REF_NH
@@ -198,9 +199,9 @@ int ema_reference_write(const ema_reference *r, const ema_params *p,
 				json_array_append_new(a2, json_string(buf));
 				json_array_append_new(a3, dg >= 0 ? json_integer(dg) : json_null());
 			}
-			json_object_set_new(je, ema_reference_channels[ch], a1);
-			json_object_set_new(jx, ema_reference_channels[ch], a2);
-			json_object_set_new(jc, ema_reference_channels[ch], a3);
+			json_object_set_new(je, ema_channel_names[ch], a1);
+			json_object_set_new(jx, ema_channel_names[ch], a2);
+			json_object_set_new(jc, ema_channel_names[ch], a3);
 		}
 	}
 	if (r->spec.periods > 0 && best->nper > 0) {
@@ -227,8 +228,8 @@ int ema_reference_write(const ema_reference *r, const ema_params *p,
 				int dd = e > 0 && v > 0 ? (int)floor(-log10(e / v)) : cap;
 				json_array_append_new(dg, json_integer(dd > cap ? cap : dd));
 			}
-			json_object_set_new(pe, ema_reference_channels[ch], rows);
-			json_object_set_new(pd, ema_reference_channels[ch], dg);
+			json_object_set_new(pe, ema_channel_names[ch], rows);
+			json_object_set_new(pd, ema_channel_names[ch], dg);
 		}
 		json_object_set_new(pp, "note", json_string(
 			"period k covers [t_settle + (k-1) T_b, t_settle + k T_b]; state_change = "

@@ -26,6 +26,7 @@
 #include <time.h>
 
 #include "ema_error.h"
+#include "ema_model.h"	/* ema_channel_names */
 #include "ema_mp_gbs.h"
 #include "ema_quad.h"
 
@@ -37,14 +38,10 @@
 #define I_THS 6
 #define I_THM 7
 
-const char *const ema_reference_channels[EMA_MP_NDOF] = {
-	"x_s", "x_n", "y_s", "y_n", "z_s", "z_n", "theta_s", "theta_m"
-};
-
 void ema_reference_quantity(int q, char *buf, size_t n)
 {
 	snprintf(buf, n, "%s%s", q < 8 ? "" : q < 16 ? "v_" : "a_",
-		 ema_reference_channels[q % 8]);
+		 ema_channel_names[q % 8]);
 }
 
 double ema_reference_clock(void)

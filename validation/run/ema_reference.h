@@ -88,7 +88,6 @@ typedef struct ema_reference {
 
 /* The name of quantity q (x_s .. theta_m, v_x_s .., a_x_s ..) into buf. */
 void ema_reference_quantity(int q, char *buf, size_t n);
-extern const char *const ema_reference_channels[EMA_MP_NDOF];
 
 /* Run both runs for p, d (the case chosen by p->fault) and certify.
  * Returns 0, EMA_ECONFIG (nothing to compute, bad precision or a check
