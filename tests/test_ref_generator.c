@@ -7,7 +7,8 @@
  * the certified bound, max |reference - check| of its quantity, of the
  * shipped 192-bit reference reference/solutions/reference-normal-samples.csv),
  * and that the files it writes read back (the CSV's first samples equal
- * the record's nearest doubles).
+ * the record's nearest doubles).  Also the MPFR case runner
+ * (validation/run/ema_mp_run.h) against the same shipped samples.
  */
 #include "ema_test.h"
 
@@ -17,6 +18,7 @@
 #include "ema_error.h"
 #include "ema_params.h"
 #include "ema_reference.h"
+#include "ema_mp_run.h"
 
 #define WINDOW 0.002
 #define MAXS 64
@@ -127,6 +129,50 @@ START_TEST(short_window)
 }
 END_TEST
 
+/* The MPFR case runner (ema_mp_run.h, `simulate --solver mpfr`): 1 ms
+ * at 64 bits, rtol 1e-14; its accelerations (frame-free) against the
+ * shipped reference within 1e-9 of each channel's largest value (measured
+ * 8.5e-11: the accelerations are about 1e-4 of the scale the tolerance
+ * controls, README of reference/solutions) and its work counters in the
+ * one ema_stats. */
+START_TEST(mp_case_run)
+{
+	ema_params p;
+	ema_derived d;
+	ema_case c;
+	static double shipped[MAXS][EMA_REF_NQ];
+	char path[4096];
+	double worst = 0;
+	int ns;
+
+	ema_params_default(&p);
+	p.t_end = 1e-3;
+	p.rtol = 1e-14;
+	ck_assert_int_eq(ema_params_derive(&p, &d), 0);
+	ck_assert_msg(ema_mp_case_run(&p, &d, 64, &c) == 0, "%s", ema_error_message());
+	ck_assert_str_eq(c.method, ema_mp_steppers[0]->name);
+	ck_assert_int_eq((int)c.ns, 26);	/* t = n / 25.6 kHz < 1 ms */
+	ck_assert(c.st.steps > 0 && c.st.rhs_evals > c.st.steps && c.st.column_max >= c.st.column_min);
+	ck_assert_int_eq(c.harm_ok, 0);
+	snprintf(path, sizeof path, "%s/reference/solutions/reference-normal-samples.csv",
+		 ema_test_src());
+	ns = read_f64(path, shipped, MAXS);
+	ck_assert(ns >= 26);
+	for (int ch = 0; ch < 8; ch++) {
+		double amax = 0, e = 0;
+		for (size_t n = 0; n < c.ns; n++) {
+			amax = fmax(amax, fabs(shipped[n][16 + ch]));
+			e = fmax(e, fabs(c.a[8 * n + ch] - shipped[n][16 + ch]));
+		}
+		worst = fmax(worst, e / amax);
+	}
+	fprintf(stderr, "mpfr case runner, 1 ms at 64 bits, rtol 1e-14: accelerations within %.3g "
+		"of their largest value of the shipped reference\n", worst);
+	ck_assert_msg(worst <= 1e-9, "accelerations off by %.17g", worst);
+	ema_case_free(&c);
+}
+END_TEST
+
 START_TEST(bad_spec)
 {
 	ema_params p;
@@ -154,6 +200,8 @@ Suite *make_suite(void)
 	TCase *tc = ema_tcase(s, "short_window", 0, 120);
 
 	tcase_add_test(tc, short_window);
+	tc = ema_tcase(s, "mp_case_run", 0, 60);
+	tcase_add_test(tc, mp_case_run);
 	tc = ema_tcase(s, "bad_spec", 1, 10);
 	tcase_add_test(tc, bad_spec);
 	return s;
