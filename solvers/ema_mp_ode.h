@@ -44,7 +44,8 @@ typedef struct ema_mp_stepper_type {
 	 * and the stepper's own statistics (columns) are counted in st,
 	 * whose steps already include it */
 	void (*accept)(void *state, ema_stats *st);
-	/* y(t) for t in the last attempt's interval, from its dense output;
+	/* y(t) for t in the interval of the last attempt, which was
+	 * accepted (before the next attempt), from its dense output;
 	 * right-hand sides it needs are counted in st->root_rhs_evals.
 	 * Returns 0 or the right-hand side's status. */
 	int (*dense)(void *state, mpfr_srcptr t, mpfr_ptr y, ema_stats *st);
