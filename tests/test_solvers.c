@@ -3,7 +3,8 @@
  * (layer 2 of STYLE.md), the PI controller and the error record.  The
  * stepper and driver contract (failed and rejected steps, reset, stops,
  * samples, divergence, underflow, switching zeros) is tests/test_steppers.c,
- * looped over every registered stepper. */
+ * looped over every registered stepper; here only rk45's own accuracy
+ * through the driver (adaptive, fixed, at a kink). */
 #include "ema_test.h"
 #include "ema_control.h"
 #include "ema_error.h"
@@ -12,6 +13,15 @@
 
 #include <float.h>
 #include <string.h>
+
+/* y1' = y2, y2' = -y1 (harmonic oscillator), y(0) = (0, 1): (sin t, cos t) */
+static int osc_rhs(void *p, double t, const double *y, double *f)
+{
+	(void)p; (void)t;
+	f[0] = y[1];
+	f[1] = -y[0];
+	return 0;
+}
 
 /* y' = y cos t, a smooth non-autonomous problem: y = exp(sin t) */
 static int rat_rhs(void *p, double t, const double *y, double *f)
@@ -101,6 +111,94 @@ START_TEST(rk45_dense_order4)
 }
 END_TEST
 
+/* rk45's own accuracy through the driver (the driver contract itself is
+ * tests/test_steppers.c): the oscillator at rtol 1e-10, fixed steps, and
+ * the kink located on its order-4 dense output */
+START_TEST(rk45_adaptive_accuracy)
+{
+	ema_system sys = { .dim = 2, .rhs = osc_rhs };
+	double atol[2] = { 1e-12, 1e-12 };
+	ema_tol tol = { 1e-10, atol };
+	ema_drive_opts o = { .t0 = 0, .t1 = 10 };
+	ema_stats st;
+	double y[2] = { 0, 1 };
+
+	ck_assert_int_eq(ema_drive(&ema_rk45_type, &sys, &tol, &o, y, &st), 0);
+	ck_assert_abs(y[0], sin(10.0), 1e-8);
+	ck_assert_abs(y[1], cos(10.0), 1e-8);
+	ck_assert(st.steps > 10 && st.rhs_evals >= 6 * st.steps);
+}
+END_TEST
+
+START_TEST(rk45_fixed_accuracy)
+{
+	ema_system sys = { .dim = 2, .rhs = osc_rhs };
+	ema_tol tol = { 1e-6, atol2 };
+	ema_drive_opts o = { .t0 = 0, .t1 = 1, .fixed = 1, .fixed_h = 1.0 / 64 };
+	ema_stats st;
+	double y[2] = { 0, 1 };
+
+	ck_assert_int_eq(ema_drive(&ema_rk45_type, &sys, &tol, &o, y, &st), 0);
+	ck_assert_int_eq((int)st.steps, 64);
+	ck_assert_int_eq((int)st.rejected, 0);
+	ck_assert_abs(y[0], sin(1.0), 1e-10);
+}
+END_TEST
+
+/* y' = 1 + 2 max(y - 1/2, 0), y(0) = 0: a kink (f only C^0 in y) when y
+ * reaches 1/2 at t* = 1/2; after it y = 1/2 + (exp(2 (t - t*)) - 1)/2. */
+static int kink_rhs(void *p, double t, const double *y, double *f)
+{
+	(void)p; (void)t;
+	f[0] = 1.0 + 2.0 * fmax(y[0] - 0.5, 0.0);
+	return 0;
+}
+static int kink_switch(void *p, double t, const double *y, double *g)
+{
+	(void)p; (void)t;
+	g[0] = y[0] - 0.5;
+	return 0;
+}
+typedef struct kink_log { double nearest; } kink_log;
+static int kink_step(void *ctx, const ema_step_view *v)
+{
+	kink_log *k = ctx;
+	if (fabs(v->t1 - 0.5) < fabs(k->nearest - 0.5))
+		k->nearest = v->t1;
+	return 0;
+}
+
+START_TEST(rk45_kink_accuracy)
+{
+	ema_system sys = { .dim = 1, .rhs = kink_rhs, .nswitch = 1,
+			   .switches = kink_switch };
+	double atol1 = 1e-12, err[2];
+	ema_tol tol = { 1e-9, &atol1 };
+	const double exact = 0.5 + 0.5 * (exp(2.0 * 1.5) - 1.0);
+
+	for (int off = 0; off < 2; off++) {
+		kink_log k = { 0 };
+		ema_drive_opts o = { .t0 = 0, .t1 = 2, .on_step = kink_step, .ctx = &k,
+				     .no_switches = off };
+		ema_stats st;
+		double y[1] = { 0 };
+		ck_assert_int_eq(ema_drive(&ema_rk45_type, &sys, &tol, &o, y, &st), 0);
+		err[off] = fabs(y[0] - exact) / exact;
+		if (!off) {
+			ck_assert_int_eq((int)st.crossings, 1);
+			/* a step boundary on t*, to the accuracy of the dense
+			 * output of the step that straddled it (about h^5 y'') */
+			ck_assert_abs(k.nearest, 0.5, 1e-8);
+		} else {
+			ck_assert_int_eq((int)st.crossings, 0);
+		}
+	}
+	/* stepping onto the kink restores the accuracy the tolerance asks for */
+	ck_assert_msg(err[0] <= 10 * tol.rtol, "error with the zero located %.3g", err[0]);
+	ck_assert_msg(err[0] < err[1], "located %.3g, not located %.3g", err[0], err[1]);
+}
+END_TEST
+
 START_TEST(pi_controller)
 {
 	ema_control_pi c;
@@ -140,6 +238,9 @@ Suite *make_suite(void)
 
 	tcase_add_test(tc, rk45_order5);
 	tcase_add_test(tc, rk45_dense_order4);
+	tcase_add_test(tc, rk45_adaptive_accuracy);
+	tcase_add_test(tc, rk45_fixed_accuracy);
+	tcase_add_test(tc, rk45_kink_accuracy);
 	tc = ema_tcase(s, "driver", 1, 30);
 	tc = ema_tcase(s, "control", 1, 10);
 	tcase_add_test(tc, pi_controller);
