@@ -81,7 +81,7 @@ static int fixed_mp(const ema_mp_system *sys, mpfr_prec_t prec, const double *y0
 		    double t0, double t1, unsigned long N, double *y)
 {
 	ema_mp_gbs *w = NULL;
-	ema_mp_stats st;
+	ema_stats st;
 	size_t n = sys->dim;
 	mpfr_ptr a = ema_mp_vec_new(n, prec), b = ema_mp_vec_new(n, prec);
 	mpfr_t t, h;
