@@ -1,0 +1,325 @@
+/* ema_params_ini.c - reading parameters: one value checked against its row
+ * of the table (ema_params.c), the INI file (inih) and the
+ * "section.key=value" overrides (ema_params.h).
+ *
+ * The INI file is read with inih's ini_parse_stream() through a reader
+ * that counts lines, because the Debian build of inih passes no line
+ * number to the handler; inih counts one line per reader call, so the
+ * count is the line inih itself reports.
+ */
+#include "ema_params_table.h"
+#include "ema_error.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- origins -------------------------------------------------------- */
+
+static int origin_slot(ema_params *p, const char *origin)
+{
+	int k;
+
+	for (k = 0; k < p->norigins; k++)
+		if (strncmp(p->origins[k], origin, EMA_ORIGIN_LEN - 1) == 0)
+			return k;
+	if (p->norigins < EMA_ORIGIN_MAX)
+		k = p->norigins++;
+	else
+		k = EMA_ORIGIN_MAX - 1;		/* full: reuse the last slot */
+	snprintf(p->origins[k], EMA_ORIGIN_LEN, "%s", origin);
+	return k;
+}
+
+/* ---- parsing one value ---------------------------------------------- */
+
+/* "origin:line: [section] key = value unit: " into buf. */
+static void lead_in(char *buf, size_t n, const char *origin, int line,
+		    const char *section, const char *key, const char *value,
+		    const char *unit)
+{
+	if (line > 0)
+		snprintf(buf, n, "%s:%d: [%s] %s = %s%s%s: ", origin, line, section,
+			 key, value, *unit ? " " : "", unit);
+	else
+		snprintf(buf, n, "%s: [%s] %s = %s%s%s: ", origin, section, key,
+			 value, *unit ? " " : "", unit);
+}
+
+static int in_range(const param_row *r, double v)
+{
+	if (r->lo_open ? !(v > r->lo) : !(v >= r->lo))
+		return 0;
+	if (r->hi_open ? !(v < r->hi) : !(v <= r->hi))
+		return 0;
+	return 1;
+}
+
+/* Set entry i of p from text.  Errors name origin:line, key, value, range
+ * and unit. */
+static int set_value(ema_params *p, size_t i, const char *value,
+		     const char *origin, int line)
+{
+	const param_row *r = &ema_param_rows[i];
+	char lead[EMA_ORIGIN_LEN + 512], range[256];
+	enum ema_provenance prov = EMA_PROV_USER;
+	int is_auto = 0;
+
+	lead_in(lead, sizeof lead, origin, line, r->pub.section, r->pub.key,
+		value, r->pub.unit);
+	ema_param_range(i, range, sizeof range);
+
+	if (r->kind == EMA_KIND_TEXT) {
+		int k;
+		if (r->text == TEXT_ERRATUM && strcmp(value, "auto") == 0) {
+			p->is_auto[i] = 1;
+			p->prov[i] = EMA_PROV_DERIVED;
+			ema_params_resolve_errata(p);
+			goto record;
+		}
+		for (k = 0; r->names[k]; k++)
+			if (strcmp(value, r->names[k]) == 0)
+				break;
+		if (!r->names[k])
+			return EMA_ERROR(EMA_ECONFIG, "%smust be %s", lead, range);
+		if (r->text == TEXT_STRING) {
+			snprintf((char *)p + r->offset, sizeof p->method, "%s", value);
+			if (k == (int)r->def)
+				prov = r->pub.prov;
+		} else if (r->text == TEXT_ERRATUM) {
+			int_put(p, r, k);		/* printed = 0, fixed = 1 */
+		} else {
+			int_put(p, r, k);
+			if (k == (int)r->def)
+				prov = r->pub.prov;
+		}
+		if (r->offset == OFF(profile))
+			ema_params_resolve_errata(p);
+	} else if (r->kind == EMA_KIND_INTEGER) {
+		char *end;
+		long v;
+		errno = 0;
+		v = strtol(value, &end, 10);
+		if (end == value || *end != '\0')
+			return EMA_ERROR(EMA_ECONFIG, "%snot an integer; must be %s",
+					 lead, range);
+		if (errno == ERANGE || v < (long)r->lo || v > (long)r->hi)
+			return EMA_ERROR(EMA_ECONFIG, "%smust be %s", lead, range);
+		int_put(p, r, (int)v);
+		if (v == (long)r->def)
+			prov = r->pub.prov;
+	} else {
+		char *end;
+		double v;
+		if (r->kind == EMA_KIND_AUTO && strcmp(value, "auto") == 0) {
+			*dbl_at(p, r) = NAN;
+			is_auto = 1;
+			prov = EMA_PROV_DERIVED;
+		} else {
+			v = strtod(value, &end);
+			if (end == value || *end != '\0')
+				return EMA_ERROR(EMA_ECONFIG,
+						 "%snot a number; must be in %s",
+						 lead, range);
+			if (isnan(v))
+				return EMA_ERROR(EMA_ECONFIG,
+						 "%sNaN is not allowed; must be in %s",
+						 lead, range);
+			if (isinf(v) && !(r->offset == OFF(h_f) && v > 0))
+				return EMA_ERROR(EMA_ECONFIG,
+						 "%smust be finite and in %s",
+						 lead, range);
+			if (!in_range(r, v))
+				return EMA_ERROR(EMA_ECONFIG, "%smust be in %s",
+						 lead, range);
+			*dbl_at(p, r) = v;
+			/* equal to the default: keep the default provenance */
+			if (r->kind == EMA_KIND_NUMBER && v == r->def)
+				prov = r->pub.prov;
+		}
+	}
+	p->is_auto[i] = (unsigned char)is_auto;
+	p->prov[i] = (unsigned char)prov;
+record:
+	p->origin_of[i] = (signed char)origin_slot(p, origin);
+	p->origin_line[i] = line;
+	return EMA_OK;
+}
+
+/* Find "section"/"key"; errors name the unknown part. */
+static int lookup(const char *section, const char *key, const char *value,
+		  const char *origin, int line, size_t *out)
+{
+	char at[EMA_ORIGIN_LEN + 32];
+	size_t i;
+	int section_known = 0;
+
+	if (line > 0)
+		snprintf(at, sizeof at, "%s:%d", origin, line);
+	else
+		snprintf(at, sizeof at, "%s", origin);
+	for (i = 0; i < NROWS; i++) {
+		if (strcmp(ema_param_rows[i].pub.section, section) != 0)
+			continue;
+		section_known = 1;
+		if (strcmp(ema_param_rows[i].pub.key, key) == 0) {
+			*out = i;
+			return EMA_OK;
+		}
+	}
+	if (!*section)
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s: %s = %s: key outside any [section]",
+				 at, key, value);
+	if (!section_known)
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s: [%s] %s = %s: unknown section [%s] (known: "
+				 "model, geometry, inertia, stiffness, material, "
+				 "operation, spall, errata, simulation, solver)",
+				 at, section, key, value, section);
+	{
+		char known[512];
+		size_t len = 0;
+		known[0] = '\0';
+		for (i = 0; i < NROWS && len < sizeof known; i++)
+			if (strcmp(ema_param_rows[i].pub.section, section) == 0)
+				len += (size_t)snprintf(known + len, sizeof known - len,
+							"%s%s", len ? ", " : "",
+							ema_param_rows[i].pub.key);
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s: [%s] %s = %s: unknown key %s in [%s] (known: %s)",
+				 at, section, key, value, key, section, known);
+	}
+}
+
+/* ---- INI loading ---------------------------------------------------- */
+
+typedef struct load_ctx {
+	FILE *f;
+	int line;		/* lines read so far = inih's line number */
+	const char *path;
+	ema_params *p;
+	int failed;		/* an error is recorded; ignore the rest */
+	int seen[EMA_PARAM_MAX];	/* line where entry i was set, 0 = not */
+} load_ctx;
+
+static char *counting_reader(char *str, int num, void *stream)
+{
+	load_ctx *c = stream;
+	char *s = fgets(str, num, c->f);
+
+	if (s)
+		c->line++;
+	return s;
+}
+
+static int ini_handler_fn(void *user, const char *section, const char *name,
+			  const char *value)
+{
+	load_ctx *c = user;
+	size_t i;
+
+	if (c->failed)
+		return 1;
+	if (lookup(section, name, value, c->path, c->line, &i) != EMA_OK) {
+		c->failed = 1;
+		return 0;
+	}
+	if (c->seen[i]) {
+		EMA_ERROR(EMA_ECONFIG,
+			  "%s:%d: [%s] %s = %s: duplicate key (already set on line %d)",
+			  c->path, c->line, section, name, value, c->seen[i]);
+		c->failed = 1;
+		return 0;
+	}
+	c->seen[i] = c->line;
+	if (set_value(c->p, i, value, c->path, c->line) != EMA_OK) {
+		c->failed = 1;
+		return 0;
+	}
+	return 1;
+}
+
+int ema_params_load(ema_params *p, const char *path)
+{
+	load_ctx c;
+	ema_params tmp = *p;
+	int rc;
+
+	memset(&c, 0, sizeof c);
+	c.path = path;
+	c.p = &tmp;
+	c.f = fopen(path, "r");
+	if (!c.f)
+		return EMA_ERROR(EMA_EIO, "cannot read configuration file %s: %s",
+				 path, strerror(errno));
+	rc = ini_parse_stream(counting_reader, &c, ini_handler_fn, &c);
+	fclose(c.f);
+	if (c.failed)
+		return EMA_ECONFIG;
+	if (rc > 0)
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s:%d: syntax error: expected [section] or key = value",
+				 path, rc);
+	if (rc != 0)
+		return EMA_ERROR(rc == -2 ? EMA_ENOMEM : EMA_EIO,
+				 "%s: inih could not parse the file (%d)", path, rc);
+	*p = tmp;
+	return EMA_OK;
+}
+
+/* Strip leading and trailing blanks of s in place. */
+static char *strip(char *s)
+{
+	char *e;
+
+	while (*s == ' ' || *s == '\t')
+		s++;
+	e = s + strlen(s);
+	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' ||
+			 e[-1] == '\r'))
+		*--e = '\0';
+	return s;
+}
+
+int ema_params_set(ema_params *p, const char *assignment, const char *origin)
+{
+	char buf[1024];
+	char *eq, *dot, *name, *value;
+	size_t i;
+	int rc;
+
+	if (!origin)
+		origin = "--set";
+	if (strlen(assignment) >= sizeof buf)
+		return EMA_ERROR(EMA_ECONFIG, "%s: '%.64s...': assignment too long",
+				 origin, assignment);
+	strcpy(buf, assignment);
+	eq = strchr(buf, '=');
+	if (!eq)
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s: '%s': expected section.key=value (no '=')",
+				 origin, assignment);
+	*eq = '\0';
+	name = strip(buf);
+	value = strip(eq + 1);
+	dot = strchr(name, '.');
+	if (!dot || dot == name || !dot[1])
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s: '%s': expected section.key=value (key '%s' has no "
+				 "section)", origin, assignment, name);
+	*dot = '\0';
+	rc = lookup(strip(name), strip(dot + 1), value, origin, 0, &i);
+	if (rc != EMA_OK)
+		return rc;
+	{
+		ema_params tmp = *p;
+		rc = set_value(&tmp, i, value, origin, 0);
+		if (rc == EMA_OK)
+			*p = tmp;
+	}
+	return rc;
+}
