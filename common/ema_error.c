@@ -1,5 +1,6 @@
 /* ema_error.c - the error record of ema_error.h. */
 #include "ema_error.h"
+#include "ema_gsl.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -65,4 +66,11 @@ int ema_exit_code(int status)
 	case EMA_ECONFIG: case EMA_EINPUT: case EMA_EIO: return 2;
 	default: return 1;
 	}
+}
+
+/* Library code never aborts: GSL's abort()ing default handler is replaced
+ * when the library is loaded (ema_gsl.h). */
+__attribute__((constructor)) static void ema_error_init(void)
+{
+	ema_gsl_install();
 }

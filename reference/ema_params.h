@@ -25,7 +25,13 @@
 #define EMA_PARAM_MAX 64
 /* Distinct origins (files, "--set") remembered for messages. */
 #define EMA_ORIGIN_MAX 8
-#define EMA_ORIGIN_LEN 256
+#define EMA_ORIGIN_LEN 1024
+/* Longest line of a configuration file (characters before the '\n'): the
+ * Debian build of inih reads lines into a buffer of INI_MAX_LINE = 200
+ * bytes, line end and NUL included.  A longer line is an error. */
+#define EMA_INI_MAX_LINE 198
+/* Largest configuration file read, bytes. */
+#define EMA_CONFIG_MAX_BYTES (4 << 20)
 
 enum ema_provenance {
 	EMA_PROV_PAPER,		/* the paper (Table 1 or text) */

@@ -212,6 +212,11 @@ int ema_params_derive(ema_params *p, ema_derived *d)
 	x.ph_impact_end = fmod_pos(x.ph_impact + x.omega_bs * p->t_f, theta);
 	x.ph_spall_out = fmod_pos(x.s_f + x.span_f / 2, theta);
 
+	/* every derived quantity finite, magnitudes physical, a run within
+	 * the allocation bounds (ema_params_bounds.c) */
+	if ((rc = ema_params_check_derived(p, &x)) != EMA_OK)
+		return rc;
+
 	/* success: resolve the auto entries in p */
 	if (p->is_auto[idx("geometry.ball_spacing_angle")])
 		p->theta = theta;

@@ -2,20 +2,24 @@
  * of the table (ema_params.c), the INI file (inih) and the
  * "section.key=value" overrides (ema_params.h).
  *
- * The INI file is read with inih's ini_parse_stream() through a reader
- * that counts lines, because the Debian build of inih passes no line
- * number to the handler; inih counts one line per reader call, so the
- * count is the line inih itself reports.
+ * The INI file is read whole and checked line by line first
+ * (ema_ini_text.c: line length within inih's buffer, no NUL, CR, BOM,
+ * indented continuation or repeated section), then given to inih's
+ * ini_parse_stream() one line per reader call, because the Debian build
+ * of inih passes no line number to the handler; the reader counts the
+ * lines, which is the line inih itself reports.
  */
 #include "ema_params_table.h"
 #include "ema_error.h"
 
 #include <errno.h>
+#include <float.h>
 #include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 /* ---- origins -------------------------------------------------------- */
 
@@ -47,6 +51,18 @@ static void lead_in(char *buf, size_t n, const char *origin, int line,
 	else
 		snprintf(buf, n, "%s: [%s] %s = %s%s%s: ", origin, section, key,
 			 value, *unit ? " " : "", unit);
+}
+
+/* A decimal number as written in a configuration ("-1.5e-3", "inf",
+ * "nan"), not the hexadecimal floats strtod() also reads ("0x1p3"). */
+static int decimal_text(const char *s)
+{
+	if (*s == '+' || *s == '-')
+		s++;
+	if (strcasecmp(s, "inf") == 0 || strcasecmp(s, "infinity") == 0 ||
+	    strcasecmp(s, "nan") == 0)
+		return 1;
+	return s[strspn(s, "0123456789.eE+-")] == '\0';
 }
 
 static int in_range(const param_row *r, double v)
@@ -119,11 +135,22 @@ static int set_value(ema_params *p, size_t i, const char *value,
 			is_auto = 1;
 			prov = EMA_PROV_DERIVED;
 		} else {
+			errno = 0;
 			v = strtod(value, &end);
-			if (end == value || *end != '\0')
+			if (end == value || *end != '\0' || !decimal_text(value))
 				return EMA_ERROR(EMA_ECONFIG,
-						 "%snot a number; must be in %s",
+						 "%snot a number (a decimal one); must be in %s",
 						 lead, range);
+			if (errno == ERANGE && isfinite(v))
+				return EMA_ERROR(EMA_ECONFIG,
+						 "%sbelow the smallest normal double "
+						 "(%.3g); must be in %s", lead, DBL_MIN,
+						 range);
+			if (errno == ERANGE)
+				return EMA_ERROR(EMA_ECONFIG,
+						 "%soverflows a double (largest %.17g); "
+						 "must be finite and in %s", lead,
+						 DBL_MAX, range);
 			if (isnan(v))
 				return EMA_ERROR(EMA_ECONFIG,
 						 "%sNaN is not allowed; must be in %s",
@@ -198,7 +225,7 @@ static int lookup(const char *section, const char *key, const char *value,
 /* ---- INI loading ---------------------------------------------------- */
 
 typedef struct load_ctx {
-	FILE *f;
+	const char *text, *end;	/* the checked file (ema_ini_text_read) */
 	int line;		/* lines read so far = inih's line number */
 	const char *path;
 	ema_params *p;
@@ -206,14 +233,26 @@ typedef struct load_ctx {
 	int seen[EMA_PARAM_MAX];	/* line where entry i was set, 0 = not */
 } load_ctx;
 
+/* One physical line per call: ema_ini_text_read() has made sure that
+ * every line fits inih's buffer, so inih never splits one and its line
+ * count is the file's. */
 static char *counting_reader(char *str, int num, void *stream)
 {
 	load_ctx *c = stream;
-	char *s = fgets(str, num, c->f);
+	const char *nl;
+	size_t n;
 
-	if (s)
-		c->line++;
-	return s;
+	if (c->text >= c->end || num < 2)
+		return NULL;
+	nl = memchr(c->text, '\n', (size_t)(c->end - c->text));
+	n = nl ? (size_t)(nl - c->text) + 1 : (size_t)(c->end - c->text);
+	if (n > (size_t)num - 1)
+		n = (size_t)num - 1;	/* not reached: lines are checked */
+	memcpy(str, c->text, n);
+	str[n] = '\0';
+	c->text += n;
+	c->line++;
+	return str;
 }
 
 static int ini_handler_fn(void *user, const char *section, const char *name,
@@ -247,17 +286,19 @@ int ema_params_load(ema_params *p, const char *path)
 {
 	load_ctx c;
 	ema_params tmp = *p;
+	char *text;
+	size_t len;
 	int rc;
 
 	memset(&c, 0, sizeof c);
 	c.path = path;
 	c.p = &tmp;
-	c.f = fopen(path, "r");
-	if (!c.f)
-		return EMA_ERROR(EMA_EIO, "cannot read configuration file %s: %s",
-				 path, strerror(errno));
+	if ((rc = ema_ini_text_read(path, &text, &len)) != EMA_OK)
+		return rc;
+	c.text = text;
+	c.end = text + len;
 	rc = ini_parse_stream(counting_reader, &c, ini_handler_fn, &c);
-	fclose(c.f);
+	free(text);
 	if (c.failed)
 		return EMA_ECONFIG;
 	if (rc > 0)

@@ -58,6 +58,19 @@ static inline void int_put(ema_params *p, const param_row *r, int v)
 	memcpy((char *)p + r->offset, &v, sizeof v);
 }
 
+/* Read the configuration file path whole into *text (malloc'ed,
+ * NUL-terminated, *len bytes) after checking every line: at most
+ * EMA_INI_MAX_LINE characters, no NUL byte, CR or leading BOM, no
+ * indented (continuation) line, section headers "[name]" with at most a
+ * comment after them and no section twice.  EMA_ECONFIG naming
+ * file:line, or EMA_EIO (ema_ini_text.c). */
+int ema_ini_text_read(const char *path, char **text, size_t *len);
+
+/* The checks of a derived set (ema_params_bounds.c): every quantity
+ * finite, the preload deflection below the ball diameter, the samples and
+ * fixed steps of a run within ema_limits.h.  EMA_ECONFIG naming the keys. */
+int ema_params_check_derived(const ema_params *p, const ema_derived *d);
+
 /* Errata follow the profile where the user did not set them. */
 void ema_params_resolve_errata(ema_params *p);
 

@@ -40,6 +40,7 @@
 
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_limits.h"
 #include "ema_mp_gbs.h"
 #include "ema_mp_model.h"
 #include "ema_params.h"
@@ -235,7 +236,10 @@ static int do_run(const ema_params *p, const ema_derived *d, const run_spec *rs,
 	memset(r, 0, sizeof *r);
 	r->prec = prec;
 	r->rtol = rtol;
-	r->cap = rs->window > 0 ? (size_t)ceil(rs->window * p->sample_rate) + 2 : 0;
+	/* bounded before the cast (ema_limits.h) */
+	if (rs->window > 0 &&
+	    (rc = ema_sample_count(rs->window, p->sample_rate, "reference", &r->cap)))
+		return rc;
 	r->samp = ema_mp_vec_new(r->cap * NQ, prec);
 	r->P = ema_mp_vec_new(EMA_MP_NDOF * NH, prec);
 	memset(&a, 0, sizeof a);

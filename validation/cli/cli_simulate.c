@@ -9,6 +9,7 @@
  * certified ones come from `emaref reference`. */
 #include "cli.h"
 #include "ema_error.h"
+#include "ema_limits.h"
 #include "ema_mp_gbs.h"
 #include "ema_mp_model.h"
 #include "ema_results.h"
@@ -91,7 +92,10 @@ static int simulate_mp(const ema_params *p, const ema_derived *d, long bits, ema
 	c->rtol = p->rtol;
 	c->t_end = p->t_end;
 	s.c = c;
-	s.cap = (size_t)ceil(p->t_end * p->sample_rate) + 2;
+	if ((rc = ema_sample_count(p->t_end, p->sample_rate, "simulate", &s.cap))) {
+		c->status = rc;		/* bounded before the cast (ema_limits.h) */
+		return rc;
+	}
 	c->t = malloc(s.cap * sizeof(double));
 	c->q = malloc(s.cap * EMA_NDOF * sizeof(double));
 	c->v = malloc(s.cap * EMA_NDOF * sizeof(double));

@@ -87,6 +87,7 @@
 #include "ema_run.h"
 #include "ema_error.h"
 #include "ema_harm.h"
+#include "ema_limits.h"
 
 #include <float.h>
 #include <math.h>
@@ -484,7 +485,9 @@ int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c)
 	sys = ema_model_system(m);
 
 	if (o->keep_samples) {
-		size_t n = (size_t)ceil(c->t_end * p->sample_rate) + 2;
+		size_t n;	/* bounded before the cast (ema_limits.h) */
+		if ((rc = ema_sample_count(c->t_end, p->sample_rate, "run", &n)))
+			goto fail;
 		c->t = malloc(n * sizeof(double));
 		c->q = malloc(n * 8 * sizeof(double));
 		c->v = malloc(n * 8 * sizeof(double));

@@ -32,6 +32,7 @@
 #include "ema_doc.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_limits.h"
 #include "ema_model.h"
 #include "ema_mp_gbs.h"
 #include "ema_mp_model.h"
@@ -545,12 +546,14 @@ static int run_rk8pd(const ema_params *p, double t_end, const char *csv, unsigne
 	gsl_error_handler_t *old = gsl_set_error_handler_off();
 	/* GSL has no starting-step estimate: it adapts from 1 us */
 	double y[EMA_NSTATE], f[EMA_NSTATE], sc[EMA_NSTATE], t = 0, h = 1e-6, t0;
-	const size_t ns = (size_t)ceil(t_end * p->sample_rate);
-	double *a = malloc((ns + 1) * EMA_NDOF * sizeof *a);
-	size_t k = 0;
+	size_t ns = 0, k = 0;	/* bounded before the cast (ema_limits.h) */
+	int rc = ema_sample_count(t_end, p->sample_rate, "GSL rk8pd", &ns);
+	double *a = rc ? NULL : malloc((ns + 1) * EMA_NDOF * sizeof *a);
 	FILE *fp = NULL;
-	int rc;
 
+	ns -= ns >= 2 ? 2 : ns;		/* ceil(t_end * rate), as before */
+	if (rc)
+		goto out;
 	if (!s || !e || !a) {
 		rc = EMA_ERROR(EMA_ENOMEM, "GSL rk8pd: cannot allocate the stepper");
 		goto out;
