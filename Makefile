@@ -4,6 +4,7 @@
 #   make check      the Check suite (every tests/test_*.c)
 #   make memcheck   the memcheck-tagged subset of every test under Valgrind
 #   make sanitize   the suite built with ASan + UBSan
+#   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
@@ -46,7 +47,7 @@ TEST_BIN = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIB      = $(BUILD)/libemaref.a
 PROG     = $(BUILD)/emaref
 
-.PHONY: all vectorcheck check memcheck sanitize bench report install uninstall clean
+.PHONY: all vectorcheck check memcheck sanitize fuzz fuzz-lib fuzz-build fuzz-replay bench report install uninstall clean
 .SECONDARY:
 
 all: $(PROG) $(LIB)
@@ -93,6 +94,57 @@ memcheck: $(PROG) $(TEST_BIN)
 sanitize:
 	$(MAKE) BUILD=build-san OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" check
 
+# libFuzzer harnesses (tests/fuzz/fuzz_<name>.c, README "Fuzzing"): the
+# library rebuilt with clang, ASan, UBSan and fuzzer instrumentation in
+# $(FUZZ_BUILD); `make fuzz` runs each harness for FUZZ_SECONDS on a work
+# corpus seeded from tests/fuzz/corpus/<name> (new inputs stay in
+# $(FUZZ_BUILD)/corpus), after replaying tests/fuzz/crashes/<name>.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all \
+	-fno-omit-frame-pointer
+FUZZ_OPT      = -O1 -g $(FUZZ_SAN)
+FUZZ_NAMES    = $(patsubst tests/fuzz/fuzz_%.c,%,$(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_BIN      = $(FUZZ_NAMES:%=$(FUZZ_BUILD)/fuzz_%)
+FUZZ_FLAGS   ?= -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
+
+# (the sub-make rebuilds what changed; the harnesses are relinked each time)
+fuzz-lib:
+	$(MAKE) BUILD=$(FUZZ_BUILD)/lib CC=$(FUZZ_CC) WERROR= \
+		OPT="$(FUZZ_OPT) -fsanitize=fuzzer-no-link" $(FUZZ_BUILD)/lib/libemaref.a
+
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_common.h fuzz-lib
+	$(FUZZ_CC) $(subst $(OPT),$(FUZZ_OPT),$(CFLAGS_ALL)) -fsanitize=fuzzer -Itests/fuzz \
+		-o $@ $< $(FUZZ_BUILD)/lib/libemaref.a $(LIBS_ALL)
+
+fuzz-build: $(FUZZ_BIN)
+
+# every crash input found so far, once each (regression; also in check's
+# test_fuzz_replay without sanitizers)
+fuzz-replay: $(FUZZ_BIN)
+	@for n in $(FUZZ_NAMES); do \
+		set -- tests/fuzz/crashes/$$n/*; [ -e "$$1" ] || continue; \
+		echo "== replay $$n ($$# inputs)"; \
+		EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n "$$@" >/dev/null 2>&1 || \
+		{ EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n "$$@" 2>&1 | tail -30; exit 1; }; \
+	done
+
+fuzz: fuzz-replay
+	@mkdir -p $(FUZZ_BUILD)/artifacts
+	@for n in $(FUZZ_NAMES); do \
+		mkdir -p $(FUZZ_BUILD)/corpus/$$n; \
+		echo "== fuzz $$n for $(FUZZ_SECONDS) s"; \
+		EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n $(FUZZ_FLAGS) \
+			-max_total_time=$(FUZZ_SECONDS) \
+			-artifact_prefix=$(FUZZ_BUILD)/artifacts/$$n- \
+			$(FUZZ_BUILD)/corpus/$$n tests/fuzz/corpus/$$n \
+			> $(FUZZ_BUILD)/fuzz-$$n.log 2>&1; rc=$$?; \
+		grep -E 'stat::number_of_executed_units|Done [0-9]+ runs|SUMMARY|Test unit written' \
+			$(FUZZ_BUILD)/fuzz-$$n.log; \
+		test $$rc = 0 || { tail -40 $(FUZZ_BUILD)/fuzz-$$n.log; exit 1; }; \
+	done
+
 # The benchmark links the two third-party integrators it compares against
 # (Debian's libsundials-dev ships no pkg-config file).
 BENCH_LIBS = -lsundials_arkode -lsundials_nvecserial
@@ -125,4 +177,4 @@ uninstall:
 		$(DESTDIR)$(PREFIX)/share/emaref
 
 clean:
-	rm -rf $(BUILD) build-san
+	rm -rf $(BUILD) build-san $(FUZZ_BUILD)

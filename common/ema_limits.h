@@ -18,6 +18,9 @@
 /* Steps of a fixed-step run (solver.method = rk45-fixed): t_end /
  * fixed_step is bounded so that a tiny step is refused up front. */
 #define EMA_MAX_FIXED_STEPS 1e8
+/* Balls in the loaded arc (2 pi loaded_turns / ball_spacing_angle): the
+ * model allocates and loops over every one (the paper's case has 119). */
+#define EMA_MAX_BALLS 1e5
 
 /* The sample bound in force (EMAREF_MAX_SAMPLES or the default). */
 double ema_max_samples(void);

@@ -179,12 +179,18 @@ int ema_ini_text_read(const char *path, char **text, size_t *len)
 				 "regular file", path,
 				 S_ISDIR(st.st_mode) ? "a directory" : "a device or pipe");
 	}
-	buf = malloc(EMA_CONFIG_MAX_BYTES + 2);
+	if (st.st_size > EMA_CONFIG_MAX_BYTES) {
+		fclose(f);
+		return EMA_ERROR(EMA_ECONFIG, "configuration file %s is over the "
+				 "limit of %d bytes", path, EMA_CONFIG_MAX_BYTES);
+	}
+	/* the size from fstat, one byte more to notice a file that grew */
+	buf = malloc((size_t)st.st_size + 2);
 	if (!buf) {
 		fclose(f);
 		return EMA_ERROR(EMA_ENOMEM, "reading %s: out of memory", path);
 	}
-	n = fread(buf, 1, EMA_CONFIG_MAX_BYTES + 1, f);
+	n = fread(buf, 1, (size_t)st.st_size + 1, f);
 	if (ferror(f)) {
 		int e = errno;
 		fclose(f);
@@ -193,10 +199,10 @@ int ema_ini_text_read(const char *path, char **text, size_t *len)
 				 path, strerror(e));
 	}
 	fclose(f);
-	if (n > EMA_CONFIG_MAX_BYTES) {
+	if (n > (size_t)st.st_size) {
 		free(buf);
-		return EMA_ERROR(EMA_ECONFIG, "configuration file %s is over the "
-				 "limit of %d bytes", path, EMA_CONFIG_MAX_BYTES);
+		return EMA_ERROR(EMA_EIO, "configuration file %s changed while it "
+				 "was read", path);
 	}
 	buf[n] = '\0';
 	sections = malloc(MAX_SECTIONS * sizeof *sections);

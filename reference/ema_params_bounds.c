@@ -13,6 +13,9 @@
  *    ball diameter: a contact that compresses a ball by more than its
  *    size is outside Hertz theory (and the equilibrium of §9 would be a
  *    singular Newton system);
+ *  - the balls in the loaded arc, n_loaded, within EMA_MAX_BALLS (the
+ *    model allocates and loops over each; a cast of 1e181 to int is
+ *    undefined behaviour - found by tests/fuzz/fuzz_simulate.c);
  *  - the samples a run stores, t_end * sample_rate, and for rk45-fixed the
  *    steps t_end / fixed_step, must be within the bounds of ema_limits.h.
  * All are EMA_ECONFIG (exit 2).
@@ -164,6 +167,17 @@ int ema_params_check_derived(const ema_params *p, const ema_derived *d)
 				 "%sthe derived quantity %s = %g %s is not finite "
 				 "(overflow in MODEL_SPEC §3/§8); it is computed from %s",
 				 at, key, v, ema_derived_unit(i), keys);
+	}
+	if (!(d->n_loaded <= EMA_MAX_BALLS)) {
+		static const char *const list[DEPS_MAX] = { "geometry.loaded_turns",
+			THETA };
+		where_first(p, list, at, sizeof at);
+		name_keys(p, list, keys, sizeof keys);
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%sn_loaded = 2 pi geometry.loaded_turns / theta = %g "
+				 "balls in the loaded arc, over the limit of %g balls the "
+				 "model holds; check %s", at, d->n_loaded, EMA_MAX_BALLS,
+				 keys);
 	}
 	if (!(d->delta_p < p->d_b)) {
 		static const char *const list[DEPS_MAX] = { "stiffness.hertz",

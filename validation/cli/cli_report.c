@@ -1,5 +1,6 @@
 /* cli_report.c - `emaref report`: the paper-case validation report. */
 #include "cli.h"
+#include "ema_io.h"
 #include "ema_error.h"
 #include "ema_report.h"
 
@@ -63,6 +64,8 @@ int cli_report(int argc, char **argv)
 		}
 	}
 	if ((rc = cli_config_load(&cfg, &p, &d)))
+		return cli_fail("report", rc);
+	if ((rc = ema_out_dir_check(o.out)))	/* before the computation */
 		return cli_fail("report", rc);
 	if ((rc = ema_report_run(&p, &o)))
 		return cli_fail("report", rc);

@@ -9,6 +9,7 @@
  * certified ones come from `emaref reference`. */
 #include "cli.h"
 #include "ema_error.h"
+#include "ema_io.h"
 #include "ema_limits.h"
 #include "ema_mp_gbs.h"
 #include "ema_mp_model.h"
@@ -227,6 +228,8 @@ int cli_simulate(int argc, char **argv)
 		return cli_usage_error("simulate", "unknown argument '%s' (see --help)", argv[i]);
 	}
 	if ((rc = cli_config_load(&cfg, &p, &d)))
+		return cli_fail("simulate", rc);
+	if ((rc = ema_out_dir_check(out)))	/* before the computation */
 		return cli_fail("simulate", rc);
 	o.keep_samples = 1;
 	o.harmonics = 1;

@@ -2,6 +2,7 @@
  * Exit 0: every asserted check passed; 1: a check failed or a run failed;
  * 2: usage error or unreadable reference. */
 #include "cli.h"
+#include "ema_io.h"
 #include "ema_error.h"
 #include "ema_verify.h"
 
@@ -63,6 +64,8 @@ int cli_verify(int argc, char **argv)
 	}
 	if (!quiet && isatty(STDERR_FILENO))
 		o.progress = progress;
+	if ((rc = ema_out_dir_check(o.out)))	/* before the computation */
+		return cli_fail("verify", rc);
 	rc = ema_verify_run(&o, &s);
 	if (rc)
 		return cli_fail("verify", rc);

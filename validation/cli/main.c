@@ -1,5 +1,6 @@
 /* main.c - the emaref program: one command, several subcommands. */
 #include "cli.h"
+#include "ema_io.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -38,6 +39,8 @@ int main(int argc, char **argv)
 		usage(stdout);
 		return 0;
 	}
+	/* an interrupted run leaves no output temporaries (ema_io.h) */
+	ema_out_cleanup_on_signal();
 	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
 		if (!strcmp(argv[1], commands[i].name))
 			return commands[i].fn(argc - 1, argv + 1);

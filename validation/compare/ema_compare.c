@@ -154,6 +154,12 @@ static int csv_each(const char *path, row_fn fn, void *ctx)
 		int nf = 0;
 
 		line++;
+		if (memchr(buf, '\0', (size_t)len)) {	/* would end the row early */
+			rc = EMA_ERROR(EMA_EINPUT, "%s:%zu: a NUL byte in the row (column %zu)",
+				       path, line,
+				       (size_t)((char *)memchr(buf, '\0', (size_t)len) - buf) + 1);
+			goto out;
+		}
 		while (*s == ' ' || *s == '\t')
 			s++;
 		if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0')
@@ -207,7 +213,8 @@ static int parse_num(const char *path, size_t line, int col, const char *cname,
 static json_t *load_json(const char *path)
 {
 	json_error_t je;
-	json_t *j = json_load_file(path, 0, &je);
+	/* a key given twice is an error, not "the last one wins" */
+	json_t *j = json_load_file(path, JSON_REJECT_DUPLICATES, &je);
 
 	if (!j) {
 		FILE *f = fopen(path, "r");
@@ -797,6 +804,12 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 	}
 	if (c.n == 0) {
 		rc = EMA_ERROR(EMA_EINPUT, "%s: a header but no sample rows", cand);
+		goto out;
+	}
+	if (c.n < EMA_CMP_MIN_ROWS) {
+		rc = EMA_ERROR(EMA_EINPUT, "%s: %zu sample row%s; a samples comparison needs "
+			       "at least %d (a trajectory, not a point)", cand, c.n,
+			       c.n == 1 ? "" : "s", EMA_CMP_MIN_ROWS);
 		goto out;
 	}
 	if ((rc = result_new(res, NQ)))

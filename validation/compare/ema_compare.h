@@ -78,6 +78,8 @@ typedef struct ema_cmp_opts {
 void ema_cmp_opts_default(ema_cmp_opts *o);
 
 #define EMA_CMP_DIGITS_MAX 17.0
+/* Fewest sample rows a samples candidate may have. */
+#define EMA_CMP_MIN_ROWS 2
 
 typedef struct ema_cmp_item {
 	char name[48];		/* "a_y_n", "y_n P2", "y_n" */

@@ -236,15 +236,8 @@ int ema_json_write(json_t *j, const char *path)
 	return ema_out_commit(&out);
 }
 
-static int write_samples(const ema_case *c, const char *path)
+static void write_samples(const ema_case *c, FILE *f)
 {
-	ema_out out;
-	int rc = ema_out_open(&out, path);
-	FILE *f;
-
-	if (rc)
-		return rc;
-	f = out.f;
 	fputs("t", f);
 	for (int pass = 0; pass < 3; pass++)
 		for (int ch = 0; ch < EMA_NDOF; ch++)
@@ -261,7 +254,6 @@ static int write_samples(const ema_case *c, const char *path)
 			fprintf(f, ",%.17g", c->a[8 * k + ch]);
 		fputc('\n', f);
 	}
-	return ema_out_commit(&out);
 }
 
 int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir)
@@ -270,15 +262,30 @@ int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir)
 	json_t *j;
 	int rc;
 
+	ema_out_group g;
+	FILE *f;
+
+	/* samples.csv and run.json are one unit: both new or both old */
 	if ((rc = ema_mkdir_p(dir)))
 		return rc;
+	ema_out_group_init(&g);
 	if ((rc = ema_path_join(path, sizeof path, dir, "samples.csv")) ||
-	    (rc = write_samples(c, path)))
-		return rc;
-	if ((rc = ema_path_join(path, sizeof path, dir, "run.json")))
-		return rc;
+	    (rc = ema_out_group_open(&g, path, &f)))
+		goto fail;
+	write_samples(c, f);
+	if ((rc = ema_path_join(path, sizeof path, dir, "run.json")) ||
+	    (rc = ema_out_group_open(&g, path, &f)))
+		goto fail;
 	j = ema_case_json(c, o);
-	rc = ema_json_write(j, path);
+	if (!j || json_dumpf(j, f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0) {
+		rc = EMA_ERROR(j ? EMA_EIO : EMA_ENOMEM, "cannot write JSON to %s", path);
+		json_decref(j);
+		goto fail;
+	}
 	json_decref(j);
+	fputc('\n', f);
+	return ema_out_group_commit(&g);
+fail:
+	ema_out_group_abort(&g);
 	return rc;
 }
