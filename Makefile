@@ -4,6 +4,7 @@
 #   make check      the Check suite (every tests/test_*.c)
 #   make memcheck   the memcheck-tagged subset of every test under Valgrind
 #   make sanitize   the suite built with ASan + UBSan
+#   make sanitize-regress  the crash regressions built with ASan + UBSan
 #   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
@@ -47,7 +48,7 @@ TEST_BIN = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIB      = $(BUILD)/libemaref.a
 PROG     = $(BUILD)/emaref
 
-.PHONY: all vectorcheck check memcheck sanitize fuzz fuzz-lib fuzz-build fuzz-replay bench report install uninstall clean
+.PHONY: all vectorcheck check memcheck sanitize sanitize-regress fuzz fuzz-lib fuzz-build fuzz-replay bench report install uninstall clean
 .SECONDARY:
 
 all: $(PROG) $(LIB)
@@ -91,8 +92,21 @@ memcheck: $(PROG) $(TEST_BIN)
 			$(VALGRIND) $$t || fail=1; \
 	done; test $$fail = 0
 
+SAN_OPT = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 sanitize:
-	$(MAKE) BUILD=build-san OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" check
+	$(MAKE) BUILD=build-san OPT="$(SAN_OPT)" check
+
+# The regression tests of the issue-15 crashes (and the fuzz replays) with
+# the program and the tests built with ASan + UBSan (part of scripts/run
+# check; the whole suite under sanitizers is `make sanitize`).
+SAN_REGRESS = test_run_limits test_inputs test_fuzz_replay
+sanitize-regress:
+	$(MAKE) BUILD=build-san OPT="$(SAN_OPT)" build-san/emaref \
+		$(SAN_REGRESS:%=build-san/tests/%)
+	@fail=0; for t in $(SAN_REGRESS); do echo "== sanitized $$t"; \
+		EMAREF_BIN=$(abspath build-san/emaref) EMAREF_SRC=$(CURDIR) \
+		EMAREF_SHARED=$(abspath ../shared) build-san/tests/$$t || fail=1; \
+	done; test $$fail = 0
 
 # libFuzzer harnesses (tests/fuzz/fuzz_<name>.c, README "Fuzzing"): the
 # library rebuilt with clang, ASan, UBSan and fuzzer instrumentation in

@@ -83,7 +83,7 @@ static void load_fails(const char *name, const char *s1, const char *s2,
 		ck_assert_has(ema_error_message(), s3);
 }
 
-/* Defect 12: a comment of ~190 characters followed by a key on the same
+/* Defect 12: a comment of ~200 characters followed by a key on the same
  * line set the key (inih split the line at 199 characters), and every
  * later line number was off by one. */
 START_TEST(test_long_comment_sets_no_key)
@@ -91,11 +91,13 @@ START_TEST(test_long_comment_sets_no_key)
 	char line[400];
 	char text[1024];
 
-	memset(line, 'x', 190);
-	line[190] = '\0';
+	/* inih read "; " + 197 characters, then "ball_diameter = 0.004" as a
+	 * line of its own: the key was set silently */
+	memset(line, 'x', 197);
+	line[197] = '\0';
 	snprintf(text, sizeof text, "[geometry]\n; %sball_diameter = 0.004\n", line);
 	write_text("long_comment.ini", text);
-	load_fails("long_comment.ini", "long_comment.ini:2:", "213 characters",
+	load_fails("long_comment.ini", "long_comment.ini:2:", "220 characters",
 		   "limit of 198");
 	/* a line at the limit is read whole, and the next line number is right */
 	memset(line, 'y', EMA_INI_MAX_LINE - 2);
@@ -194,7 +196,7 @@ END_TEST
 /* Defect 16: a config path over 255 characters lost the ":line". */
 START_TEST(test_long_config_path)
 {
-	char dir[4096], path[4096];
+	char dir[1024], path[1100];
 	ema_params p;
 	int rc;
 
@@ -235,6 +237,16 @@ START_TEST(test_cli_inputs)
 	snprintf(cmd, sizeof cmd, "%s params --config '%s' 2>&1", ema_test_bin(), tmp);
 	ck_assert_int_eq(ema_test_run(cmd, out, sizeof out), 2);
 	ck_assert_has(out, "is a directory");
+	/* every file of the by-hand list, through the program */
+	for (size_t k = 0; k < NBAD; k++) {
+		write_bytes(bad[k].name, bad[k].text,
+			    bad[k].len ? bad[k].len : strlen(bad[k].text));
+		snprintf(cmd, sizeof cmd, "%s params --config '%s' 2>&1", ema_test_bin(),
+			 tpath(bad[k].name));
+		ck_assert_msg(ema_test_run(cmd, out, sizeof out) == 2, "%s: not exit 2: %s",
+			      bad[k].name, out);
+		ck_assert_has(out, bad[k].sub[0]);
+	}
 	write_text("hex.ini", "[spall]\nwidth = 0x1p-10\n");
 	snprintf(cmd, sizeof cmd, "%s simulate --config '%s' --out '%s/o' 2>&1",
 		 ema_test_bin(), tpath("hex.ini"), tmp);
