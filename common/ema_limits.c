@@ -24,19 +24,23 @@ int ema_sample_count(double t_end, double rate, const char *what, size_t *n)
 {
 	double max = ema_max_samples(), c;
 
+	const char *sep = what ? ": " : "";
+
 	*n = 0;
+	if (!what)
+		what = "";
 	if (!(t_end >= 0) || !isfinite(t_end) || !(rate > 0) || !isfinite(rate))
 		return EMA_ERROR(EMA_ECONFIG,
-				 "%s: simulation.t_end = %.17g s and "
+				 "%s%ssimulation.t_end = %.17g s and "
 				 "simulation.sample_rate = %.17g Hz must be finite, "
-				 "t_end >= 0 and sample_rate > 0", what, t_end, rate);
+				 "t_end >= 0 and sample_rate > 0", what, sep, t_end, rate);
 	c = ceil(t_end * rate) + 2;
 	if (!(c <= max))
 		return EMA_ERROR(EMA_ECONFIG,
-				 "%s: simulation.t_end * simulation.sample_rate = "
+				 "%s%ssimulation.t_end * simulation.sample_rate = "
 				 "%.17g s * %.17g Hz = %.6g samples, over the limit of "
 				 "%.6g samples a run may store (about %.3g GB; set "
-				 "EMAREF_MAX_SAMPLES to change it)", what, t_end, rate,
+				 "EMAREF_MAX_SAMPLES to change it)", what, sep, t_end, rate,
 				 c - 2, max, max * 25 * sizeof(double) / 1e9);
 	*n = (size_t)c;
 	return EMA_OK;

@@ -27,7 +27,7 @@ double ema_max_samples(void);
 
 /* n = ceil(t_end * rate) + 2 samples, after checking that t_end >= 0 and
  * rate > 0 are finite and the count is within ema_max_samples().
- * what names the caller in the message ("simulate"). */
+ * what names the caller in the message ("simulate"; NULL: nothing). */
 int ema_sample_count(double t_end, double rate, const char *what, size_t *n);
 
 /* a * b without wrapping; EMA_ENOMEM naming what when it would. */

@@ -196,7 +196,7 @@ int ema_params_check_derived(const ema_params *p, const ema_derived *d)
 			"simulation.sample_rate" };
 		size_t n;
 		where_first(p, list, at, sizeof at);
-		if (ema_sample_count(p->t_end, p->sample_rate, "simulation", &n) != EMA_OK) {
+		if (ema_sample_count(p->t_end, p->sample_rate, NULL, &n) != EMA_OK) {
 			char msg[2048];
 			snprintf(msg, sizeof msg, "%s%s", at, ema_error_message());
 			return EMA_ERROR(EMA_ECONFIG, "%s", msg);
