@@ -4,6 +4,8 @@
 #   make check      the Check suite (every tests/test_*.c)
 #   make memcheck   the memcheck-tagged subset of every test under Valgrind
 #   make sanitize   the suite built with ASan + UBSan
+#   make sanitize-regress  the crash regressions built with ASan + UBSan
+#   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
 #   make layers     each folder compiled with only the include paths it may use
@@ -64,7 +66,7 @@ PIC_OBJ  = $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
 PUBLIC_H = $(shell sed -n 's/^\#include "\(.*\)"/\1/p' include/emaref.h)
 PUBLIC_HEADERS = include/emaref.h $(foreach h,$(PUBLIC_H),$(firstword $(wildcard $(addsuffix /$(h),$(SRC_DIRS)))))
 
-.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean reports browsertest operating-map
+.PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean reports browsertest operating-map sanitize-regress fuzz fuzz-lib fuzz-build fuzz-replay
 .SECONDARY:
 
 all: $(PROG) $(LIB) $(SHLIB)
@@ -126,8 +128,72 @@ memcheck: $(PROG) $(TEST_BIN)
 			$(VALGRIND) $$t || fail=1; \
 	done; test $$fail = 0
 
+SAN_OPT = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 sanitize:
-	$(MAKE) BUILD=build-san OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" check
+	$(MAKE) BUILD=build-san OPT="$(SAN_OPT)" check
+
+# The regression tests of the issue-15 crashes (and the fuzz replays) with
+# the program and the tests built with ASan + UBSan (part of scripts/run
+# check; the whole suite under sanitizers is `make sanitize`).
+SAN_REGRESS = test_run_limits test_inputs test_fuzz_replay
+sanitize-regress:
+	$(MAKE) BUILD=build-san OPT="$(SAN_OPT)" build-san/emaref \
+		$(SAN_REGRESS:%=build-san/tests/%)
+	@fail=0; for t in $(SAN_REGRESS); do echo "== sanitized $$t"; \
+		EMAREF_BIN=$(abspath build-san/emaref) EMAREF_SRC=$(CURDIR) \
+		EMAREF_SHARED=$(abspath ../shared) build-san/tests/$$t || fail=1; \
+	done; test $$fail = 0
+
+# libFuzzer harnesses (tests/fuzz/fuzz_<name>.c, README "Fuzzing"): the
+# library rebuilt with clang, ASan, UBSan and fuzzer instrumentation in
+# $(FUZZ_BUILD); `make fuzz` runs each harness for FUZZ_SECONDS on a work
+# corpus seeded from tests/fuzz/corpus/<name> (new inputs stay in
+# $(FUZZ_BUILD)/corpus), after replaying tests/fuzz/crashes/<name>.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all \
+	-fno-omit-frame-pointer
+FUZZ_OPT      = -O1 -g $(FUZZ_SAN)
+FUZZ_NAMES    = $(patsubst tests/fuzz/fuzz_%.c,%,$(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_BIN      = $(FUZZ_NAMES:%=$(FUZZ_BUILD)/fuzz_%)
+FUZZ_FLAGS   ?= -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
+
+# (the sub-make rebuilds what changed; the harnesses are relinked each time)
+fuzz-lib:
+	$(MAKE) BUILD=$(FUZZ_BUILD)/lib CC=$(FUZZ_CC) WERROR= \
+		OPT="$(FUZZ_OPT) -fsanitize=fuzzer-no-link" $(FUZZ_BUILD)/lib/libemaref.a
+
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_common.h fuzz-lib
+	$(FUZZ_CC) $(subst $(OPT),$(FUZZ_OPT),$(CFLAGS_ALL)) -fsanitize=fuzzer -Itests/fuzz \
+		-o $@ $< $(FUZZ_BUILD)/lib/libemaref.a $(LIBS_ALL)
+
+fuzz-build: $(FUZZ_BIN)
+
+# every crash input found so far, once each (regression; also in check's
+# test_fuzz_replay without sanitizers)
+fuzz-replay: $(FUZZ_BIN)
+	@for n in $(FUZZ_NAMES); do \
+		set -- tests/fuzz/crashes/$$n/*; [ -e "$$1" ] || continue; \
+		echo "== replay $$n ($$# inputs)"; \
+		EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n "$$@" >/dev/null 2>&1 || \
+		{ EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n "$$@" 2>&1 | tail -30; exit 1; }; \
+	done
+
+fuzz: fuzz-replay
+	@mkdir -p $(FUZZ_BUILD)/artifacts
+	@for n in $(FUZZ_NAMES); do \
+		mkdir -p $(FUZZ_BUILD)/corpus/$$n; \
+		echo "== fuzz $$n for $(FUZZ_SECONDS) s"; \
+		EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n $(FUZZ_FLAGS) \
+			-max_total_time=$(FUZZ_SECONDS) \
+			-artifact_prefix=$(FUZZ_BUILD)/artifacts/$$n- \
+			$(FUZZ_BUILD)/corpus/$$n tests/fuzz/corpus/$$n \
+			> $(FUZZ_BUILD)/fuzz-$$n.log 2>&1; rc=$$?; \
+		grep -E 'stat::number_of_executed_units|Done [0-9]+ runs|SUMMARY|Test unit written' \
+			$(FUZZ_BUILD)/fuzz-$$n.log; \
+		test $$rc = 0 || { tail -40 $(FUZZ_BUILD)/fuzz-$$n.log; exit 1; }; \
+	done
 
 # The benchmark links the two third-party integrators it compares against
 # (Debian's libsundials-dev ships no pkg-config file).
@@ -184,4 +250,4 @@ uninstall:
 		$(DESTDIR)$(PREFIX)/share/emaref
 
 clean:
-	rm -rf $(BUILD) build-san
+	rm -rf $(BUILD) build-san $(FUZZ_BUILD)

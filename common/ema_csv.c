@@ -38,6 +38,12 @@ int ema_csv_each(const char *path, ema_csv_row_fn fn, void *ctx)
 		int nf = 0;
 
 		line++;
+		if (memchr(buf, '\0', (size_t)len)) {	/* would end the row early */
+			rc = EMA_ERROR(EMA_EINPUT, "%s:%zu: a NUL byte in the row (column %zu)",
+				       path, line,
+				       (size_t)((char *)memchr(buf, '\0', (size_t)len) - buf) + 1);
+			goto out;
+		}
 		while (*s == ' ' || *s == '\t')
 			s++;
 		if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0')

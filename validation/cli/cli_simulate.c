@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "ema_error.h"
 #include "ema_mp_run.h"
+#include "ema_io.h"
 #include "ema_results.h"
 
 #include <math.h>
@@ -98,6 +99,8 @@ int cli_simulate(int argc, char **argv)
 	out = s.a.out ? s.a.out : "reports/simulate";
 	quiet = s.a.quiet;
 	if ((rc = cli_config_load(&s.a.cfg, &p, &d)))
+		return cli_fail("simulate", rc);
+	if ((rc = ema_out_dir_check(out)))	/* before the computation */
 		return cli_fail("simulate", rc);
 	o.keep_samples = 1;
 	o.harmonics = 1;

@@ -111,7 +111,8 @@ static int parse_num(const char *path, size_t line, int col, const char *cname,
 static json_t *load_json(const char *path)
 {
 	json_error_t je;
-	json_t *j = json_load_file(path, 0, &je);
+	/* a key given twice is an error, not "the last one wins" */
+	json_t *j = json_load_file(path, JSON_REJECT_DUPLICATES, &je);
 
 	if (!j) {
 		FILE *f = fopen(path, "r");
@@ -701,6 +702,12 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 	}
 	if (c.n == 0) {
 		rc = EMA_ERROR(EMA_EINPUT, "%s: a header but no sample rows", cand);
+		goto out;
+	}
+	if (c.n < EMA_CMP_MIN_ROWS) {
+		rc = EMA_ERROR(EMA_EINPUT, "%s: %zu sample row%s; a samples comparison needs "
+			       "at least %d (a trajectory, not a point)", cand, c.n,
+			       c.n == 1 ? "" : "s", EMA_CMP_MIN_ROWS);
 		goto out;
 	}
 	if ((rc = result_new(res, NQ)))

@@ -8,6 +8,7 @@
  * absolute frame and rounded to the nearest doubles into the ema_case.
  */
 #include "ema_mp_run.h"
+#include "ema_limits.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -72,7 +73,10 @@ int ema_mp_case_run(const ema_params *p, const ema_derived *d, long bits,
 	c->rtol = p->rtol;
 	c->t_end = p->t_end;
 	s.c = c;
-	s.cap = (size_t)ceil(p->t_end * p->sample_rate) + 2;
+	if ((rc = ema_sample_count(p->t_end, p->sample_rate, "simulate", &s.cap))) {
+		c->status = rc;		/* bounded before the cast (ema_limits.h) */
+		return rc;
+	}
 	c->t = malloc(s.cap * sizeof(double));
 	c->q = malloc(s.cap * EMA_NDOF * sizeof(double));
 	c->v = malloc(s.cap * EMA_NDOF * sizeof(double));

@@ -18,6 +18,7 @@
  * theta~_m replace z~_n and theta~_s, and theta~_m is skipped.
  */
 #include "ema_reference.h"
+#include "ema_limits.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -142,7 +143,10 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 	memset(r, 0, sizeof *r);
 	r->prec = prec;
 	r->rtol = rtol;
-	r->cap = rs->window > 0 ? (size_t)ceil(rs->window * p->sample_rate) + 2 : 0;
+	/* bounded before the cast (ema_limits.h) */
+	if (rs->window > 0 &&
+	    (rc = ema_sample_count(rs->window, p->sample_rate, "reference", &r->cap)))
+		return rc;
 	r->samp = ema_mp_vec_new(r->cap * NQ, prec);
 	r->P = ema_mp_vec_new(EMA_MP_NDOF * NH, prec);
 	memset(&q, 0, sizeof q);

@@ -93,6 +93,7 @@
 #include "ema_tolerance.h"
 #include "ema_jitter.h"
 #include "ema_quad.h"
+#include "ema_limits.h"
 
 #include <float.h>
 #include <math.h>
@@ -322,7 +323,9 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 	}
 
 	if (o->keep_samples) {
-		size_t n = (size_t)ceil(c->t_end * p->sample_rate) + 2;
+		size_t n;	/* bounded before the cast (ema_limits.h) */
+		if ((rc = ema_sample_count(c->t_end, p->sample_rate, "run", &n)))
+			goto fail;
 		c->t = malloc(n * sizeof(double));
 		c->q = malloc(n * 8 * sizeof(double));
 		c->v = malloc(n * 8 * sizeof(double));

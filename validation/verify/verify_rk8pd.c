@@ -1,6 +1,7 @@
 /* verify_rk8pd.c - GSL's rk8pd on the model's right-hand side: the
  * third-party line of the work-precision section (verify_internal.h). */
 #include "verify_internal.h"
+#include "ema_limits.h"
 
 #include "ema_error.h"
 
@@ -65,12 +66,14 @@ int ema_vf_run_rk8pd(const ema_params *p, double t_end, const char *csv, unsigne
 	gsl_error_handler_t *old = gsl_set_error_handler_off();
 	/* GSL has no starting-step estimate: it adapts from 1 us */
 	double y[EMA_NSTATE], f[EMA_NSTATE], sc[EMA_NSTATE], t = 0, h = 1e-6, t0;
-	const size_t ns = (size_t)ceil(t_end * p->sample_rate);
-	double *a = malloc((ns + 1) * EMA_NDOF * sizeof *a);
-	size_t k = 0;
+	size_t ns = 0, k = 0;	/* bounded before the cast (ema_limits.h) */
+	int rc = ema_sample_count(t_end, p->sample_rate, "GSL rk8pd", &ns);
+	double *a = rc ? NULL : malloc((ns + 1) * EMA_NDOF * sizeof *a);
 	FILE *fp = NULL;
-	int rc;
 
+	ns -= ns >= 2 ? 2 : ns;		/* ceil(t_end * rate), as before */
+	if (rc)
+		goto out;
 	if (!s || !e || !a) {
 		rc = EMA_ERROR(EMA_ENOMEM, "GSL rk8pd: cannot allocate the stepper");
 		goto out;
