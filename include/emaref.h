@@ -14,8 +14,9 @@
  *   ema_model.h    the double-precision model as such a system
  *   ema_ode.h      the stepper type object and the driver
  *   ema_rk45.h     Dormand-Prince 5(4);  ema_radau5.h  Radau IIA (5)
- *   ema_mp_model.h, ema_mp_gbs.h  the MPFR model and its extrapolation
- *                  integrator
+ *   ema_mp_system.h, ema_mp_ode.h, ema_mp_model.h, ema_mp_gbs.h  the MPFR
+ *                  system and stepper interfaces, the MPFR model and its
+ *                  extrapolation integrator
  *   ema_run.h      one simulation case end to end
  *   ema_case_results.h, ema_results.h  FFT harmonics and RMS of a case;
  *                  run.json, samples.csv
@@ -37,6 +38,8 @@
 #include "ema_ode.h"
 #include "ema_rk45.h"
 #include "ema_radau5.h"
+#include "ema_mp_system.h"
+#include "ema_mp_ode.h"
 #include "ema_mp_model.h"
 #include "ema_mp_gbs.h"
 #include "ema_run.h"
