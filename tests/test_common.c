@@ -71,7 +71,7 @@ START_TEST(set_key_equals_set_text)
 	ck_assert_msg(memcmp(&a, &b, sizeof a) == 0, "set_key and set differ");
 	ck_assert_int_eq(ema_params_set_key(&a, "solver.rtol", "1e-9x", "--rtol"), EMA_ECONFIG);
 	ck_assert_str_eq(ema_error_message(),
-			 "--rtol: [solver] rtol = 1e-9x: not a number; must be in (0, 1)");
+			 "--rtol: [solver] rtol = 1e-9x: not a number (a decimal one); must be in (0, 1)");
 	ck_assert_int_eq(ema_params_set_key(&a, "nosuch.key", "1", "--x"), EMA_ECONFIG);
 }
 END_TEST
