@@ -6,10 +6,11 @@
  * the weights up to order 8, the error weights' sums); (2) fixed-step
  * order of the solution (8) and of the dense output (>= 7) on the
  * harmonic oscillator, least-squares slopes over
- * >= 4 halvings within +-0.3; the failure contract; the norm's exact
- * invariance under the augmentation of ema_run.c; (3) the driver with
- * dop853: events stepped onto, samples, adaptive accuracy, a switching
- * zero located. */
+ * >= 4 halvings within +-0.3; the norm's exact invariance under the
+ * augmentation of ema_run.c; (3) the driver with dop853: adaptive
+ * accuracy.  The contract every stepper keeps (failed attempts, events,
+ * tstops, samples, switching zeros) is tests/test_steppers.c's, looped
+ * over the registry, dop853 included. */
 #include "ema_test.h"
 #include "ema_dop853.h"
 #include "ema_error.h"
@@ -155,41 +156,6 @@ START_TEST(quadrature_conditions)
 }
 END_TEST
 
-/* a step whose right-hand side fails leaves y untouched */
-static int fail_count, fail_at;
-static int failing_rhs(void *p, double t, const double *y, double *f)
-{
-	(void)p;
-	if (++fail_count == fail_at)
-		return EMA_ERROR(EMA_ERETRY, "forced failure at t = %g", t);
-	return osc_rhs(NULL, t, y, f);
-}
-
-START_TEST(failed_step_keeps_state)
-{
-	ema_system sys = { .dim = 2, .rhs = failing_rhs };
-	double atol[2] = { 1e-12, 1e-12 };
-	ema_tol tol = { 1e-6, atol };
-	ema_stats st = { 0 };
-
-	/* failure in a main stage, in the FSAL stage, in a dense stage */
-	for (int at = 4; at <= 16; at += 6) {
-		double y[2] = { 0.25, -0.75 }, y0[2], yn[2] = { 7, 7 }, err = -1;
-		void *s;
-		memcpy(y0, y, sizeof y);
-		fail_count = 0;
-		fail_at = at;
-		ck_assert_int_eq(ema_dop853_type.alloc(&s, 2), 0);
-		ema_dop853_type.reset(s);
-		ck_assert_int_eq(ema_dop853_type.step(s, &sys, &tol, 0.0, 0.1, y, yn,
-						       &err, &st), EMA_ERETRY);
-		ck_assert(memcmp(y, y0, sizeof y) == 0);
-		ema_dop853_type.free(s);
-	}
-	ema_dop853_type.free(NULL);
-}
-END_TEST
-
 /* ema_run.c's augmentation: 4 x the components, the extra ones with
  * atol 1e200, the state's rtol and atol halved: err is the same double */
 static int aug_rhs(void *p, double t, const double *y, double *f)
@@ -229,77 +195,6 @@ END_TEST
 
 /* ---- the driver with dop853 ------------------------------------------ */
 
-/* y' = s(t), s = +-1 switching at 0.03 + 0.1 k: piecewise linear */
-typedef struct sw { double seg_mid; int nseg; int bad_stage; } sw;
-static double sw_event(void *p, double t)
-{
-	(void)p;
-	double k = floor((t - 0.03) / 0.1) - 1, e = 0.03 + k * 0.1;
-	while (e <= t) { k += 1; e = 0.03 + k * 0.1; }
-	return e;
-}
-static int sw_sign_at(double t) { return ((long)floor((t - 0.03) / 0.1)) % 2 == 0 ? 1 : -1; }
-static int sw_segment(void *p, double t0, double t1)
-{
-	sw *s = p;
-	s->seg_mid = 0.5 * (t0 + t1);
-	s->nseg++;
-	return 0;
-}
-static int sw_rhs(void *p, double t, const double *y, double *f)
-{
-	sw *s = p;
-	(void)y;
-	if (fabs(t - s->seg_mid) > 0.05 + 1e-12)
-		s->bad_stage = 1;
-	f[0] = sw_sign_at(s->seg_mid);
-	return 0;
-}
-static double sw_exact(double t)
-{
-	double y = 0, a = 0;
-	while (a < t) {
-		double b = fmin(sw_event(NULL, a), t);
-		y += sw_sign_at(0.5 * (a + b)) * (b - a);
-		a = b;
-	}
-	return y;
-}
-typedef struct samp { int n; double t[64], y[64]; } samp;
-static int sw_sample(void *ctx, double t, const double *y, const double *f)
-{
-	samp *s = ctx;
-	(void)f;
-	if (s->n < 64) { s->t[s->n] = t; s->y[s->n] = y[0]; }
-	s->n++;
-	return 0;
-}
-
-START_TEST(drive_steps_onto_events)
-{
-	sw s = { 0 };
-	samp sm = { 0 };
-	ema_system sys = { .dim = 1, .params = &s, .rhs = sw_rhs,
-			   .segment = sw_segment, .next_event = sw_event };
-	double atol1 = 1e-10, y[1] = { 0 };
-	ema_tol tol = { 1e-8, &atol1 };
-	ema_drive_opts o = { .t0 = 0, .t1 = 0.5, .sample_rate = 40,
-			     .on_sample = sw_sample, .ctx = &sm };
-	ema_stats st;
-
-	ck_assert_int_eq(ema_drive(&ema_dop853_type, &sys, &tol, &o, y, &st), 0);
-	ck_assert_int_eq(s.bad_stage, 0);
-	ck_assert_int_eq(s.nseg, 6);
-	ck_assert_int_eq((int)st.events, 5);
-	ck_assert_abs(y[0], sw_exact(0.5), 64 * DBL_EPSILON);
-	ck_assert_int_eq(sm.n, 20);
-	for (int k = 0; k < sm.n; k++) {
-		ck_assert_abs(sm.t[k], k / 40.0, 0.0);
-		ck_assert_abs(sm.y[k], sw_exact(k / 40.0), 64 * DBL_EPSILON);
-	}
-}
-END_TEST
-
 /* tolerance proportionality and cost on the oscillator over 10 periods */
 START_TEST(drive_adaptive_accuracy)
 {
@@ -332,67 +227,6 @@ START_TEST(drive_adaptive_accuracy)
 }
 END_TEST
 
-static int kink_rhs(void *p, double t, const double *y, double *f)
-{
-	(void)p; (void)t;
-	f[0] = 1.0 + 2.0 * fmax(y[0] - 0.5, 0.0);
-	return 0;
-}
-static int kink_switch(void *p, double t, const double *y, double *g)
-{
-	(void)p; (void)t;
-	g[0] = y[0] - 0.5;
-	return 0;
-}
-typedef struct kink_log { double nearest; } kink_log;
-static int kink_step(void *ctx, const ema_step_view *v)
-{
-	kink_log *k = ctx;
-	if (fabs(v->t1 - 0.5) < fabs(k->nearest - 0.5))
-		k->nearest = v->t1;
-	return 0;
-}
-
-START_TEST(drive_locates_switching_zero)
-{
-	ema_system sys = { .dim = 1, .rhs = kink_rhs, .nswitch = 1,
-			   .switches = kink_switch };
-	double atol1 = 1e-12, err[2];
-	ema_tol tol = { 1e-9, &atol1 };
-	const double exact = 0.5 + 0.5 * (exp(2.0 * 1.5) - 1.0);
-
-	for (int off = 0; off < 2; off++) {
-		kink_log k = { 0 };
-		ema_drive_opts o = { .t0 = 0, .t1 = 2, .on_step = kink_step, .ctx = &k,
-				     .no_switches = off };
-		ema_stats st;
-		double y[1] = { 0 };
-		ck_assert_int_eq(ema_drive(&ema_dop853_type, &sys, &tol, &o, y, &st), 0);
-		err[off] = fabs(y[0] - exact) / exact;
-		if (off) {
-			ck_assert_int_eq((int)st.crossings, 0);
-		} else {
-			/* the step straddling the kink perturbs its own dense
-			 * output (measured: the first zero lands 6e-11 short);
-			 * the step onto it straddles the rest, which the second
-			 * location removes */
-			ck_assert_msg(st.crossings >= 1 && st.crossings <= 2,
-				      "%lu crossings located", st.crossings);
-			ck_assert_abs(k.nearest, 0.5, 1e-12);
-		}
-	}
-	ck_assert_msg(err[0] <= 10 * tol.rtol, "error with the zero located %.3g", err[0]);
-	ck_assert_msg(err[0] < err[1], "located %.3g, not located %.3g", err[0], err[1]);
-}
-END_TEST
-
-START_TEST(registered)
-{
-	ck_assert_ptr_eq(ema_stepper_lookup("dop853"), &ema_dop853_type);
-	ck_assert_int_eq(ema_dop853_type.order, 8);
-}
-END_TEST
-
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("dop853");
@@ -401,13 +235,9 @@ Suite *make_suite(void)
 	tcase_add_test(tc, order8);
 	tcase_add_test(tc, dense_order7);
 	tcase_add_test(tc, quadrature_conditions);
-	tcase_add_test(tc, failed_step_keeps_state);
 	tcase_add_test(tc, norm_invariant_under_augmentation);
-	tcase_add_test(tc, registered);
 	tc = ema_tcase(s, "driver", 1, 30);
-	tcase_add_test(tc, drive_steps_onto_events);
 	tcase_add_test(tc, drive_adaptive_accuracy);
-	tcase_add_test(tc, drive_locates_switching_zero);
 	return s;
 }
 

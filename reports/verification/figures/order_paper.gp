@@ -23,7 +23,7 @@ set autoscale
 set style data lines
 set ylabel 'scaled difference of successive solutions'
 set logscale y
-set xrange [9.8307457304331678e-07:0.00012583354534954455]
+set xrange [9.8307457304331678e-07:0.0002516670906990891]
 set logscale x
 set xtics mirror
 set format x '%g'
@@ -32,5 +32,6 @@ set key
 plot 'order_paper.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45 (event-free)', \
      'order_paper.dat' index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5 (event-free)', \
      'order_paper.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'mpfr-gbs k=3 (event-free)', \
-     'order_paper.dat' index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45-fixed (across events)'
+     'order_paper.dat' index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'dop853 (event-free)', \
+     'order_paper.dat' index 4 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45-fixed (across events)'
 unset output

@@ -31,5 +31,6 @@ set xlabel 'h'
 set key
 plot 'order_toy.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
      'order_toy.dat' index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5', \
-     'order_toy.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'mpfr-gbs k=3'
+     'order_toy.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'mpfr-gbs k=3', \
+     'order_toy.dat' index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'dop853'
 unset output

@@ -23,7 +23,7 @@ set autoscale
 set style data lines
 set ylabel 'max |d|/RMS'
 set logscale y
-set xrange [1242:82344]
+set xrange [1590:150985]
 set logscale x
 set xtics mirror
 set format x '%g'
@@ -31,5 +31,6 @@ set xlabel 'rhs evaluations'
 set key
 plot 'work_rhs.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
      'work_rhs.dat' index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5', \
-     'work_rhs.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'gsl-rk8pd'
+     'work_rhs.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'dop853', \
+     'work_rhs.dat' index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'gsl-rk8pd'
 unset output

@@ -23,7 +23,7 @@ set autoscale
 set style data lines
 set ylabel 'max |d|/RMS'
 set logscale y
-set xrange [0.022470914000223274:0.54282100099999298]
+set xrange [0.0024259380006697029:0.20270276900009776]
 set logscale x
 set xtics mirror
 set format x '%g'
@@ -31,5 +31,6 @@ set xlabel 'wall time (s)'
 set key
 plot 'work_time.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
      'work_time.dat' index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5', \
-     'work_time.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'gsl-rk8pd'
+     'work_time.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'dop853', \
+     'work_time.dat' index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'gsl-rk8pd'
 unset output
