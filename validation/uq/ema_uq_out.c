@@ -19,323 +19,9 @@
 #include <time.h>
 #include <unistd.h>
 
-static json_t *num(double v)
-{
-	return isfinite(v) ? json_real(v) : json_null();
-}
-
 /* the FC channels the paper and the rig discuss, for the tables */
 static const int key_ch[] = { 3, 2, 5, 4, 7 };	/* y_n y_s z_n z_s theta_m */
 #define NKEY (sizeof key_ch / sizeof key_ch[0])
-
-static const char *pkey(const uq_study *s, int ri)
-{
-	return s->R.r[ri].key;
-}
-
-static json_t *ranges_json(const uq_study *s)
-{
-	json_t *a = json_array();
-	for (size_t i = 0; i < s->R.n; i++) {
-		const ema_range *r = &s->R.r[i];
-		json_t *o = json_pack("{s:s,s:s,s:s,s:s,s:s}", "parameter", r->key,
-				      "distribution", ema_dist_name(r->dist),
-				      "scope", r->rig_only ? "rig" : "paper", "source", r->source,
-				      "where", r->where);
-		json_object_set_new(o, "nominal", num(r->nominal));
-		if (r->dist == EMA_DIST_DISCRETE) {
-			json_t *v = json_array();
-			for (size_t j = 0; j < r->nvalues; j++)
-				json_array_append_new(v, json_real(r->values[j]));
-			json_object_set_new(o, "values", v);
-		} else {
-			json_object_set_new(o, "low", json_real(r->lo));
-			json_object_set_new(o, "high", json_real(r->hi));
-		}
-		json_array_append_new(a, o);
-	}
-	return a;
-}
-
-static json_t *qvec(const double *q)
-{
-	json_t *o = json_object();
-	for (size_t i = 0; i < UQ_NQ; i++)
-		json_object_set_new(o, ema_uq_qname(i), num(q[i]));
-	return o;
-}
-
-static json_t *local_json(const uq_study *s)
-{
-	json_t *a = json_array();
-	for (size_t i = 0; i < s->R.n; i++) {
-		const uq_local *L = &s->loc[i];
-		json_t *o = json_pack("{s:s,s:b}", "parameter", pkey(s, (int)i), "done", L->done);
-		if (!L->done) {
-			json_object_set_new(o, "why", json_string(L->why));
-			json_array_append_new(a, o);
-			continue;
-		}
-		json_object_set_new(o, "nominal", num(L->p0));
-		json_object_set_new(o, "scale", num(L->s));
-		json_object_set_new(o, "step", num(L->h));
-		json_object_set_new(o, "curvature_dominated", json_boolean(L->curvature));
-		json_t *q = json_object();
-		for (size_t k = 0; k < UQ_NQ; k++)
-			json_object_set_new(q, ema_uq_qname(k),
-					    json_pack("{s:o,s:o,s:o,s:o,s:o}",
-						      "normalised", num(L->e[k]),
-						      "second_order", num(L->e2[k]),
-						      "dQdp_h", num(L->d1[k]), "dQdp_2h", num(L->d2[k]),
-						      "agreement", num(L->agree[k])));
-		json_object_set_new(o, "quantities", q);
-		json_array_append_new(a, o);
-	}
-	return a;
-}
-
-static json_t *morris_json(const uq_study *s)
-{
-	json_t *o = json_pack("{s:I,s:i,s:I}", "trajectories", (json_int_t)s->morris_r,
-			      "levels", 4, "points", (json_int_t)(s->morris_r * (s->k + 1)));
-	json_t *a = json_array();
-	for (size_t i = 0; i < s->k; i++) {
-		json_t *p = json_pack("{s:s}", "parameter", pkey(s, s->idx[i]));
-		json_t *q = json_object();
-		for (size_t k = 0; k < UQ_NQ; k++) {
-			const ema_morris_index *m = &s->mor[k * s->k + i];
-			json_object_set_new(q, ema_uq_qname(k),
-					    json_pack("{s:o,s:o,s:o}", "mu_star", num(m->mu_star),
-						      "mu", num(m->mu), "sigma", num(m->sigma)));
-		}
-		json_object_set_new(p, "quantities", q);
-		json_array_append_new(a, p);
-	}
-	json_object_set_new(o, "indices", a);
-	return o;
-}
-
-static json_t *sobol_json(const uq_study *s)
-{
-	json_t *o = json_pack("{s:I,s:I,s:s,s:s}", "N", (json_int_t)s->N,
-			      "points", (json_int_t)(s->N * (s->k + 2)),
-			      "first_order", "Saltelli 2010", "total", "Jansen 1999");
-	json_t *a = json_array();
-	for (size_t k = 0; k < UQ_NQ; k++) {
-		json_t *q = json_pack("{s:s}", "quantity", ema_uq_qname(k));
-		json_object_set_new(q, "variance", num(s->sob_var[k]));
-		json_t *ps = json_array();
-		for (size_t i = 0; i < s->k; i++) {
-			const ema_sobol_index *x = &s->sob[k * s->k + i];
-			json_array_append_new(ps, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:o}",
-							    "parameter", pkey(s, s->idx[i]),
-							    "S1", num(x->S1), "S1_lo", num(x->S1_lo),
-							    "S1_hi", num(x->S1_hi), "ST", num(x->ST),
-							    "ST_lo", num(x->ST_lo), "ST_hi", num(x->ST_hi)));
-		}
-		json_object_set_new(q, "parameters", ps);
-		json_array_append_new(a, q);
-	}
-	json_object_set_new(o, "indices", a);
-	return o;
-}
-
-static json_t *mc_json(const uq_study *s)
-{
-	json_t *o = json_pack("{s:I,s:s}", "points", (json_int_t)s->nmc, "design",
-			      s->nmc && s->mc_Q == s->sob_Q ? "the Sobol rows A and B" : "Sobol QMC points");
-	json_t *q = json_object();
-	for (size_t k = 0; k < UQ_NQ; k++) {
-		const ema_moments *m = &s->mc[k];
-		json_object_set_new(q, ema_uq_qname(k),
-				    json_pack("{s:o,s:o,s:o,s:o,s:o,s:o,s:I}", "mean", num(m->mean),
-					      "sd", num(m->sd), "q025", num(m->q025), "q975", num(m->q975),
-					      "min", num(m->min), "max", num(m->max), "n", (json_int_t)m->n));
-	}
-	json_object_set_new(o, "quantities", q);
-	json_t *pf = json_object();
-	for (int ch = 0; ch < EMA_NDOF; ch++)
-		json_object_set_new(pf, ema_channel_names[ch], num(s->pattern[ch]));
-	json_object_set_new(o, "paper_pattern_fraction", pf);
-	return o;
-}
-
-static json_t *ident_json(const uq_study *s)
-{
-	const ema_ident *id = &s->id;
-	json_t *o = json_pack("{s:f}", "gamma_threshold", EMA_IDENT_GAMMA_MAX);
-	json_t *ps = json_array(), *d = json_object(), *sv = json_array(), *pairs = json_array();
-	int cols[EMA_RANGES_MAX];
-	size_t nc = 0;
-	for (size_t i = 0; i < s->R.n; i++)
-		if (s->loc[i].done)
-			cols[nc++] = (int)i;
-	for (size_t j = 0; j < id->k; j++) {
-		json_array_append_new(ps, json_string(pkey(s, cols[j])));
-		json_object_set_new(d, pkey(s, cols[j]), num(id->delta[j]));
-		json_array_append_new(sv, num(id->sv[j]));
-		for (size_t b = j + 1; b < id->k; b++)
-			json_array_append_new(pairs, json_pack("{s:[s,s],s:o}", "parameters",
-							       pkey(s, cols[j]), pkey(s, cols[b]),
-							       "gamma", num(id->gamma2[j * id->k + b])));
-	}
-	json_object_set_new(o, "parameters", ps);
-	json_object_set_new(o, "importance", d);
-	json_object_set_new(o, "singular_values", sv);
-	json_object_set_new(o, "pairs", pairs);
-	json_t *w = json_array();
-	for (size_t n = 2; n <= id->kmax; n++) {
-		json_t *set = json_array();
-		for (size_t j = 0; j < n; j++)
-			json_array_append_new(set, json_string(pkey(s, id->worst_set[n * id->k + j])));
-		json_array_append_new(w, json_pack("{s:I,s:o,s:o}", "size", (json_int_t)n,
-						   "parameters", set, "gamma", num(id->worst_gamma[n])));
-	}
-	json_object_set_new(o, "worst_subsets", w);
-	json_t *is = json_array();
-	for (size_t j = 0; j < id->n_ident; j++)
-		json_array_append_new(is, json_string(pkey(s, id->ident[j])));
-	json_object_set_new(o, "identifiable", json_pack("{s:o,s:o}", "parameters", is,
-							 "gamma", num(id->ident_gamma)));
-	return o;
-}
-
-static json_t *calib_json(const uq_study *s)
-{
-	json_t *a = json_array();
-	for (int c = 0; c < 3; c++) {
-		const uq_calib *x = &s->cal[c];
-		if (!x->done)
-			continue;
-		json_t *ps = json_array(), *ts = json_array();
-		for (size_t i = 0; i < x->np; i++)
-			json_array_append_new(ps, json_pack("{s:s,s:o,s:o}", "parameter", pkey(s, x->par[i]),
-							    "value", num(x->val[i]),
-							    "nominal", num(s->R.r[x->par[i]].nominal)));
-		for (size_t t = 0; t < x->nt; t++)
-			json_array_append_new(ts, json_pack("{s:s,s:o,s:o,s:o,s:b}", "quantity",
-							    ema_uq_qname(x->tq[t]), "D", num(x->D[t]),
-							    "model", num(x->q[x->tq[t]]),
-							    "nominal", num(s->q0[x->tq[t]]),
-							    "reproduced", x->reproduced[t]));
-		json_array_append_new(a, json_pack("{s:s,s:s,s:o,s:o,s:o,s:I,s:b,s:o}", "target", x->name,
-						   "what", x->what, "parameters", ps, "targets", ts,
-						   "residual", num(x->f), "evaluations", (json_int_t)x->evals,
-						   "converged", x->converged, "quantities", qvec(x->q)));
-	}
-	return a;
-}
-
-static json_t *vv20_json(const uq_study *s)
-{
-	json_t *a = json_array();
-	for (size_t i = 0; i < s->nrows; i++) {
-		const vv_row *r = &s->rows[i];
-		json_array_append_new(a, json_pack("{s:s,s:s,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:s}",
-						   "quantity", r->quantity, "source", r->source,
-						   "S", num(r->S), "D", num(r->D), "E", num(r->E),
-						   "u_num", num(r->u_num), "u_input", num(r->u_input),
-						   "u_D", num(r->u_D), "u_val", num(r->u_val),
-						   "verdict", r->verdict));
-	}
-	return a;
-}
-
-static void when_where(char *date, size_t nd, char *mach, size_t nm)
-{
-	time_t t = time(NULL);
-	struct tm tm;
-	gmtime_r(&t, &tm);
-	strftime(date, nd, "%Y-%m-%dT%H:%M:%SZ", &tm);
-	struct utsname u;
-	char host[256] = "?";
-	gethostname(host, sizeof host - 1);
-	if (uname(&u) == 0)
-		snprintf(mach, nm, "%s (%s %s, %ld cores)", host, u.sysname, u.machine,
-			 sysconf(_SC_NPROCESSORS_ONLN));
-	else
-		snprintf(mach, nm, "%s", host);
-}
-
-static int write_json(const uq_study *s, const char *path, const char *date,
-		      const char *mach)
-{
-	const ema_uq_opts *o = s->o;
-	json_t *j = json_pack("{s:s,s:s,s:s,s:s}", "schema", "emaref-uq/1",
-			      "command", o->command ? o->command : "emaref uq",
-			      "date", date, "machine", mach);
-	json_object_set_new(j, "wall_time_s", json_real(s->wall_s));
-	json_object_set_new(j, "evaluations", json_integer((json_int_t)s->evals));
-	json_object_set_new(j, "point_cost_s", num(s->evals ? s->eval_s / s->evals : NAN));
-	json_object_set_new(j, "rhs_evaluations", json_integer((json_int_t)s->rhs));
-	json_object_set_new(j, "failed", json_integer((json_int_t)s->failed));
-	json_t *fm = json_array();
-	for (size_t i = 0; i < s->failed && i < 3; i++)
-		json_array_append_new(fm, json_string(s->fail_msg[i]));
-	json_object_set_new(j, "failures", fm);
-	json_object_set_new(j, "settings",
-			    json_pack("{s:s,s:I,s:I,s:I,s:b,s:s,s:f,s:f,s:s,s:i}", "ranges", o->ranges,
-				      "samples", (json_int_t)o->samples, "morris_trajectories",
-				      (json_int_t)o->morris_r, "seed", (json_int_t)o->seed, "quick", o->quick,
-				      "solver", s->base.method, "rtol", s->base.rtol,
-				      "speed_rpm", s->speed0, "settling",
-				      "each case to its detected periodic steady state (ema_steady.h: "
-				      "period-to-period change below atol_scale rtol)",
-				      "ranks", ema_exec_size()));
-	json_object_set_new(j, "ranges", ranges_json(s));
-	json_object_set_new(j, "nominal", qvec(s->q0));
-	json_t *rig = json_pack("{s:f,s:f}", "speed_rpm", s->rig_speed, "f_b_observed", s->rig_fb);
-	json_object_set_new(rig, "quantities", qvec(s->q0_rig));
-	json_object_set_new(j, "nominal_rig", rig);
-	json_t *un = json_pack("{s:s}", "source", s->u_num_source);
-	json_object_set_new(un, "values", qvec(s->u_num));
-	json_object_set_new(j, "u_num", un);
-	if (s->has_local)
-		json_object_set_new(j, "local", local_json(s));
-	if (s->mor)
-		json_object_set_new(j, "morris", morris_json(s));
-	if (s->sob)
-		json_object_set_new(j, "sobol", sobol_json(s));
-	if (s->nmc)
-		json_object_set_new(j, "propagation", mc_json(s));
-	if (s->has_ident)
-		json_object_set_new(j, "identifiability", ident_json(s));
-	json_object_set_new(j, "calibration", calib_json(s));
-	json_object_set_new(j, "vv20", vv20_json(s));
-	int rc = ema_json_write(j, path);
-	json_decref(j);
-	return rc;
-}
-
-static int write_design(const uq_study *s, const char *path)
-{
-	ema_out out;
-	int rc = ema_out_open(&out, path);
-	if (rc)
-		return rc;
-	fprintf(out.f, "# emaref uq Sobol design: rows A (N), B (N), E_1..E_k (N each; E_i = A "
-		"with column i from B), N = %zu; u_* unit coordinates, then parameter values, "
-		"then quantities\nrow", s->N);
-	for (size_t i = 0; i < s->k; i++)
-		fprintf(out.f, ",u_%s", pkey(s, s->idx[i]));
-	for (size_t i = 0; i < s->k; i++)
-		fprintf(out.f, ",%s", pkey(s, s->idx[i]));
-	for (size_t q = 0; q < UQ_NQ; q++)
-		fprintf(out.f, ",%s", ema_uq_qname(q));
-	fputc('\n', out.f);
-	size_t n = s->N * (s->k + 2);
-	for (size_t r = 0; r < n; r++) {
-		fprintf(out.f, "%zu", r);
-		for (size_t i = 0; i < s->k; i++)
-			fprintf(out.f, ",%.17g", s->sob_U[r * s->k + i]);
-		for (size_t i = 0; i < s->k; i++)
-			fprintf(out.f, ",%.17g", ema_range_value(&s->R.r[s->idx[i]], s->sob_U[r * s->k + i]));
-		for (size_t q = 0; q < UQ_NQ; q++)
-			fprintf(out.f, ",%.17g", s->sob_Q[r * UQ_NQ + q]);
-		fputc('\n', out.f);
-	}
-	return ema_out_commit(&out);
-}
 
 /* ---- figures -------------------------------------------------------- */
 
@@ -348,7 +34,7 @@ static int fig_tornado(const uq_study *s, const char *dir)
 	for (size_t i = 0; i < s->R.n; i++) {
 		if (!s->loc[i].done)
 			continue;
-		snprintf(names[nc], sizeof names[0], "%s", pkey(s, (int)i));
+		snprintf(names[nc], sizeof names[0], "%s", ema_uq_pkey(s, (int)i));
 		for (char *c = names[nc]; *c; c++)
 			if (*c == '_')
 				*c = '-';
@@ -378,7 +64,7 @@ static int fig_morris(const uq_study *s, const char *dir)
 	for (size_t i = 0; i < s->k && !rc; i++) {
 		const ema_morris_index *m = &s->mor[EMA_UQ_Q_FC(3) * s->k + i];
 		char lab[64];
-		snprintf(lab, sizeof lab, "%s", pkey(s, s->idx[i]));
+		snprintf(lab, sizeof lab, "%s", ema_uq_pkey(s, s->idx[i]));
 		for (char *c = lab; *c; c++)
 			if (*c == '_')
 				*c = '-';
@@ -399,7 +85,7 @@ static int fig_sobol(const uq_study *s, const char *dir)
 	char names[EMA_RANGES_MAX][64];
 	double v[EMA_RANGES_MAX * 4];
 	for (size_t i = 0; i < s->k; i++) {
-		snprintf(names[i], sizeof names[0], "%s", pkey(s, s->idx[i]));
+		snprintf(names[i], sizeof names[0], "%s", ema_uq_pkey(s, s->idx[i]));
 		for (char *c = names[i]; *c; c++)
 			if (*c == '_')
 				*c = '-';
@@ -606,7 +292,7 @@ static void doc_local(const uq_study *s, ema_doc *d)
 	ema_table_end_row(t);
 	for (size_t i = 0; i < s->R.n; i++) {
 		const uq_local *L = &s->loc[i];
-		ema_table_cell(t, "`%s`", pkey(s, (int)i));
+		ema_table_cell(t, "`%s`", ema_uq_pkey(s, (int)i));
 		if (!L->done) {
 			ema_table_cell(t, "-");
 			for (size_t c = 0; c < 2 * NKEY; c++)
@@ -644,7 +330,7 @@ static void doc_global(const uq_study *s, ema_doc *d)
 		}
 		ema_table_end_row(t);
 		for (size_t i = 0; i < s->k; i++) {
-			ema_table_cell(t, "`%s`", pkey(s, s->idx[i]));
+			ema_table_cell(t, "`%s`", ema_uq_pkey(s, s->idx[i]));
 			for (size_t c = 0; c < NKEY; c++) {
 				const ema_morris_index *m = &s->mor[EMA_UQ_Q_FC(key_ch[c]) * s->k + i];
 				ema_table_cell(t, "%s", g(m->mu_star, b[0]));
@@ -672,7 +358,7 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			ema_table_end_row(t);
 			for (size_t i = 0; i < s->k; i++) {
 				const ema_sobol_index *x = &s->sob[q * s->k + i];
-				ema_table_cell(t, "`%s`", pkey(s, s->idx[i]));
+				ema_table_cell(t, "`%s`", ema_uq_pkey(s, s->idx[i]));
 				ema_table_cell(t, "%s [%s, %s]", g(x->S1, b[0]), g(x->S1_lo, b[1]), g(x->S1_hi, b[2]));
 				ema_table_cell(t, "%s [%s, %s]", g(x->ST, b[3]), g(x->ST_lo, b[4]), g(x->ST_hi, b[5]));
 				ema_table_end_row(t);
@@ -734,7 +420,7 @@ static void doc_ident(const uq_study *s, ema_doc *d)
 	ema_table_cell(t, "singular value (descending)");
 	ema_table_end_row(t);
 	for (size_t j = 0; j < id->k; j++) {
-		ema_table_cell(t, "`%s`", pkey(s, cols[j]));
+		ema_table_cell(t, "`%s`", ema_uq_pkey(s, cols[j]));
 		ema_table_cell(t, "%s", g(id->delta[j], b[0]));
 		ema_table_cell(t, "%s", g(id->sv[j], b[1]));
 		ema_table_end_row(t);
@@ -745,14 +431,14 @@ static void doc_ident(const uq_study *s, ema_doc *d)
 		set[0] = '\0';
 		for (size_t j = 0; j < n; j++)
 			m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "",
-					      pkey(s, id->worst_set[n * id->k + j]));
+					      ema_uq_pkey(s, id->worst_set[n * id->k + j]));
 		ema_doc_li(d, "least identifiable set of %zu: %s, gamma %s", n, set, g(id->worst_gamma[n], b[0]));
 	}
 	char set[1024];
 	size_t m = 0;
 	set[0] = '\0';
 	for (size_t j = 0; j < id->n_ident; j++)
-		m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "", pkey(s, id->ident[j]));
+		m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "", ema_uq_pkey(s, id->ident[j]));
 	ema_doc_li(d, "identifiable together (by importance, gamma <= %.0f): %s (gamma %s)",
 		   EMA_IDENT_GAMMA_MAX, id->n_ident ? set : "none", g(id->ident_gamma, b[0]));
 }
@@ -775,7 +461,7 @@ static void doc_calib(const uq_study *s, ema_doc *d)
 		ps[0] = '\0';
 		for (size_t i = 0; i < x->np; i++)
 			m += (size_t)snprintf(ps + m, sizeof ps - m, "%s`%s` = %s (nominal %s)", i ? ", " : "",
-					      pkey(s, x->par[i]), g(x->val[i], b[0]),
+					      ema_uq_pkey(s, x->par[i]), g(x->val[i], b[0]),
 					      g(s->R.r[x->par[i]].nominal, b[1]));
 		ema_doc_p(d, "Best point: %s; residual %s after %zu evaluations%s.", ps, g(x->f, b[0]),
 			  x->evals, x->converged ? "" : " (the simplex had not converged)");
@@ -806,15 +492,15 @@ int ema_uq_write(uq_study *s)
 	const ema_uq_opts *o = s->o;
 	char path[4200], fig[4200], date[64], mach[512];
 	int rc;
-	when_where(date, sizeof date, mach, sizeof mach);
+	ema_uq_when_where(date, sizeof date, mach, sizeof mach);
 	if ((rc = ema_mkdir_p(o->out_dir)) ||
 	    (rc = ema_path_join(fig, sizeof fig, o->out_dir, "figures")) || (rc = ema_mkdir_p(fig)))
 		return rc;
 	if ((rc = ema_path_join(path, sizeof path, o->out_dir, "uq.json")) ||
-	    (rc = write_json(s, path, date, mach)))
+	    (rc = ema_uq_write_json(s, path, date, mach)))
 		return rc;
 	if (s->sob_Q && ((rc = ema_path_join(path, sizeof path, o->out_dir, "sobol-design.csv")) ||
-			 (rc = write_design(s, path))))
+			 (rc = ema_uq_write_design(s, path))))
 		return rc;
 	/* figures: a missing gnuplot leaves .dat and .gp, which is reported */
 	int frc = 0;

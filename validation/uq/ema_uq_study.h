@@ -98,9 +98,32 @@ typedef struct uq_study {
 	ema_sweep_settings set;	/* every point: both cases to their steady state */
 } uq_study;
 
+/* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
+ * points (parameter sets P or unit rows U of the global inputs) through
+ * the sweep engine, the results shared by every rank */
+void ema_uq_say(const uq_study *s, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+int ema_uq_eval_point(uq_study *s, const ema_params *p, double *q);
+int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
+		      const double *U, size_t n, double *Q, int *status);
+
+/* ema_uq_calib.c: the calibration targets, one calibration, the V&V 20
+ * rows (build and finish) */
+void ema_uq_calib_targets(uq_study *s);
+int ema_uq_calibrate(uq_study *s, uq_calib *c);
+void ema_uq_vv20(uq_study *s);
+
 /* the row's value from a quantity vector */
 double ema_uq_row_value(const vv_row *r, const double *q);
 
 int ema_uq_write(uq_study *s);
+
+/* ema_uq_json.c: a range's key; the date and machine; uq.json; the Sobol
+ * rows as CSV */
+const char *ema_uq_pkey(const uq_study *s, int ri);
+void ema_uq_when_where(char *date, size_t nd, char *mach, size_t nm);
+int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
+		      const char *mach);
+int ema_uq_write_design(const uq_study *s, const char *path);
 
 #endif
