@@ -1,0 +1,545 @@
+/* ema_compare_read.c - the readers of ema_compare (see ema_compare.h for
+ * the formats): the reference (a shipped reference solution, a run, a
+ * report's results.json or a bare samples CSV) read first, its samples as
+ * doubles (the *_f64 columns, the nearest doubles of its certified
+ * decimals) converted from the co-moving to the absolute frame; then the
+ * candidate (samples CSV, harmonics or FC as CSV or JSON) streamed line by
+ * line and checked as it is read, so every malformed field is reported
+ * with its line and column.
+ */
+#include "ema_compare_priv.h"
+
+#include "ema_csv.h"
+#include "ema_error.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ---- files ---------------------------------------------------------- */
+
+int ema_cmp_is_dir(const char *p)
+{
+	struct stat sb;
+	return stat(p, &sb) == 0 && S_ISDIR(sb.st_mode);
+}
+
+int ema_cmp_ends_with(const char *s, const char *suf)
+{
+	size_t n = strlen(s), m = strlen(suf);
+	return n >= m && !strcasecmp(s + n - m, suf);
+}
+
+/* dirname(file) + "/" + name */
+static int sibling(char *buf, size_t n, const char *file, const char *name)
+{
+	const char *slash = strrchr(file, '/');
+	int k = slash ? snprintf(buf, n, "%.*s/%s", (int)(slash - file), file, name)
+		      : snprintf(buf, n, "%s", name);
+	if (k < 0 || (size_t)k >= n)
+		return EMA_ERROR(EMA_EIO, "%s: path too long", file);
+	return 0;
+}
+
+/* A CSV row callback: fields f[0..nf-1] (trimmed, NUL-terminated) of the
+ * line with number line (1-based, comment lines counted). */
+
+static int parse_num(const char *path, size_t line, int col, const char *cname,
+		     const char *s, double *v)
+{
+	char *e;
+
+	if (!*s)
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d (%s): empty field, expected a number",
+				 path, line, col, cname);
+	*v = strtod(s, &e);
+	if (*e || !isfinite(*v))
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d (%s): '%s' is not a finite number",
+				 path, line, col, cname, s);
+	return 0;
+}
+
+json_t *ema_cmp_load_json(const char *path)
+{
+	json_error_t je;
+	/* a key given twice is an error, not "the last one wins" */
+	json_t *j = json_load_file(path, JSON_REJECT_DUPLICATES, &je);
+
+	if (!j) {
+		FILE *f = fopen(path, "r");
+		if (!f)
+			EMA_ERROR(EMA_EIO, "%s: cannot open for reading", path);
+		else {
+			fclose(f);
+			EMA_ERROR(EMA_EINPUT, "%s:%d: column %d: not valid JSON: %s",
+				  path, je.line, je.column, je.text);
+		}
+		return NULL;
+	}
+	if (!json_is_object(j)) {
+		json_decref(j);
+		EMA_ERROR(EMA_EINPUT, "%s: the top level is not a JSON object", path);
+		return NULL;
+	}
+	return j;
+}
+
+/* ---- the reference -------------------------------------------------- */
+
+void ema_cmp_ref_free(cmp_ref *r)
+{
+	free(r->t);
+	for (int q = 0; q < NQ; q++)
+		free(r->col[q]);
+}
+
+static double jnum(json_t *o, const char *key)
+{
+	json_t *v = json_object_get(o, key);
+	if (json_is_object(v))
+		v = json_object_get(v, "value");
+	return json_is_number(v) ? json_number_value(v) : NAN;
+}
+
+/* Read a table {channel: [P1,P2,P3]} (harm) or {channel: x} (fc) from obj,
+ * described as what in file path; unknown channels and non-numbers are
+ * EMA_EINPUT; null values are skipped. */
+static int read_table(const char *path, const char *what, json_t *obj, int fc,
+		      int have[EMA_NDOF], double P[EMA_NDOF][EMA_NHARM],
+		      double F[EMA_NDOF], int *any)
+{
+	const char *key;
+	json_t *v;
+
+	*any = 0;
+	if (!json_is_object(obj))
+		return EMA_ERROR(EMA_EINPUT, "%s: %s is not an object of channels", path, what);
+	json_object_foreach(obj, key, v) {
+		int ch = ema_channel_index(key);
+		if (ch < 0)
+			return EMA_ERROR(EMA_EINPUT, "%s: %s.%s: unknown channel (channels: x_s x_n y_s y_n z_s z_n theta_s theta_m)",
+					 path, what, key);
+		if (json_is_null(v))
+			continue;
+		if (fc) {
+			if (!json_is_number(v) || !isfinite(json_number_value(v)))
+				return EMA_ERROR(EMA_EINPUT, "%s: %s.%s: expected a finite number",
+						 path, what, key);
+			F[ch] = json_number_value(v);
+		} else {
+			if (!json_is_array(v) || json_array_size(v) != EMA_NHARM)
+				return EMA_ERROR(EMA_EINPUT, "%s: %s.%s: expected an array [P1, P2, P3] of 3 numbers",
+						 path, what, key);
+			for (int h = 0; h < EMA_NHARM; h++) {
+				json_t *x = json_array_get(v, (size_t)h);
+				if (!json_is_number(x) || !isfinite(json_number_value(x)))
+					return EMA_ERROR(EMA_EINPUT, "%s: %s.%s[%d]: expected a finite number",
+							 path, what, key, h);
+				P[ch][h] = json_number_value(x);
+			}
+		}
+		have[ch] = 1;
+		*any = 1;
+	}
+	return 0;
+}
+
+static json_t *jpath(json_t *j, const char *a, const char *b, const char *c)
+{
+	json_t *v = json_object_get(j, a);
+	if (v && b)
+		v = json_object_get(v, b);
+	if (v && c)
+		v = json_object_get(v, c);
+	return v;
+}
+
+/* Harmonics of a shipped reference solution file into have/P; 0 when it
+ * has none (any = 0). */
+static int refsol_harm(const char *path, json_t *j, int have[EMA_NDOF],
+		       double P[EMA_NDOF][EMA_NHARM], int *any)
+{
+	json_t *ex = jpath(j, "harmonics", "exact", NULL);
+	*any = 0;
+	if (!ex || (json_is_object(ex) && json_object_size(ex) == 0))
+		return 0;
+	return read_table(path, "harmonics.exact", ex, 0, have, P, NULL, any);
+}
+
+int ema_cmp_ref_load(const char *ref, const ema_cmp_opts *o, cmp_ref *r)
+{
+	json_t *j = NULL;
+	const char *schema;
+	int rc = 0;
+
+	memset(r, 0, sizeof *r);
+	r->tcol = -1;
+	snprintf(r->why_no_harm, sizeof r->why_no_harm, "it holds no exact harmonics");
+	snprintf(r->why_no_fc, sizeof r->why_no_fc,
+		 "it holds no FC (give a results.json, or a shipped reference solution beside the other case)");
+	if (ema_cmp_is_dir(ref)) {
+		char p[PATHN];
+		snprintf(p, sizeof p, "%s/run.json", ref);
+		if (access(p, R_OK) != 0)
+			snprintf(p, sizeof p, "%s/results.json", ref);
+		if (access(p, R_OK) != 0)
+			return EMA_ERROR(EMA_EINPUT, "%s: a directory without run.json or results.json", ref);
+		snprintf(r->json, sizeof r->json, "%s", p);
+	} else if (ema_cmp_ends_with(ref, ".csv")) {
+		snprintf(r->kind, sizeof r->kind, "samples");
+		snprintf(r->samples, sizeof r->samples, "%s", ref);
+		return 0;
+	} else
+		snprintf(r->json, sizeof r->json, "%s", ref);
+
+	if (!(j = ema_cmp_load_json(r->json)))
+		return ema_error_status();
+	schema = json_string_value(json_object_get(j, "schema"));
+	if (!schema)
+		schema = "";
+	if (!strncmp(schema, "emaref-reference/", 17)) {
+		json_t *der = jpath(j, "params", "derived", NULL);
+		const char *file = json_string_value(jpath(j, "samples", "file", NULL));
+		const char *cs = json_string_value(json_object_get(j, "case"));
+		snprintf(r->kind, sizeof r->kind, "reference-solution");
+		r->comoving = 1;
+		r->eta = jnum(der, "eta");
+		r->omega_s = jnum(der, "omega_s");
+		if (!isfinite(r->eta) || !isfinite(r->omega_s)) {
+			rc = EMA_ERROR(EMA_EINPUT, "%s: params.derived.eta or omega_s missing: cannot convert the co-moving frame",
+				       r->json);
+			goto out;
+		}
+		if (file && (rc = sibling(r->samples, sizeof r->samples, r->json, file)))
+			goto out;
+		if ((rc = refsol_harm(r->json, j, r->harm_have, r->P, &r->harm_any)))
+			goto out;
+		snprintf(r->harm_file, sizeof r->harm_file, "%s", r->json);
+		if (!r->harm_any)
+			snprintf(r->why_no_harm, sizeof r->why_no_harm,
+				 "its harmonics.exact is empty (the run covers no whole period after t_settle)");
+		/* FC from this case and the other one beside it */
+		if (cs && (!strcmp(cs, "normal") || !strcmp(cs, "faulty"))) {
+			char other[PATHN], name[64];
+			int hn[EMA_NDOF] = { 0 }, hf[EMA_NDOF] = { 0 }, any = 0;
+			double Pn[EMA_NDOF][EMA_NHARM], Pf[EMA_NDOF][EMA_NHARM];
+			int normal = !strcmp(cs, "normal");
+			json_t *jo;
+
+			snprintf(name, sizeof name, "reference-%s.json", normal ? "faulty" : "normal");
+			if ((rc = sibling(other, sizeof other, r->json, name)))
+				goto out;
+			if (access(other, R_OK) == 0 && r->harm_any && (jo = ema_cmp_load_json(other))) {
+				rc = refsol_harm(other, jo, normal ? hf : hn,
+						 normal ? Pf : Pn, &any);
+				json_decref(jo);
+				if (rc)
+					goto out;
+				for (int c = 0; any && c < EMA_NDOF; c++) {
+					const double *pn = normal ? r->P[c] : Pn[c];
+					const double *pf = normal ? Pf[c] : r->P[c];
+					int ok = r->harm_have[c] && (normal ? hf[c] : hn[c]);
+					if (ok && ema_spec_fc(pn, pf, &r->fc[c]) == 0) {
+						r->fc_have[c] = 1;
+						r->fc_any = 1;
+					}
+				}
+				ema_error_clear();
+				snprintf(r->fc_file, sizeof r->fc_file, "%s + %s", r->json, other);
+			}
+		}
+	} else if (!strncmp(schema, "emaref-run/", 11)) {
+		const char *file = json_string_value(jpath(j, "samples", "file", NULL));
+		json_t *ex = jpath(j, "harmonics", "exact", NULL);
+		snprintf(r->kind, sizeof r->kind, "run");
+		if ((rc = sibling(r->samples, sizeof r->samples, r->json, file ? file : "samples.csv")))
+			goto out;
+		if (ex && (rc = read_table(r->json, "harmonics.exact", ex, 0, r->harm_have,
+					   r->P, NULL, &r->harm_any)))
+			goto out;
+		snprintf(r->harm_file, sizeof r->harm_file, "%s", r->json);
+		if (!ex)
+			snprintf(r->why_no_harm, sizeof r->why_no_harm,
+				 "the run does not cover simulation.t_settle plus a whole period");
+		snprintf(r->why_no_fc, sizeof r->why_no_fc,
+			 "a run is one case; FC needs a results.json (emaref report) or shipped references of both cases");
+	} else if (!strncmp(schema, "emaref-report/", 14)) {
+		json_t *ex = jpath(j, "cases", o->ref_case, "harmonics");
+		snprintf(r->kind, sizeof r->kind, "results");
+		snprintf(r->why_no_harm, sizeof r->why_no_harm, "cases.%s.harmonics.exact is missing", o->ref_case);
+		if (ex && (ex = json_object_get(ex, "exact")) &&
+		    (rc = read_table(r->json, "harmonics.exact", ex, 0, r->harm_have, r->P,
+				     NULL, &r->harm_any)))
+			goto out;
+		snprintf(r->harm_file, sizeof r->harm_file, "%s", r->json);
+		ex = jpath(j, "fc", "exact", NULL);
+		if (ex && (rc = read_table(r->json, "fc.exact", ex, 1, r->fc_have, NULL, r->fc,
+					   &r->fc_any)))
+			goto out;
+		snprintf(r->fc_file, sizeof r->fc_file, "%s", r->json);
+	} else {
+		rc = EMA_ERROR(EMA_EINPUT, "%s: not an emaref reference (schema '%s'; expected emaref-reference/1, emaref-run/1 or emaref-report/1)",
+			       r->json, schema);
+		goto out;
+	}
+out:
+	json_decref(j);
+	return rc;
+}
+
+static int ref_row(void *ctx, size_t line, int nf, char **f)
+{
+	cmp_ref *r = ctx;
+
+	if (!r->hdr) {	/* header */
+		for (int q = 0; q < NQ; q++)
+			r->qcol[q] = -1;
+		for (int k = 0; k < nf; k++) {
+			char nm[64];
+			int q;
+			size_t L = strlen(f[k]);
+			if (!strcmp(f[k], "t"))
+				r->tcol = k;
+			if (L > 4 && L < sizeof nm && !strcmp(f[k] + L - 4, "_f64")) {
+				memcpy(nm, f[k], L - 4);
+				nm[L - 4] = '\0';
+				if ((q = ema_column_index(nm)) >= 0)
+					r->qcol[q] = k;	/* nearest doubles win */
+			} else if ((q = ema_column_index(f[k])) >= 0 && r->qcol[q] < 0)
+				r->qcol[q] = k;
+		}
+		if (r->tcol < 0)
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: no column 't' in the reference's header",
+					 r->samples, line);
+		r->hdr = 1;
+		return 0;
+	}
+	if (r->n + 1 >= r->ncap) {
+		size_t nc = r->ncap < 1024 ? 1024 : 2 * r->ncap;
+		double *t = realloc(r->t, nc * sizeof *t);
+		if (!t)
+			return EMA_ERROR(EMA_ENOMEM, "out of memory");
+		r->t = t;
+		for (int q = 0; q < NQ; q++) {
+			if (r->qcol[q] < 0)
+				continue;
+			double *c = realloc(r->col[q], nc * sizeof *c);
+			if (!c)
+				return EMA_ERROR(EMA_ENOMEM, "out of memory");
+			r->col[q] = c;
+		}
+		r->ncap = nc;
+	}
+	if (r->tcol >= nf)
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, fewer than the header's", r->samples, line, nf);
+	int rc = parse_num(r->samples, line, r->tcol + 1, "t", f[r->tcol], &r->t[r->n]);
+	if (rc)
+		return rc;
+	for (int q = 0; q < NQ; q++) {
+		if (r->qcol[q] < 0)
+			continue;
+		if (r->qcol[q] >= nf)
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, fewer than the header's",
+					 r->samples, line, nf);
+		if ((rc = parse_num(r->samples, line, r->qcol[q] + 1, ema_column_name(q), f[r->qcol[q]],
+				    &r->col[q][r->n])))
+			return rc;
+	}
+	r->n++;
+	return 0;
+}
+
+int ema_cmp_ref_samples(cmp_ref *r)
+{
+	int rc;
+
+	if (!r->samples[0])
+		return EMA_ERROR(EMA_EINPUT, "%s: the reference has no samples", r->json);
+	if ((rc = ema_csv_each(r->samples, ref_row, r)))
+		return rc;
+	if (r->n == 0)
+		return EMA_ERROR(EMA_EINPUT, "%s: the reference has no samples", r->samples);
+	if (r->comoving) {	/* MODEL_SPEC §1: absolute = co-moving + nominal motion */
+		for (size_t i = 0; i < r->n; i++) {
+			double t = r->t[i];
+			if (r->col[5]) r->col[5][i] += r->eta * r->omega_s * t;
+			if (r->col[6]) r->col[6][i] += r->omega_s * t;
+			if (r->col[7]) r->col[7][i] += r->omega_s * t;
+			if (r->col[13]) r->col[13][i] += r->eta * r->omega_s;
+			if (r->col[14]) r->col[14][i] += r->omega_s;
+			if (r->col[15]) r->col[15][i] += r->omega_s;
+		}
+	}
+	return 0;
+}
+
+/* ---- the candidate -------------------------------------------------- */
+
+int ema_cmp_cand_row(void *ctx, size_t line, int nf, char **f)
+{
+	cand_samples *c = ctx;
+	cmp_ref *r = c->r;
+	double t;
+	int rc;
+
+	if (c->nf == 0) {	/* header */
+		c->tcol = -1;
+		for (int q = 0; q < NQ; q++)
+			c->qcol[q] = -1;
+		for (int k = 0; k < nf; k++) {
+			int q = ema_column_index(f[k]);
+			if (!strcmp(f[k], "t") || !strcasecmp(f[k], "time")) {
+				if (c->tcol >= 0)
+					return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d: a second time column '%s'",
+							 c->path, line, k + 1, f[k]);
+				c->tcol = k;
+			} else if (!strcmp(f[k], "n"))
+				continue;
+			else if (q < 0)
+				return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d: unknown column '%s' (expected t and columns of emaref simulate: x_s..theta_m, v_<name>, a_<name>)",
+						 c->path, line, k + 1, f[k]);
+			else if (c->qcol[q] >= 0)
+				return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d: column '%s' appears twice",
+						 c->path, line, k + 1, f[k]);
+			else if (!r->col[q])
+				return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d: '%s' is not in the reference %s",
+						 c->path, line, k + 1, f[k], r->samples);
+			else {
+				c->qcol[q] = k;
+				c->col[q] = malloc(r->n * sizeof(double));
+				if (!c->col[q])
+					return EMA_ERROR(EMA_ENOMEM, "out of memory");
+			}
+		}
+		if (c->tcol < 0)
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: no time column 't' in the header", c->path, line);
+		int any = 0;
+		for (int q = 0; q < NQ; q++)
+			any |= c->qcol[q] >= 0;
+		if (!any)
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: no sample column besides t", c->path, line);
+		c->nf = nf;
+		c->dt = r->n > 1 ? r->t[1] - r->t[0] : 1.0;
+		return 0;
+	}
+	if (nf != c->nf)
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, but the header has %d",
+				 c->path, line, nf, c->nf);
+	if ((rc = parse_num(c->path, line, c->tcol + 1, "t", f[c->tcol], &t)))
+		return rc;
+	if (c->n >= r->n) {
+		c->ignored++;
+		return 0;
+	}
+	/* sample times t = n / f_s are written with 17 digits: allow a
+	 * millionth of an interval for other writers' rounding */
+	if (fabs(t - r->t[c->n]) > 1e-6 * fabs(c->dt))
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d (t): t = %.17g, but the reference's sample %zu is at t = %.17g (rows must be the reference's sample times from its first one)",
+				 c->path, line, c->tcol + 1, t, c->n, r->t[c->n]);
+	for (int q = 0; q < NQ; q++)
+		if (c->qcol[q] >= 0 &&
+		    (rc = parse_num(c->path, line, c->qcol[q] + 1, ema_column_name(q), f[c->qcol[q]],
+				    &c->col[q][c->n])))
+			return rc;
+	c->n++;
+	return 0;
+}
+
+int ema_cmp_table_row(void *ctx, size_t line, int nf, char **f)
+{
+	cand_table *c = ctx;
+	int want = c->fc ? 2 : 1 + EMA_NHARM, ch, rc;
+
+	if (!c->header) {
+		static const char *const hh[] = { "channel", "P1", "P2", "P3" };
+		int bad = nf != want || strcasecmp(f[0], "channel");
+		for (int k = 1; !bad && k < nf; k++)
+			bad = strcasecmp(f[k], c->fc ? "fc" : hh[k]);
+		if (bad)
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: header must be '%s'",
+					 c->path, line, c->fc ? "channel,fc" : "channel,P1,P2,P3");
+		c->header = 1;
+		return 0;
+	}
+	if (nf != want)
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, but the header has %d",
+				 c->path, line, nf, want);
+	if ((ch = ema_channel_index(f[0])) < 0)
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column 1 (channel): unknown channel '%s' (channels: x_s x_n y_s y_n z_s z_n theta_s theta_m)",
+				 c->path, line, f[0]);
+	if (c->have[ch])
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column 1 (channel): channel '%s' appears twice",
+				 c->path, line, f[0]);
+	for (int k = 1; k < nf; k++) {
+		char nm[8];
+		snprintf(nm, sizeof nm, c->fc ? "fc" : "P%d", k);
+		if ((rc = parse_num(c->path, line, k + 1, nm, f[k],
+				    c->fc ? &c->F[ch] : &c->P[ch][k - 1])))
+			return rc;
+	}
+	c->have[ch] = 1;
+	return 0;
+}
+
+/* First non-comment line of a CSV file into buf. */
+int ema_cmp_csv_header(const char *path, char *buf, size_t n)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return EMA_ERROR(EMA_EIO, "%s: cannot open for reading", path);
+	buf[0] = '\0';
+	while (fgets(buf, (int)n, f)) {
+		char *s = buf;
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (*s && *s != '#' && *s != '\n' && *s != '\r')
+			break;
+		buf[0] = '\0';
+	}
+	fclose(f);
+	return 0;
+}
+
+/* The harmonics or FC table of a candidate JSON document. */
+int ema_cmp_cand_json(const char *path, int fc, const ema_cmp_opts *o, cand_table *c)
+{
+	json_t *j = ema_cmp_load_json(path), *t;
+	const char *what;
+	int rc, any;
+
+	if (!j)
+		return ema_error_status();
+	if (fc) {
+		t = jpath(j, "fc", "exact", NULL);
+		what = "fc.exact";
+		if (!t && json_object_get(j, "fc")) {
+			t = json_object_get(j, "fc");
+			what = "fc";
+		}
+	} else {
+		what = "harmonics.exact";
+		t = jpath(j, "harmonics", "exact", NULL);
+		if (!t && (t = jpath(j, "cases", o->ref_case, "harmonics")))
+			t = json_object_get(t, "exact");
+		if (!t && (t = json_object_get(j, "exact")))
+			what = "exact";
+	}
+	if (!t) {
+		if (json_object_get(j, "schema") || json_object_get(j, "harmonics") ||
+		    json_object_get(j, "fc") || json_object_get(j, "cases")) {
+			json_decref(j);
+			return EMA_ERROR(EMA_EINPUT, "%s: no %s in this document", path, fc ? "fc.exact" : "harmonics.exact");
+		}
+		t = j;
+		what = "(top level)";
+	}
+	rc = read_table(path, what, t, fc, c->have, c->P, c->F, &any);
+	if (!rc && !any)
+		rc = EMA_ERROR(EMA_EINPUT, "%s: %s holds no channel", path, what);
+	json_decref(j);
+	return rc;
+}
