@@ -52,213 +52,23 @@
  *     (error control); the driver chooses the size actually used;
  *   - a singular iteration matrix is an EMA_ERETRY with h halved (R5
  *     gives up after five in a row; here the driver's underflow test does).
+ *
+ * Files: this one holds the step (the Newton iteration, the error
+ * estimate), the acceptance with the collocation polynomial, the dense
+ * output, the controller, the state's allocation and the type object;
+ * ema_radau5_newton.c the coefficients and the Jacobian with the
+ * factorisations and solves of E1 and E2; ema_radau5_priv.h the options
+ * and the state they share.
  */
-#include "ema_radau5.h"
+#include "ema_radau5_priv.h"
 #include "ema_error.h"
 
-#include <complex.h>
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
-#include <gsl/gsl_permutation.h>
-#include <gsl/gsl_vector.h>
-
-/* ---- options with [R5]'s defaults ------------------------------------ */
-
-/* Maximal number of Newton iterations per step (R5 IWORK(3)). */
-#define RADAU_NIT 7
-/* Safety factor of the step-size controller (R5 WORK(2)). */
-#define RADAU_SAFE 0.9
-/* Step ratio bounds 0.2 <= h_new/h <= 8 (R5 WORK(8), WORK(9)), written as
- * the bounds of quot = h/h_new. */
-#define RADAU_FACL 5.0
-#define RADAU_FACR 0.125
-/* Jacobian reuse: after an accepted step whose Newton contraction rate
- * theta is <= RADAU_THET the Jacobian is kept for the next step (R5
- * WORK(3), 0.001); otherwise it is recomputed at the new point. */
-#define RADAU_THET 0.001
-/* LU reuse: when theta <= RADAU_THET and the controller's ratio
- * h_new/h lies in [RADAU_QUOT1, RADAU_QUOT2] the step size is left
- * unchanged so that the LU factors can be reused (R5 WORK(5), WORK(6)). */
-#define RADAU_QUOT1 1.0
-#define RADAU_QUOT2 1.2
-/* Upper bound of the Newton stopping tolerance fnewt, the kappa of
- * [HW §IV.8] (R5 WORK(4): max(10 uround/rtol, min(0.03, sqrt(rtol)))). */
-#define RADAU_FNEWT_MAX 0.03
-/* A contraction rate at or above this value means divergence (R5). */
-#define RADAU_THETA_DIVERGE 0.99
-/* Step-size factor after a Newton failure without a better estimate, and
- * after a rejection of the very first step (R5). */
-#define RADAU_FAIL_FAC 0.5
-#define RADAU_FIRST_REJECT_FAC 0.1
-/* Floors of R5: the error norm used by the controller, and the previous
- * error of Gustafsson's controller. */
-#define RADAU_ERR_FLOOR 1e-10
-#define RADAU_ERRACC_FLOOR 1e-2
-/* Finite-difference column step sqrt(eps max(1e-5, |y_j|)) (R5). */
-#define RADAU_FD_FLOOR 1e-5
-
-/* ---- coefficients ---------------------------------------------------- */
-
-/* Null vector of the rank-2 complex 3x3 matrix A - lambda I: the cross
- * product of its first two rows is orthogonal (bilinearly, no conjugate)
- * to both rows and hence to the third. */
-static void null_vector(const double (*a)[3], double complex lambda,
-			double complex *v)
-{
-	double complex r0[3], r1[3];
-
-	for (int j = 0; j < 3; j++) {
-		r0[j] = a[0][j] - (j == 0 ? lambda : 0);
-		r1[j] = a[1][j] - (j == 1 ? lambda : 0);
-	}
-	v[0] = r0[1] * r1[2] - r0[2] * r1[1];
-	v[1] = r0[2] * r1[0] - r0[0] * r1[2];
-	v[2] = r0[0] * r1[1] - r0[1] * r1[0];
-}
-
-void ema_radau_coefficients(ema_radau_coef *k)
-{
-	const double s6 = sqrt(6.0);
-	const double q81 = cbrt(81.0), q9 = cbrt(9.0);
-	/* eigenvalues of A [R5]: u real, ar +- i ai complex; those of A^-1
-	 * are their reciprocals */
-	const double u = (6.0 + q81 - q9) / 30.0;
-	const double ar = (12.0 - q81 + q9) / 60.0;
-	const double ai = (q81 + q9) * sqrt(3.0) / 60.0;
-	const double cno = ar * ar + ai * ai;
-	double complex v[3];
-	double nrm, det;
-
-	/* [HW Table IV.5.6] */
-	k->c[0] = (4.0 - s6) / 10.0;
-	k->c[1] = (4.0 + s6) / 10.0;
-	k->c[2] = 1.0;
-	k->a[0][0] = (88.0 - 7.0 * s6) / 360.0;
-	k->a[0][1] = (296.0 - 169.0 * s6) / 1800.0;
-	k->a[0][2] = (-2.0 + 3.0 * s6) / 225.0;
-	k->a[1][0] = (296.0 + 169.0 * s6) / 1800.0;
-	k->a[1][1] = (88.0 + 7.0 * s6) / 360.0;
-	k->a[1][2] = (-2.0 - 3.0 * s6) / 225.0;
-	k->a[2][0] = (16.0 - s6) / 36.0;
-	k->a[2][1] = (16.0 + s6) / 36.0;
-	k->a[2][2] = 1.0 / 9.0;
-
-	k->gamma = 1.0 / u;
-	k->alpha = ar / cno;
-	k->beta = ai / cno;
-
-	/* first column: real eigenvector, unit 2-norm, positive last entry */
-	null_vector(k->a, u, v);
-	nrm = sqrt(creal(v[0]) * creal(v[0]) + creal(v[1]) * creal(v[1]) +
-		   creal(v[2]) * creal(v[2]));
-	if (creal(v[2]) < 0)
-		nrm = -nrm;
-	for (int i = 0; i < 3; i++)
-		k->t[i][0] = creal(v[i]) / nrm;
-	/* columns 2, 3: t2 + i t3 is the eigenvector of A for ar + i ai
-	 * (of A^-1 for alpha - i beta), last entry 1; then A^-1 t2 =
-	 * alpha t2 + beta t3 and A^-1 t3 = -beta t2 + alpha t3, the block
-	 * [[alpha, -beta], [beta, alpha]] of Lambda */
-	null_vector(k->a, ar + ai * I, v);
-	for (int i = 0; i < 3; i++) {
-		double complex w = v[i] / v[2];
-		k->t[i][1] = creal(w);
-		k->t[i][2] = i == 2 ? 0.0 : cimag(w);
-	}
-	k->t[2][1] = 1.0;
-
-	/* T^-1 = adj(T) / det(T) */
-	{
-		const double (*t)[3] = (const double (*)[3])k->t;
-		double adj[3][3];
-
-		for (int i = 0; i < 3; i++)
-			for (int j = 0; j < 3; j++) {
-				int r0 = (j + 1) % 3, r1 = (j + 2) % 3;
-				int c0 = (i + 1) % 3, c1 = (i + 2) % 3;
-				/* cofactor C_ji, cyclic indices carry the sign */
-				adj[i][j] = t[r0][c0] * t[r1][c1] -
-					    t[r0][c1] * t[r1][c0];
-			}
-		det = t[0][0] * adj[0][0] + t[0][1] * adj[1][0] +
-		      t[0][2] * adj[2][0];
-		for (int i = 0; i < 3; i++)
-			for (int j = 0; j < 3; j++)
-				k->ti[i][j] = adj[i][j] / det;
-	}
-
-	/* [HW (8.19)]: yhat - y1 = gamma0 h f(x0, y0) + sum e_i z_i with
-	 * gamma0 = 1/gamma and e = gamma0 (-13 - 7 sqrt 6, -13 + 7 sqrt 6,
-	 * -1) / 3; dd = e / gamma0 */
-	k->dd[0] = -(13.0 + 7.0 * s6) / 3.0;
-	k->dd[1] = (-13.0 + 7.0 * s6) / 3.0;
-	k->dd[2] = -1.0 / 3.0;
-}
-
-double ema_radau_internal_rtol(double rtol)
-{
-	return rtol;
-}
-
-double ema_radau_internal_atol(double atol, double rtol)
-{
-	return atol * (ema_radau_internal_rtol(rtol) / rtol);
-}
-
-/* ---- state ----------------------------------------------------------- */
-
-typedef struct radau_state {
-	size_t n;
-	ema_radau_coef k;
-
-	/* f(t_f0, y_f0), reused while step() is called from the same point */
-	double *f0, *y_f0, t_f0;
-	int f0_ok;
-
-	/* the current attempt */
-	double *z[3];		/* stage increments Y_i - y0 */
-	double *w[3];		/* transformed increments T^-1 Z */
-	double *f[3];		/* stage right-hand sides */
-	double *yw, *fw;	/* a state and its rhs (stages, FD, estimate) */
-	double *e, *f2e;	/* error estimate, sum dd_i z_i / h */
-	double *scal;		/* Newton scale atol + rtol |y0| (internal tol) */
-	double *ynew;
-	double t_try, h_try;
-	int pending;		/* an attempt succeeded and was not accepted */
-	int failed;		/* the last attempt returned EMA_ERETRY */
-	double h_fail;		/* size suggested after that failure */
-	int newt;		/* Newton iterations of the last attempt */
-	double theta;		/* its contraction rate */
-	double faccon;		/* eta = theta/(1-theta), carried over [HW §IV.8] */
-
-	/* Jacobian and iteration matrices */
-	gsl_matrix *jac, *e1;
-	gsl_permutation *p1, *p2;
-	gsl_vector *v1;
-	gsl_matrix_complex *e2;
-	gsl_vector_complex *v2;
-	int jac_ok;		/* jac may be used at the next step's y0 */
-	int jac_fresh;		/* jac was evaluated at the current y0 */
-	int lu_ok;
-	double h_lu;		/* step size of the factors in e1, e2 */
-
-	/* the last accepted step: collocation polynomial in Newton form */
-	double *cont;		/* 4n */
-	double xsol, hsol;
-	int extrap_ok;		/* cont may seed Newton (no reset since) */
-	int first_ever;		/* no step accepted since alloc */
-	int first_seg;		/* no step accepted since alloc or reset */
-
-	/* controller */
-	int ctrl_reject;	/* the last attempt was rejected or failed */
-	int have_gus;
-	double hacc, erracc;	/* Gustafsson: last accepted h and error */
-} radau_state;
+/* ---- state: free, reset, alloc --------------------------------------- */
 
 static void radau_free(void *vs)
 {
@@ -348,112 +158,6 @@ static int radau_alloc(void **state, size_t dim)
 }
 
 /* ---- pieces of the step ---------------------------------------------- */
-
-/* df/dy at (t, y) into s->jac: sys->jac, or forward differences against
- * s->f0 = f(t, y) with column steps sqrt(eps max(1e-5, |y_j|)) [R5]. */
-static int radau_jacobian(radau_state *s, const ema_system *sys, double t,
-			  const double *y, ema_stats *st)
-{
-	const size_t n = s->n, tda = s->jac->tda;
-	double *J = s->jac->data;
-	int rc;
-
-	st->jac_evals++;
-	if (sys->jac) {
-		/* row-major dim x dim: gsl_matrix_alloc gives tda = dim */
-		return sys->jac(sys->params, t, y, J);
-	}
-	memcpy(s->yw, y, n * sizeof(double));
-	for (size_t j = 0; j < n; j++) {
-		const double ysafe = y[j];
-		double delt = sqrt(DBL_EPSILON * fmax(RADAU_FD_FLOOR, fabs(ysafe)));
-
-		s->yw[j] = ysafe + delt;
-		delt = s->yw[j] - ysafe;	/* the step actually taken */
-		rc = sys->rhs(sys->params, t, s->yw, s->fw);
-		st->rhs_evals++;
-		if (rc)
-			return rc;
-		for (size_t i = 0; i < n; i++)
-			J[i * tda + j] = (s->fw[i] - s->f0[i]) / delt;
-		s->yw[j] = ysafe;
-	}
-	return EMA_OK;
-}
-
-/* Factor E1 = gamma/h I - J and E2 = (alpha + i beta)/h I - J.  Returns 0,
- * or 1 when a pivot is zero or not finite (singular or overflowed matrix).
- * The complex entries are written through the interleaved (re, im) data
- * layout that GSL documents for gsl_matrix_complex. */
-static int radau_decomp(radau_state *s, double h, ema_stats *st)
-{
-	const size_t n = s->n;
-	const double fac1 = s->k.gamma / h;
-	const double alphn = s->k.alpha / h, betan = s->k.beta / h;
-	const gsl_matrix *J = s->jac;
-	int sig;
-
-	s->lu_ok = 0;
-	for (size_t i = 0; i < n; i++) {
-		double *r1 = s->e1->data + i * s->e1->tda;
-		double *r2 = s->e2->data + 2 * i * s->e2->tda;
-		const double *rj = J->data + i * J->tda;
-
-		for (size_t j = 0; j < n; j++) {
-			r1[j] = -rj[j];
-			r2[2 * j] = -rj[j];
-			r2[2 * j + 1] = 0.0;
-		}
-		r1[i] += fac1;
-		r2[2 * i] += alphn;
-		r2[2 * i + 1] = betan;
-	}
-	st->lu_decomps++;	/* one count per real + complex pair */
-	if (gsl_linalg_LU_decomp(s->e1, s->p1, &sig) ||
-	    gsl_linalg_complex_LU_decomp(s->e2, s->p2, &sig))
-		return 1;
-	for (size_t i = 0; i < n; i++) {
-		double d1 = s->e1->data[i * s->e1->tda + i];
-		const double *d2 = s->e2->data + 2 * (i * s->e2->tda + i);
-
-		if (!(fabs(d1) > 0) || !isfinite(d1) ||
-		    !(fabs(d2[0]) + fabs(d2[1]) > 0) ||
-		    !isfinite(d2[0]) || !isfinite(d2[1]))
-			return 1;
-	}
-	s->lu_ok = 1;
-	s->h_lu = h;
-	return 0;
-}
-
-/* x := E1^-1 x (x of length n).  0 or nonzero on a GSL failure. */
-static int radau_solve_real(radau_state *s, double *x)
-{
-	int rc;
-
-	memcpy(s->v1->data, x, s->n * sizeof(double));	/* stride 1 */
-	rc = gsl_linalg_LU_svx(s->e1, s->p1, s->v1);
-	memcpy(x, s->v1->data, s->n * sizeof(double));
-	return rc;
-}
-
-/* xr + i xi := E2^-1 (xr + i xi). */
-static int radau_solve_complex(radau_state *s, double *xr, double *xi)
-{
-	double *d = s->v2->data;	/* stride 1: (re, im) pairs */
-	int rc;
-
-	for (size_t i = 0; i < s->n; i++) {
-		d[2 * i] = xr[i];
-		d[2 * i + 1] = xi[i];
-	}
-	rc = gsl_linalg_complex_LU_svx(s->e2, s->p2, s->v2);
-	for (size_t i = 0; i < s->n; i++) {
-		xr[i] = d[2 * i];
-		xi[i] = d[2 * i + 1];
-	}
-	return rc;
-}
 
 /* Record a failed attempt: EMA_ERETRY, with h_new suggested to propose(). */
 static int radau_fail(radau_state *s, double t, double h, double h_new,
@@ -546,14 +250,14 @@ static int radau_step(void *vs, const ema_system *sys, const ema_tol *tol,
 	 * is a retry with one that was not evaluated here [R5] */
 	if (!s->jac_ok || (retry && !s->jac_fresh)) {
 		s->jac_ok = 0;
-		if ((rc = radau_jacobian(s, sys, t, y, st)))
+		if ((rc = ema_radau_jacobian(s, sys, t, y, st)))
 			return rc;
 		s->jac_ok = 1;
 		s->jac_fresh = 1;
 		s->lu_ok = 0;
 	}
 	if (!s->lu_ok || h != s->h_lu) {
-		if (radau_decomp(s, h, st))
+		if (ema_radau_decomp(s, h, st))
 			return radau_fail(s, t, h, RADAU_FAIL_FAC * h,
 					  "the iteration matrix is singular");
 	}
@@ -624,8 +328,8 @@ static int radau_step(void *vs, const ema_system *sys, const ema_tol *tol,
 			s->f[2][i] = k->ti[2][0] * a1 + k->ti[2][1] * a2 +
 				     k->ti[2][2] * a3 - alphn * w3 - betan * w2;
 		}
-		if (radau_solve_real(s, s->f[0]) ||
-		    radau_solve_complex(s, s->f[1], s->f[2]))
+		if (ema_radau_solve_real(s, s->f[0]) ||
+		    ema_radau_solve_complex(s, s->f[1], s->f[2]))
 			return radau_fail(s, t, h, RADAU_FAIL_FAC * h,
 					  "the linear solve failed");
 		newt++;
@@ -710,7 +414,7 @@ static int radau_step(void *vs, const ema_system *sys, const ema_tol *tol,
 		if (!(s->scal[i] > 0))
 			s->scal[i] = DBL_MIN;
 	}
-	if (radau_solve_real(s, s->e))
+	if (ema_radau_solve_real(s, s->e))
 		return radau_fail(s, t, h, RADAU_FAIL_FAC * h, "the linear solve failed");
 	errn = rms_scaled(n, s->e, s->scal);
 	if (!(errn < 1.0) && (s->first_seg || retry)) {
@@ -725,7 +429,7 @@ static int radau_step(void *vs, const ema_system *sys, const ema_tol *tol,
 		if (!rc) {
 			for (size_t i = 0; i < n; i++)
 				s->e[i] = s->fw[i] + s->f2e[i];
-			if (radau_solve_real(s, s->e))
+			if (ema_radau_solve_real(s, s->e))
 				return radau_fail(s, t, h, RADAU_FAIL_FAC * h,
 						  "the linear solve failed");
 			errn = rms_scaled(n, s->e, s->scal);
