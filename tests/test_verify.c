@@ -286,11 +286,17 @@ START_TEST(rk8pd_line)
 END_TEST
 
 /* the library entry point in-process (this is the case `make memcheck`
- * runs under Valgrind): quick mode, every check passes, outputs written */
+ * runs under Valgrind): quick mode, every check passes, outputs written.
+ * Under Valgrind only the order and tolerance sections: the published
+ * quantities' section reruns every level three times for the rounding
+ * floor (issue 10) and takes tens of minutes there; it runs natively in
+ * the "quick" case above and in the CLI tests. */
 START_TEST(library_quick)
 {
 	char *dir = ema_test_tmpdir(), ref[4096], path[4200];
-	ema_verify_opts o = { .quick = 1, .out = dir, .repeats = 1 };
+	ema_verify_opts o = { .quick = 1, .out = dir, .repeats = 1,
+			      .sections = ema_test_valgrind() ?
+					  EMA_VERIFY_ORDER | EMA_VERIFY_TOLERANCE : 0 };
 	ema_verify_summary sum;
 
 	ck_assert_ptr_nonnull(dir);
@@ -300,7 +306,7 @@ START_TEST(library_quick)
 	ck_assert_msg(ema_verify_run(&o, &sum) == 0, "%s", ema_error_message());
 	ck_assert_msg(sum.failed == 0, "%d of %d checks failed: %s", sum.failed,
 		      sum.checks, sum.first_failure);
-	ck_assert(sum.checks >= 6);
+	ck_assert(sum.checks >= (o.sections ? 4 : 6));
 	snprintf(path, sizeof path, "%s/verification.json", dir);
 	ck_assert_int_eq(access(path, R_OK), 0);
 	ema_test_rmdir(dir);

@@ -72,13 +72,19 @@ int ema_verify_run(const ema_verify_opts *o, ema_verify_summary *s)
 		ema_runinfo_doc(&ri, v.doc);
 	}
 
+	const unsigned want = o->sections ? o->sections : 7u;
+	if (o->sections)
+		ema_doc_p(v.doc, "SUBSET: only the sections%s%s%s were run (a library check, not a "
+			  "verification report).", want & EMA_VERIFY_ORDER ? " order" : "",
+			  want & EMA_VERIFY_TOLERANCE ? " tolerance" : "",
+			  want & EMA_VERIFY_PUBLISHED ? " published" : "");
 	sec = json_array();
 	json_object_set_new(v.j, "order", sec);
-	if ((rc = ema_vf_section_order(&v, sec)))
+	if ((want & EMA_VERIFY_ORDER) && (rc = ema_vf_section_order(&v, sec)))
 		goto out;
 	sec = json_array();
 	json_object_set_new(v.j, "tolerance_proportionality", sec);
-	{
+	if (want & EMA_VERIFY_TOLERANCE) {
 		json_t *wp = json_array();
 		json_object_set_new(v.j, "work_precision", wp);
 		if ((rc = ema_vf_section_tolerance(&v, sec, wp)))
@@ -92,7 +98,8 @@ int ema_verify_run(const ema_verify_opts *o, ema_verify_summary *s)
 		json_object_set_new(v.j, "agreement", c);
 		json_object_set_new(v.j, "coverage", e);
 		json_object_set_new(v.j, "summary", d);
-		if ((rc = ema_vf_section_published(&v, a, b, c, e, d)))
+		if ((want & EMA_VERIFY_PUBLISHED) &&
+		    (rc = ema_vf_section_published(&v, a, b, c, e, d)))
 			goto out;
 	}
 	s->wall_s = ema_vf_now() - t0;

@@ -34,11 +34,17 @@
 
 #define EMA_VERIFY_SCHEMA "emaref-verification/1"
 
+enum { EMA_VERIFY_ORDER = 1, EMA_VERIFY_TOLERANCE = 2, EMA_VERIFY_PUBLISHED = 4 };
+
 typedef struct ema_verify_opts {
 	int quick;		/* reduced set for CI */
 	const char *out;	/* output directory */
 	const char *reference;	/* shipped reference-normal.json */
 	int repeats;		/* timing repeats (0: 5, quick 1) */
+	/* the sections to run (0: all): EMA_VERIFY_ORDER, _TOLERANCE,
+	 * _PUBLISHED; a subset is for memory checks of the library under
+	 * Valgrind, and its report says which sections it holds */
+	unsigned sections;
 	void (*progress)(void *ctx, const char *what);
 	void *ctx;
 } ema_verify_opts;
