@@ -72,10 +72,10 @@ void ema_runinfo_get(ema_runinfo *p, const char *command)
 	host[sizeof host - 1] = '\0';
 	cpu_model(cpu, sizeof cpu);
 	if (uname(&u) == 0)
-		snprintf(p->machine, sizeof p->machine, "%s (%s %s %s; %s, %ld processors)",
+		snprintf(p->machine, sizeof p->machine, "%.100s (%.40s %.60s %.20s; %.200s, %ld processors)",
 			 host, u.sysname, u.release, u.machine, cpu, sysconf(_SC_NPROCESSORS_ONLN));
 	else
-		snprintf(p->machine, sizeof p->machine, "%s (%s)", host, cpu);
+		snprintf(p->machine, sizeof p->machine, "%.100s (%.200s)", host, cpu);
 }
 
 void ema_runinfo_json(const ema_runinfo *p, json_t *obj)
