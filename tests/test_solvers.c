@@ -6,6 +6,7 @@
  * looped over every registered stepper; here only rk45's own accuracy
  * through the driver (adaptive, fixed, at a kink). */
 #include "ema_test.h"
+#include "ema_toys.h"
 #include "ema_control.h"
 #include "ema_error.h"
 #include "ema_ode.h"
@@ -133,20 +134,7 @@ START_TEST(rk45_fixed_accuracy)
 }
 END_TEST
 
-/* y' = 1 + 2 max(y - 1/2, 0), y(0) = 0: a kink (f only C^0 in y) when y
- * reaches 1/2 at t* = 1/2; after it y = 1/2 + (exp(2 (t - t*)) - 1)/2. */
-static int kink_rhs(void *p, double t, const double *y, double *f)
-{
-	(void)p; (void)t;
-	f[0] = 1.0 + 2.0 * fmax(y[0] - 0.5, 0.0);
-	return 0;
-}
-static int kink_switch(void *p, double t, const double *y, double *g)
-{
-	(void)p; (void)t;
-	g[0] = y[0] - 0.5;
-	return 0;
-}
+/* the kink problem: ema_toys.h */
 typedef struct kink_log { double nearest; } kink_log;
 static int kink_step(void *ctx, const ema_step_view *v)
 {
@@ -158,11 +146,11 @@ static int kink_step(void *ctx, const ema_step_view *v)
 
 START_TEST(rk45_kink_accuracy)
 {
-	ema_system sys = { .dim = 1, .rhs = kink_rhs, .nswitch = 1,
-			   .switches = kink_switch };
+	ema_system sys = { .dim = 1, .rhs = ema_toy_kink_rhs, .nswitch = 1,
+			   .switches = ema_toy_kink_switch };
 	double atol1 = 1e-12, err[2];
 	ema_tol tol = { 1e-9, &atol1 };
-	const double exact = 0.5 + 0.5 * (exp(2.0 * 1.5) - 1.0);
+	const double exact = EMA_TOY_KINK_Y2;
 
 	for (int off = 0; off < 2; off++) {
 		kink_log k = { 0 };

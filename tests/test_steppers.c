@@ -23,6 +23,7 @@
  * Newton) stay in test_solvers.c, test_radau5.c and test_mp_gbs.c.
  */
 #include "ema_test.h"
+#include "ema_toys.h"
 
 #include <float.h>
 #include <mpfr.h>
@@ -107,20 +108,7 @@ static int blow_rhs(void *p, double t, const double *y, double *f)
 	return 0;
 }
 
-/* y' = 1 + 2 max(y - 1/2, 0), y(0) = 0: a kink when y reaches 1/2 at
- * t* = 1/2; after it y = 1/2 + (exp(2 (t - t*)) - 1)/2 */
-static int kink_rhs(void *p, double t, const double *y, double *f)
-{
-	(void)p; (void)t;
-	f[0] = 1.0 + 2.0 * fmax(y[0] - 0.5, 0.0);
-	return 0;
-}
-static int kink_switch(void *p, double t, const double *y, double *g)
-{
-	(void)p; (void)t;
-	g[0] = y[0] - 0.5;
-	return 0;
-}
+/* the kink problem: ema_toys.h */
 static int kink_step(void *ctx, const ema_step_view *v)
 {
 	double *nearest = ctx;
@@ -316,8 +304,8 @@ END_TEST
 
 START_TEST(drive_locates_switching_zero)
 {
-	ema_system sys = { .dim = 1, .rhs = kink_rhs, .nswitch = 1, .switches = kink_switch };
-	const double exact = 0.5 + 0.5 * (exp(2.0 * 1.5) - 1.0);
+	ema_system sys = { .dim = 1, .rhs = ema_toy_kink_rhs, .nswitch = 1, .switches = ema_toy_kink_switch };
+	const double exact = EMA_TOY_KINK_Y2;
 
 	for (size_t k = 0; ema_steppers[k]; k++) {
 		const ema_stepper_type *T = ema_steppers[k];
@@ -335,9 +323,12 @@ START_TEST(drive_locates_switching_zero)
 			ck_assert_msg(off ? st.crossings == 0 : st.crossings >= 1,
 				      "%s: %lu crossings", T->name, st.crossings);
 			if (!off)	/* a step boundary on t*, to the dense output's accuracy */
-				ck_assert_msg(fabs(nearest - 0.5) < 1e-6, "%s: nearest stop %.17g",
+				ck_assert_msg(fabs(nearest - 0.5) < 1e-8, "%s: nearest stop %.17g",
 					      T->name, nearest);
 		}
+		/* stepping onto the kink restores the accuracy the tolerance asks for */
+		ck_assert_msg(err[0] <= 10 * tol.rtol, "%s: error with the zero located %.3g",
+			      T->name, err[0]);
 		ck_assert_msg(err[0] < err[1], "%s: located %.3g, not located %.3g",
 			      T->name, err[0], err[1]);
 	}
