@@ -1,11 +1,11 @@
 /* ema_csv.c - reading comma-separated files line by line (ema_csv.h). */
 #include "ema_csv.h"
 #include "ema_error.h"
+#include "ema_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
 
 static char *trim(char *s)
 {
@@ -25,30 +25,28 @@ static char *trim(char *s)
 
 int ema_csv_each(const char *path, ema_csv_row_fn fn, void *ctx)
 {
-	FILE *f = fopen(path, "r");
-	char *buf = NULL, **fl = NULL;
-	size_t cap = 0, line = 0;
-	int nfcap = 0, rc = 0;
-	ssize_t len;
+	char *buf, *s, **fl = NULL;
+	size_t len, line = 0;
+	int nfcap = 0, rc;
 
-	if (!f)
-		return EMA_ERROR(EMA_EIO, "%s: cannot open for reading", path);
-	while ((len = getline(&buf, &cap, f)) >= 0) {
-		char *s = buf, *p;
+	/* whole, bounded: a NUL byte or an endless file (/dev/zero) is an
+	 * error naming its line, a directory cannot be read */
+	if ((rc = ema_file_read(path, EMA_FILE_MAX_BYTES, "CSV", NULL, &buf, &len)))
+		return rc;
+	for (s = buf; *s && !rc; ) {
+		char *eol = strchr(s, '\n'), *p;
 		int nf = 0;
 
+		if (eol)
+			*eol = '\0';
 		line++;
-		if (memchr(buf, '\0', (size_t)len)) {	/* would end the row early */
-			rc = EMA_ERROR(EMA_EINPUT, "%s:%zu: a NUL byte in the row (column %zu)",
-				       path, line,
-				       (size_t)((char *)memchr(buf, '\0', (size_t)len) - buf) + 1);
-			goto out;
-		}
-		while (*s == ' ' || *s == '\t')
-			s++;
-		if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0')
+		p = s;
+		s = eol ? eol + 1 : s + strlen(s);
+		while (*p == ' ' || *p == '\t')
+			p++;
+		if (*p == '#' || *p == '\r' || *p == '\0')
 			continue;
-		for (p = s;; p++) {
+		for (;; p++) {
 			if (nf >= nfcap) {
 				int nc = nfcap ? 2 * nfcap : 64;
 				char **t = realloc(fl, (size_t)nc * sizeof *t);
@@ -67,15 +65,10 @@ int ema_csv_each(const char *path, ema_csv_row_fn fn, void *ctx)
 				break;
 			p = c;
 		}
-		if ((rc = fn(ctx, line, nf, fl)))
-			goto out;
+		rc = fn(ctx, line, nf, fl);
 	}
-	if (ferror(f))
-		rc = EMA_ERROR(EMA_EIO, "%s: read error", path);
 out:
 	free(buf);
 	free(fl);
-	fclose(f);
 	return rc;
 }
-

@@ -13,8 +13,10 @@
 typedef int (*ema_csv_row_fn)(void *ctx, size_t line, int nf, char **f);
 
 /* Call fn for every line of path that is neither empty nor a '#'
- * comment.  Returns 0, fn's status, EMA_EIO (cannot open or read, named
- * with the path) or EMA_ENOMEM. */
+ * comment.  The file is read whole first (ema_file_read, at most
+ * EMA_FILE_MAX_BYTES).  Returns 0, fn's status, EMA_EIO (cannot open or
+ * read, a directory among them, named with the path), EMA_EINPUT (a NUL
+ * byte, named with its line; too large) or EMA_ENOMEM. */
 int ema_csv_each(const char *path, ema_csv_row_fn fn, void *ctx);
 
 #endif

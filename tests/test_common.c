@@ -8,6 +8,7 @@
 #include "ema_columns.h"
 #include "ema_csv.h"
 #include "ema_error.h"
+#include "ema_file.h"
 #include "ema_json.h"
 #include "ema_model.h"
 #include "ema_params.h"
@@ -210,6 +211,43 @@ START_TEST(csv_reader)
 }
 END_TEST
 
+/* the bounded whole-file reader behind every input: a directory is not an
+ * empty file, /dev/zero stops at its first NUL, a limit is a limit, a NUL
+ * is named with its line; JSON through it */
+START_TEST(file_reader_bounds)
+{
+	char *dir = ema_test_tmpdir(), path[512], *b = NULL;
+	size_t n = 7;
+	json_t *j;
+	FILE *f;
+
+	ck_assert_int_eq(ema_file_read(dir, 100, "CSV", NULL, &b, &n), EMA_EIO);
+	ck_assert(b == NULL && n == 0);
+	ck_assert_int_eq(ema_file_read("/dev/zero", 1 << 20, "CSV", NULL, &b, &n), EMA_EINPUT);
+	ck_assert_ptr_nonnull(strstr(ema_error_message(), "/dev/zero:1: a NUL byte (byte 0"));
+	snprintf(path, sizeof path, "%s/a.json", dir);
+	f = fopen(path, "w");
+	ck_assert_ptr_nonnull(f);
+	fputs("{\"a\": 1,\n \"b\": [2, 3]}\n", f);
+	fclose(f);
+	ck_assert_int_eq(ema_file_read(path, 10, "JSON", "raise it with --x", &b, &n), EMA_EINPUT);
+	ck_assert_ptr_nonnull(strstr(ema_error_message(), "larger than the input limit of 10 bytes (raise it with --x)"));
+	ck_assert_int_eq(ema_file_read(path, 100, "JSON", NULL, &b, &n), 0);
+	ck_assert(n == 23 && b[n] == '\0' && b[0] == '{');
+	free(b);
+	ck_assert_ptr_nonnull(j = ema_json_load(path, JSON_REJECT_DUPLICATES, 0));
+	ck_assert_int_eq(json_integer_value(json_object_get(j, "a")), 1);
+	json_decref(j);
+	ck_assert_ptr_null(ema_json_load_buffer("{\"a\": 1, \"a\": 2}", 16, "dup", JSON_REJECT_DUPLICATES));
+	ck_assert_ptr_nonnull(strstr(ema_error_message(), "dup:1:"));
+	ck_assert_ptr_null(ema_json_load_buffer("{\n\"a\": \0}", 10, "nul", 0));
+	ck_assert_ptr_nonnull(strstr(ema_error_message(), "nul:2: a NUL byte (byte 7 of the file): not a text JSON file"));
+	ck_assert_ptr_null(ema_json_load(dir, 0, 0));
+	ck_assert_int_eq(ema_error_status(), EMA_EIO);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
 START_TEST(json_finite_or_null)
 {
 	json_t *a = ema_json_finite(1.5), *b = ema_json_finite(NAN),
@@ -274,6 +312,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, model_derived_once_equilibrium_once);
 	tcase_add_test(tc, columns_one_table);
 	tcase_add_test(tc, csv_reader);
+	tcase_add_test(tc, file_reader_bounds);
 	tcase_add_test(tc, json_finite_or_null);
 	tc = ema_tcase(s, "results", 0, 0);
 	tcase_add_test(tc, case_results_before_writing);

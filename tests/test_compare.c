@@ -194,7 +194,7 @@ START_TEST(malformed_inputs)
 	expect("compare --reference rk --candidate h_ch.csv", 2, "unknown channel 'foo'");
 	expect("compare --reference rk --candidate h_short.json", 2, "expected an array [P1, P2, P3]");
 	expect("compare --reference rk --candidate h_str.json", 2, "harmonics.exact.y_n[1]: expected a finite number");
-	expect("compare --reference rk --candidate h_trunc.json", 2, "h_trunc.json:1: column");
+	expect("compare --reference rk --candidate h_trunc.json", 2, "h_trunc.json:1:14: not valid JSON");
 	expect("compare --reference notref.json --candidate good.csv", 2, "not an emaref reference");
 	expect("compare --reference rk --candidate missing.csv", 2, "cannot open");
 	expect("compare --reference rk --candidate rk --quantity fc", 2, "has no FC");
@@ -230,6 +230,39 @@ START_TEST(library_in_process)
 }
 END_TEST
 
+/* one reference opened once, several candidates: the same results as
+ * ema_cmp_run, errors that leave the reference usable, and inputs no
+ * reader may take (a directory as the samples file, an endless file) */
+START_TEST(reference_handle)
+{
+	ema_cmp_opts o;
+	ema_cmp_result *r = NULL, *r1 = NULL;
+	ema_cmp_ref *ref = NULL;
+
+	ema_cmp_opts_default(&o);
+	ck_assert_int_eq(ema_cmp_ref_open(tpath("rk"), &o, &ref), 0);
+	ck_assert_int_eq(ema_cmp_run_ref(ref, tpath("pert/samples.csv"), &o, &r), 0);
+	ck_assert_int_eq(ema_cmp_run(tpath("rk"), tpath("pert/samples.csv"), &o, &r1), 0);
+	ck_assert(!r->all_pass && r->n == r1->n && r->n_fail == r1->n_fail);
+	for (size_t i = 0; i < r->n; i++)
+		ck_assert(r->items[i].abs_err == r1->items[i].abs_err &&
+			  r->items[i].rms_err == r1->items[i].rms_err);
+	ema_cmp_free(r);
+	ema_cmp_free(r1);
+	ck_assert_int_eq(ema_cmp_run_ref(ref, tpath("nan.csv"), &o, &r), EMA_EINPUT);
+	ck_assert(r == NULL);
+	ck_assert_int_eq(ema_cmp_run_ref(ref, "/dev/zero", &o, &r), EMA_EINPUT);
+	ck_assert_msg(strstr(ema_error_message(), "NUL byte"), "%s", ema_error_message());
+	ck_assert_int_eq(ema_cmp_run_ref(ref, tpath("rk/samples.csv"), &o, &r), 0);
+	ck_assert(r->all_pass && r->n == 24);
+	ema_cmp_free(r);
+	ema_cmp_ref_close(ref);
+	ema_cmp_ref_close(NULL);
+	ck_assert_int_eq(ema_cmp_ref_open(tpath("nan.csv/x"), &o, &ref), EMA_EIO);
+	ck_assert(ref == NULL);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("compare");
@@ -244,6 +277,7 @@ Suite *make_suite(void)
 	tcase_add_unchecked_fixture(tc, setup, teardown);
 	tcase_add_test(tc, malformed_inputs);
 	tcase_add_test(tc, library_in_process);
+	tcase_add_test(tc, reference_handle);
 	return s;
 }
 

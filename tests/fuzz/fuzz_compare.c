@@ -1,9 +1,11 @@
 /* fuzz_compare.c - libFuzzer harness: compare's candidate readers
- * (validation/compare/ema_compare.h, ema_cmp_run()).
+ * (validation/compare/ema_compare.h, ema_cmp_run_ref()).
  *
  * Once per process: a reference run directory (a 5 ms emaref run written
  * by ema_case_write(): run.json + samples.csv) and a results.json with
- * the exact harmonics and FC of every channel.  Input: the first byte
+ * the exact harmonics and FC of every channel, each opened once as an
+ * ema_cmp_ref (the candidate readers are under test, so every input
+ * reads only its candidate; both are removed at exit).  Input: the first byte
  * chooses the quantity (bits 0-1: auto, samples, harmonics, fc), the
  * candidate's extension (bit 2: .json, else .csv) and the reference (bit
  * 3: the results.json, else the run directory); the rest is the candidate
@@ -22,6 +24,21 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static char run_dir[512], results[600];
+static ema_cmp_ref *ref_run, *ref_results;	/* read once */
+
+static void remove_files(void)
+{
+	char p[700];
+
+	ema_cmp_ref_close(ref_run);
+	ema_cmp_ref_close(ref_results);
+	unlink(results);
+	snprintf(p, sizeof p, "%s/run.json", run_dir);
+	unlink(p);
+	snprintf(p, sizeof p, "%s/samples.csv", run_dir);
+	unlink(p);
+	rmdir(run_dir);
+}
 
 static void setup(void)
 {
@@ -57,6 +74,13 @@ static void setup(void)
 		fprintf(f, "%s\"%s\": %g", i ? ", " : "", ch[i], 0.5 - 0.1 * i);
 	fprintf(f, "}}}\n");
 	fclose(f);
+	if (ema_cmp_ref_open(run_dir, NULL, &ref_run) ||
+	    ema_cmp_ref_open(results, NULL, &ref_results)) {
+		fprintf(stderr, "fuzz_compare: cannot read the reference: %s\n",
+			ema_error_message());
+		abort();
+	}
+	atexit(remove_files);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -79,7 +103,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (fuzz_write(path, data + 1, size - 1))
 		return 0;
 	ema_error_clear();
-	rc = ema_cmp_run(data[0] & 8 ? results : run_dir, path, &o, &r);
+	rc = ema_cmp_run_ref(data[0] & 8 ? ref_results : ref_run, path, &o, &r);
 	unlink(path);
 	if (rc) {
 		FUZZ_CHECK_ERROR(rc);

@@ -1,10 +1,13 @@
 /* fuzz_expdata.c - libFuzzer harness: the experimental-data loader
- * (validation/expdata/ema_expdata.h, ema_expdata_load()).
+ * (validation/expdata/ema_expdata.h, ema_expdata_load_trees(), the
+ * parser and checks behind ema_expdata_load()).
  *
  * Once per process the three files of experimental_data/ are read
  * ($EMAREF_SRC/experimental_data, default ./experimental_data).  Input:
  * the first byte chooses which of table2.json, rig.json, simulated.json
- * the rest of the input replaces; the other two are the real files.  On
+ * the rest of the input replaces, given as text; the other two are the
+ * real files, parsed once and given as trees (ema_expdata_load_trees();
+ * the file reading itself, ema_file_read(), is the record harness's).  On
  * success every accessor is called for every channel and harmonic.
  * Invariants: a failure leaves a message and exit code 1 or 2; what loads
  * gives finite numbers with non-empty provenance.
@@ -20,7 +23,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 static const char *const files[3] = { "table2.json", "rig.json", "simulated.json" };
 static char *real[3];
 static size_t real_n[3];
-static char dir[512];
+static json_t *tree[3];	/* the real files, parsed once */
 
 static void setup(void)
 {
@@ -39,9 +42,11 @@ static void setup(void)
 		real[i] = malloc(1 << 20);
 		real_n[i] = fread(real[i], 1, 1 << 20, f);
 		fclose(f);
+		if (!(tree[i] = json_loadb(real[i], real_n[i], JSON_REJECT_DUPLICATES, NULL))) {
+			fprintf(stderr, "fuzz_expdata: %s is not JSON\n", p);
+			abort();
+		}
 	}
-	fuzz_path(dir, sizeof dir, "expdata");
-	mkdir(dir, 0777);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -59,15 +64,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (size < 1)
 		return 0;
 	which = data[0] % 3;
-	for (int i = 0; i < 3; i++) {
-		char p[600];
-		snprintf(p, sizeof p, "%s/%s", dir, files[i]);
-		if (i == which ? fuzz_write(p, data + 1, size - 1)
-			       : fuzz_write(p, (const uint8_t *)real[i], real_n[i]))
-			return 0;
+	{
+		const char *text[3] = { NULL, NULL, NULL };
+		size_t len[3] = { 0, 0, 0 };
+		json_t *root[3];
+		for (int i = 0; i < 3; i++)
+			root[i] = i == which ? NULL : tree[i];
+		text[which] = (const char *)data + 1;
+		len[which] = size - 1;
+		ema_error_clear();
+		rc = ema_expdata_load_trees("fuzz", text, len, root, &d);
 	}
-	ema_error_clear();
-	rc = ema_expdata_load(dir, &d);
 	if (rc) {
 		FUZZ_CHECK_ERROR(rc);
 		FUZZ_CHECK(d == NULL);

@@ -248,13 +248,52 @@ static int detect(const char *cand, enum ema_cmp_quantity *q)
 	return 0;
 }
 
-int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
-		ema_cmp_result **res)
+static int check_opts(const ema_cmp_opts *o)
+{
+	if (!(o->tol_rel >= 0) || !(o->tol_abs >= 0) || !(o->tol_rms >= 0) ||
+	    !isfinite(o->tol_rel + o->tol_abs + o->tol_rms))
+		return EMA_ERROR(EMA_ECONFIG, "tolerances must be finite and >= 0");
+	return 0;
+}
+
+int ema_cmp_ref_open(const char *ref, const ema_cmp_opts *o, ema_cmp_ref **out)
+{
+	ema_cmp_opts dflt;
+	cmp_ref *r;
+	int rc;
+
+	*out = NULL;
+	if (!o) {
+		ema_cmp_opts_default(&dflt);
+		o = &dflt;
+	}
+	if (!ema_cmp_is_dir(ref) && access(ref, R_OK) != 0)
+		return EMA_ERROR(EMA_EIO, "%s: cannot open the reference for reading", ref);
+	if (!(r = malloc(sizeof *r)))
+		return EMA_ERROR(EMA_ENOMEM, "out of memory");
+	if ((rc = ema_cmp_ref_load(ref, o, r))) {
+		ema_cmp_ref_free(r);
+		free(r);
+		return rc;
+	}
+	*out = r;
+	return 0;
+}
+
+void ema_cmp_ref_close(ema_cmp_ref *r)
+{
+	if (!r)
+		return;
+	ema_cmp_ref_free(r);
+	free(r);
+}
+
+int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
+		    ema_cmp_result **res)
 {
 	ema_cmp_opts dflt;
 	enum ema_cmp_quantity q;
 	char cpath[PATHN];
-	cmp_ref r;
 	int rc;
 
 	*res = NULL;
@@ -262,13 +301,10 @@ int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
 		ema_cmp_opts_default(&dflt);
 		o = &dflt;
 	}
-	if (!(o->tol_rel >= 0) || !(o->tol_abs >= 0) || !(o->tol_rms >= 0) ||
-	    !isfinite(o->tol_rel + o->tol_abs + o->tol_rms))
-		return EMA_ERROR(EMA_ECONFIG, "tolerances must be finite and >= 0");
+	if ((rc = check_opts(o)))
+		return rc;
 	if (access(cand, R_OK) != 0)
 		return EMA_ERROR(EMA_EIO, "%s: cannot open the candidate for reading", cand);
-	if (!ema_cmp_is_dir(ref) && access(ref, R_OK) != 0)
-		return EMA_ERROR(EMA_EIO, "%s: cannot open the reference for reading", ref);
 	q = o->quantity;
 	if (q == EMA_CMP_AUTO && (rc = detect(cand, &q)))
 		return rc;
@@ -282,17 +318,15 @@ int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
 				snprintf(cpath, sizeof cpath, "%s/results.json", cand);
 		}
 	}
-	if ((rc = ema_cmp_ref_load(ref, o, &r)))
-		return rc;
 	if (q == EMA_CMP_SAMPLES)
-		rc = cmp_samples(&r, cpath, o, res);
+		rc = cmp_samples(r, cpath, o, res);
 	else
-		rc = cmp_tables(&r, cpath, q == EMA_CMP_FC, o, res);
+		rc = cmp_tables(r, cpath, q == EMA_CMP_FC, o, res);
 	if (!rc) {
 		ema_cmp_result *x = *res;
 		x->quantity = q;
 		x->opts = *o;
-		snprintf(x->ref_kind, sizeof x->ref_kind, "%s", r.kind);
+		snprintf(x->ref_kind, sizeof x->ref_kind, "%s", r->kind);
 		snprintf(x->cand_file, sizeof x->cand_file, "%s", cpath);
 		x->all_pass = 1;
 		x->min_digits = EMA_CMP_DIGITS_MAX;
@@ -309,7 +343,24 @@ int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
 			rc = EMA_ERROR(EMA_EINPUT, "%s: nothing to compare", cpath);
 		}
 	}
-	ema_cmp_ref_free(&r);
+	return rc;
+}
+
+int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
+		ema_cmp_result **res)
+{
+	ema_cmp_ref *r;
+	int rc;
+
+	*res = NULL;
+	if (o && (rc = check_opts(o)))
+		return rc;
+	if (access(cand, R_OK) != 0)
+		return EMA_ERROR(EMA_EIO, "%s: cannot open the candidate for reading", cand);
+	if ((rc = ema_cmp_ref_open(ref, o, &r)))
+		return rc;
+	rc = ema_cmp_run_ref(r, cand, o, res);
+	ema_cmp_ref_close(r);
 	return rc;
 }
 

@@ -112,6 +112,17 @@ typedef struct ema_cmp_result {
  * (nothing allocated). */
 int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
 		ema_cmp_result **res);
+/* One reference, many candidates (a regression suite, a fuzzer): the
+ * reference is read once by ema_cmp_ref_open() (its JSON now, its samples
+ * on the first samples comparison) and each ema_cmp_run_ref() compares one
+ * candidate with it, exactly as ema_cmp_run() does.  The case of a
+ * results.json is chosen at open (o->ref_case); the other options are
+ * those of each run.  ema_cmp_ref_close(NULL) is a no-op. */
+typedef struct cmp_ref ema_cmp_ref;
+int ema_cmp_ref_open(const char *ref, const ema_cmp_opts *o, ema_cmp_ref **r);
+int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
+		    ema_cmp_result **res);
+void ema_cmp_ref_close(ema_cmp_ref *r);
 void ema_cmp_free(ema_cmp_result *r);
 
 /* The result as JSON (schema emaref-compare/1). */

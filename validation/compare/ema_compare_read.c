@@ -11,6 +11,7 @@
 
 #include "ema_csv.h"
 #include "ema_error.h"
+#include "ema_json.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -65,22 +66,10 @@ static int parse_num(const char *path, size_t line, int col, const char *cname,
 
 json_t *ema_cmp_load_json(const char *path)
 {
-	json_error_t je;
 	/* a key given twice is an error, not "the last one wins" */
-	json_t *j = json_load_file(path, JSON_REJECT_DUPLICATES, &je);
+	json_t *j = ema_json_load(path, JSON_REJECT_DUPLICATES, 0);
 
-	if (!j) {
-		FILE *f = fopen(path, "r");
-		if (!f)
-			EMA_ERROR(EMA_EIO, "%s: cannot open for reading", path);
-		else {
-			fclose(f);
-			EMA_ERROR(EMA_EINPUT, "%s:%d: column %d: not valid JSON: %s",
-				  path, je.line, je.column, je.text);
-		}
-		return NULL;
-	}
-	if (!json_is_object(j)) {
+	if (j && !json_is_object(j)) {
 		json_decref(j);
 		EMA_ERROR(EMA_EINPUT, "%s: the top level is not a JSON object", path);
 		return NULL;
@@ -93,8 +82,14 @@ json_t *ema_cmp_load_json(const char *path)
 void ema_cmp_ref_free(cmp_ref *r)
 {
 	free(r->t);
-	for (int q = 0; q < NQ; q++)
+	r->t = NULL;
+	for (int q = 0; q < NQ; q++) {
 		free(r->col[q]);
+		r->col[q] = NULL;
+	}
+	r->n = r->ncap = 0;
+	r->hdr = 0;
+	r->tcol = -1;
 }
 
 static double jnum(json_t *o, const char *key)
@@ -357,10 +352,14 @@ int ema_cmp_ref_samples(cmp_ref *r)
 {
 	int rc;
 
+	if (r->n)	/* read once per reference */
+		return 0;
 	if (!r->samples[0])
 		return EMA_ERROR(EMA_EINPUT, "%s: the reference has no samples", r->json);
-	if ((rc = ema_csv_each(r->samples, ref_row, r)))
+	if ((rc = ema_csv_each(r->samples, ref_row, r))) {
+		ema_cmp_ref_free(r);	/* a later call reads afresh */
 		return rc;
+	}
 	if (r->n == 0)
 		return EMA_ERROR(EMA_EINPUT, "%s: the reference has no samples", r->samples);
 	if (r->comoving) {	/* MODEL_SPEC §1: absolute = co-moving + nominal motion */

@@ -37,6 +37,8 @@
 
 #include <stddef.h>
 
+#include <jansson.h>
+
 typedef struct ema_expdata ema_expdata;
 
 /* The three files, for the generic accessors and provenance look-ups. */
@@ -78,6 +80,18 @@ const char *ema_expdata_default_dir(char *buf, size_t n);
  * NULL and EMA_EIO or EMA_EINPUT is returned with the file and key in the
  * message. */
 int ema_expdata_load(const char *dir, ema_expdata **out);
+/* The same from the three texts in memory, in the order of enum
+ * ema_expdata_file (len[f] bytes each); label stands for the directory in
+ * messages and ema_expdata_dir() ("(memory)" when NULL). */
+int ema_expdata_load_texts(const char *label, const char *const text[EMA_EXPDATA_NFILES],
+			   const size_t len[EMA_EXPDATA_NFILES], ema_expdata **out);
+/* The same where root[f], when not NULL, is file f already parsed (the
+ * object takes a reference and only reads it; text[f] is then unused):
+ * a tool that changes one file and keeps the others (a fuzzer, an editor)
+ * checks the set without parsing them again. */
+int ema_expdata_load_trees(const char *label, const char *const text[EMA_EXPDATA_NFILES],
+			   const size_t len[EMA_EXPDATA_NFILES],
+			   json_t *const root[EMA_EXPDATA_NFILES], ema_expdata **out);
 void ema_expdata_free(ema_expdata *d);
 
 /* Base name of a file ("rig.json"), NULL for an invalid enum. */

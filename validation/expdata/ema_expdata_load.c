@@ -4,8 +4,8 @@
  * that read the object are in ema_expdata.c, its layout in
  * ema_expdata_priv.h.
  *
- * Method: each file is parsed with jansson (json_load_file, duplicate keys
- * rejected) and checked against the schema "emaref-expdata/1" of
+ * Method: each file is read whole (at most 16 MiB) and parsed with jansson
+ * (duplicate keys rejected) and checked against the schema "emaref-expdata/1" of
  * experimental_data/README.md: the top-level keys, every entry's value,
  * unit and provenance, then the keys and types that file must have.  The
  * parsed tree is kept for the lifetime of the object, so the strings handed
@@ -14,7 +14,9 @@
  */
 #include "ema_expdata_priv.h"
 #include "ema_error.h"
+#include "ema_file.h"
 #include "ema_io.h"
+#include "ema_json.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -25,6 +27,7 @@
 #include <unistd.h>
 
 #define SCHEMA "emaref-expdata/1"
+#define EXPDATA_MAX_BYTES ((size_t)16 << 20)	/* each file: 16 MiB */
 
 static const char *const file_kinds[EMA_EXPDATA_NFILES] = {
 	"table2", "rig", "simulated"
@@ -179,28 +182,21 @@ static int parse_entry(struct file *fl, const char *k, json_t *ej,
 	return EMA_OK;
 }
 
-static int load_file(ema_expdata *d, enum ema_expdata_file which)
+/* One file (fl->path set) checked: its parsed tree root (a reference
+ * taken) or, when root is NULL, its text of len bytes parsed. */
+static int parse_file(ema_expdata *d, enum ema_expdata_file which, const char *text,
+		      size_t len, json_t *root)
 {
 	struct file *fl = &d->f[which];
-	json_error_t jerr;
 	json_t *src, *entries, *v;
 	const char *s, *k;
-	FILE *fp;
 	size_t i;
 	int rc;
 
-	if ((rc = ema_path_join(fl->path, sizeof fl->path, d->dir,
-				file_names[which])))
-		return rc;
-	fp = fopen(fl->path, "rb");
-	if (!fp)
-		return EMA_ERROR(EMA_EIO, "cannot read %s (the paper's data "
-				 "files belong in %s)", fl->path, d->dir);
-	fl->root = json_loadf(fp, JSON_REJECT_DUPLICATES, &jerr);
-	fclose(fp);
-	if (!fl->root)
-		return EMA_ERROR(EMA_EINPUT, "%s:%d:%d: not valid JSON: %s",
-				 fl->path, jerr.line, jerr.column, jerr.text);
+	if (root)
+		fl->root = json_incref(root);
+	else if (!(fl->root = ema_json_load_buffer(text, len, fl->path, JSON_REJECT_DUPLICATES)))
+		return ema_error_status();
 	if (!json_is_object(fl->root))
 		return bad(fl, "(top level)", "expected an object, found %s",
 			   jtype(fl->root));
@@ -231,6 +227,26 @@ static int load_file(ema_expdata *d, enum ema_expdata_file which)
 		i++;
 	}
 	return EMA_OK;
+}
+
+static int load_file(ema_expdata *d, enum ema_expdata_file which)
+{
+	struct file *fl = &d->f[which];
+	char *text;
+	size_t len;
+	int rc;
+
+	if ((rc = ema_path_join(fl->path, sizeof fl->path, d->dir,
+				file_names[which])))
+		return rc;
+	if (access(fl->path, R_OK) != 0)
+		return EMA_ERROR(EMA_EIO, "cannot read %s (the paper's data "
+				 "files belong in %s)", fl->path, d->dir);
+	if ((rc = ema_file_read(fl->path, EXPDATA_MAX_BYTES, "JSON", NULL, &text, &len)))
+		return rc;
+	rc = parse_file(d, which, text, len, NULL);
+	free(text);
+	return rc;
 }
 
 /* A required entry of a given type. */
@@ -514,35 +530,83 @@ void ema_expdata_free(ema_expdata *d)
 	free(d);
 }
 
+/* The object of d with its dir set: every file (its tree root[f], its
+ * text[f], or read from the directory when text is NULL) parsed, then the
+ * cross-checks. */
+static int load_all(ema_expdata *d, const char *const *text, const size_t *len,
+		    json_t *const *root, ema_expdata **out)
+{
+	int rc = EMA_OK;
+
+	for (int f = 0; f < EMA_EXPDATA_NFILES && !rc; f++) {
+		if (!text)
+			rc = load_file(d, (enum ema_expdata_file)f);
+		else if (!(rc = ema_path_join(d->f[f].path, sizeof d->f[f].path, d->dir,
+					      file_names[f])))
+			rc = parse_file(d, (enum ema_expdata_file)f, text[f], len[f],
+					root ? root[f] : NULL);
+	}
+	if (rc || (rc = load_table2(d)) || (rc = load_rig(d)) ||
+	    (rc = load_simulated(d))) {
+		ema_expdata_free(d);
+		return rc;
+	}
+	*out = d;
+	return EMA_OK;
+}
+
+static int new_object(const char *dir, ema_expdata **d)
+{
+	*d = calloc(1, sizeof **d);
+	if (!*d)
+		return EMA_ERROR(EMA_ENOMEM, "out of memory loading "
+				 "experimental data");
+	if (!dir) {
+		ema_expdata_default_dir((*d)->dir, sizeof (*d)->dir);
+		return EMA_OK;
+	}
+	if (strlen(dir) >= sizeof (*d)->dir) {
+		free(*d);
+		*d = NULL;
+		return EMA_ERROR(EMA_EIO, "data directory name too "
+				 "long: %s", dir);
+	}
+	strcpy((*d)->dir, dir);
+	return EMA_OK;
+}
+
 int ema_expdata_load(const char *dir, ema_expdata **out)
 {
 	ema_expdata *d;
 	int rc;
 
 	*out = NULL;
-	d = calloc(1, sizeof *d);
-	if (!d)
-		return EMA_ERROR(EMA_ENOMEM, "out of memory loading "
-				 "experimental data");
-	if (dir) {
-		if (strlen(dir) >= sizeof d->dir) {
-			free(d);
-			return EMA_ERROR(EMA_EIO, "data directory name too "
-					 "long: %s", dir);
-		}
-		strcpy(d->dir, dir);
-	} else {
-		ema_expdata_default_dir(d->dir, sizeof d->dir);
-	}
-	for (int f = 0; f < EMA_EXPDATA_NFILES; f++)
-		if ((rc = load_file(d, (enum ema_expdata_file)f)))
-			goto fail;
-	if ((rc = load_table2(d)) || (rc = load_rig(d)) ||
-	    (rc = load_simulated(d)))
-		goto fail;
-	*out = d;
-	return EMA_OK;
-fail:
-	ema_expdata_free(d);
-	return rc;
+	if ((rc = new_object(dir, &d)))
+		return rc;
+	return load_all(d, NULL, NULL, NULL, out);
+}
+
+int ema_expdata_load_texts(const char *label, const char *const text[EMA_EXPDATA_NFILES],
+			   const size_t len[EMA_EXPDATA_NFILES], ema_expdata **out)
+{
+	ema_expdata *d;
+	int rc;
+
+	*out = NULL;
+	if ((rc = new_object(label ? label : "(memory)", &d)))
+		return rc;
+	return load_all(d, text, len, NULL, out);
+}
+
+int ema_expdata_load_trees(const char *label, const char *const text[EMA_EXPDATA_NFILES],
+			   const size_t len[EMA_EXPDATA_NFILES],
+			   json_t *const root[EMA_EXPDATA_NFILES], ema_expdata **out)
+{
+	ema_expdata *d;
+	int rc;
+
+	*out = NULL;
+	if ((rc = new_object(label ? label : "(memory)", &d)))
+		return rc;
+	return load_all(d, text, len, root, out);
 }

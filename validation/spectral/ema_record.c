@@ -14,6 +14,7 @@
  */
 #include "ema_record_priv.h"
 #include "ema_error.h"
+#include "ema_file.h"
 
 #include <errno.h>
 #include <math.h>
@@ -81,83 +82,6 @@ char *ema_rec_dupn(const char *s, size_t n)
 		d[n] = '\0';
 	}
 	return d;
-}
-
-/* Line number (1-based) of byte offset off in b. */
-static size_t line_of(const char *b, size_t off)
-{
-	size_t i, l = 1;
-
-	for (i = 0; i < off; i++)
-		l += b[i] == '\n';
-	return l;
-}
-
-static int nul_error(const char *name, const char *b, size_t off)
-{
-	return EMA_ERROR(EMA_EINPUT, "%s:%zu: a NUL byte (byte %zu of the "
-			 "file): not a text CSV file", name, line_of(b, off),
-			 off);
-}
-
-/* Whole file, NUL-terminated, at most max bytes; *len its size.  A NUL
- * byte stops the read at once (so /dev/zero fails on the first block). */
-static int slurp(const char *path, size_t max, char **buf, size_t *len)
-{
-	FILE *f = fopen(path, "rb");
-	size_t cap = 1 << 16, n = 0, got;
-	char *b;
-
-	*buf = NULL;
-	if (!f)
-		return EMA_ERROR(EMA_EIO, "cannot open %s: %s", path,
-				 strerror(errno));
-	b = malloc(cap);
-	if (!b) {
-		fclose(f);
-		return EMA_ERROR(EMA_ENOMEM, "no memory to read %s", path);
-	}
-	while ((got = fread(b + n, 1, cap - 1 - n, f)) > 0) {
-		const char *z = memchr(b + n, '\0', got);
-		if (z) {
-			int rc = nul_error(path, b, (size_t)(z - b));
-			free(b);
-			fclose(f);
-			return rc;
-		}
-		n += got;
-		if (n > max) {
-			free(b);
-			fclose(f);
-			return EMA_ERROR(EMA_EINPUT,
-					 "%s is larger than the input limit of "
-					 "%zu bytes (raise it with --max-input-mb)",
-					 path, max);
-		}
-		if (cap - 1 - n == 0) {
-			char *nb = realloc(b, 2 * cap);
-			if (!nb) {
-				free(b);
-				fclose(f);
-				return EMA_ERROR(EMA_ENOMEM,
-						 "no memory to read %s", path);
-			}
-			b = nb;
-			cap *= 2;
-		}
-	}
-	if (ferror(f)) {
-		int e = errno;
-		free(b);
-		fclose(f);
-		return EMA_ERROR(EMA_EIO, "cannot read %s: %s", path,
-				 strerror(e));
-	}
-	fclose(f);
-	b[n] = '\0';
-	*buf = b;
-	*len = n;
-	return EMA_OK;
 }
 
 int ema_rec_is_blank(char c) { return c == ' ' || c == '\t'; }
@@ -474,8 +398,8 @@ int ema_record_read(const char *path, const ema_record_opts *o,
 	*out = NULL;
 	if (!o)
 		o = &default_opts;
-	rc = slurp(path, o->max_bytes ? o->max_bytes : EMA_RECORD_MAX_BYTES,
-		   &buf, &len);
+	rc = ema_file_read(path, o->max_bytes ? o->max_bytes : EMA_RECORD_MAX_BYTES,
+			   "CSV", "raise it with --max-input-mb", &buf, &len);
 	if (rc)
 		return rc;
 	rc = parse(path, buf, len, o, out);
@@ -503,7 +427,7 @@ int ema_record_read_buffer(const char *buf, size_t len, const char *name,
 				 name, max);
 	z = len ? memchr(buf, '\0', len) : NULL;
 	if (z)
-		return nul_error(name, buf, (size_t)(z - buf));
+		return ema_file_nul_error(name, buf, (size_t)(z - buf), "CSV");
 	copy = malloc(len + 1);
 	if (!copy)
 		return EMA_ERROR(EMA_ENOMEM, "no memory for %s", name);
