@@ -110,57 +110,90 @@ static double contact_deriv(const ema_model *m, double k, double dd)
 	return k * lp / D * Dp * sqrt(del) * (1.5 - del / D);
 }
 
-/* Sum over balls i in [i0, i1) with no spall release.
- * Measured (issue 14, Zen 5, thread CPU time of bench's isolated
- * ema_model_rhs loop, three runs each): an AVX-512 clone of this loop
- * takes 3.4-3.9 ns per ball against AVX2's 4.7-5.3, but its other
- * reduction order (8 lanes) moves the faulty case's tight-tolerance runs
- * by more than rounding (rk45 at rtol 1e-12 against the MPFR reference:
- * 4.6e-8 instead of 5.7e-9 of the RMS; tests/test_reference.c's
- * convergence check fails), so it is not enabled.  The power-series form
- * of D = sqrt(l_p^2 + 2 l_p e sin alpha + e^2) (two square roots and the
- * division per ball replaced by degree-8 polynomials in x = D^2/l_p^2 - 1,
- * exact to rounding for |x| <= 2^-6, |x| ~ 7e-4 here) was slower: 6.3-6.9
- * ns per ball with AVX2: the packed square roots do not bound this loop
- * on this processor, its arithmetic does. */
-__attribute__((target_clones("avx2", "default")))
+/* Four partial sums, added element-wise (GCC's vector extension: the
+ * same IEEE additions as four scalars, one instruction where the clone's
+ * machine has one). */
+typedef double v4d __attribute__((vector_size(32)));
+
+/* Balls per inner loop (a multiple of 4: the lanes below). */
+#define BALL_CHUNK 128
+
+/* Sum over balls i in [i0, i1) with no spall release, in one fixed order
+ * whatever the vector width.  Each ball's forces are computed in a loop
+ * without reduction (the same IEEE arithmetic, -ffp-contract=off, in every
+ * clone: the width changes the speed only); then ball j = i - i0 goes to
+ * partial sum j mod 4 (the last (i1 - i0) mod 4 balls to partial sum 0),
+ * and the total is (((0 + s0) + s1) + s2) + s3 -- the order of the
+ * four-lane AVX2 reduction this replaced, so the results are those of
+ * before bit for bit (scripts/check-unchanged.sh), now on every machine.
+ * Measured (issue 14, Zen 5, `make bench`): 4 packed square roots and one
+ * division per ball alone take 3.0 ns per ball with AVX2 and 1.6-1.8 ns
+ * with AVX-512 ("floor"), so AVX2 alone could not reach 3.5 ns per ball
+ * for the whole right-hand side.  The power-series form of
+ * D = sqrt(l_p^2 + 2 l_p e sin alpha + e^2) (degree-8 polynomials in
+ * x = D^2/l_p^2 - 1, exact to rounding for |x| <= 2^-6, |x| ~ 7e-4 here)
+ * was slower: 6.3-6.9 ns per ball with AVX2. */
+__attribute__((target_clones("avx512f", "avx2", "default")))
 static void ball_sum(const ema_model *m, int i0, int i1, double cps,
 		     double sps, double dx, double dy, double dz,
 		     double *fx, double *fy, double *fz)
 {
-	const double *S = m->S, *C = m->C;
 	const double sb = m->sb, cb = m->cb, ka = m->ka, kr = m->kr;
 	const double A0 = m->A0, B2 = m->B2, lp = m->d.l_p,
 		     dp = m->d.delta_p, lps = m->lp_sa2;
-	double Fx = 0.0, Fy = 0.0, Fz = 0.0;
+	double fa_b[BALL_CHUNK], fx_b[BALL_CHUNK], fy_b[BALL_CHUNK];
+	v4d z = { 0.0, 0.0, 0.0, 0.0 }, x = z, y = z;
+	const int n = i1 - i0;
 
-#pragma omp simd reduction(+ : Fx, Fy, Fz)
-	for (int i = i0; i < i1; i++) {
-		const double sp = S[i] * cps + C[i] * sps;	/* sin phi */
-		const double cp = C[i] * cps - S[i] * sps;	/* cos phi */
-		const double u = dx * sp + dy * cp;		/* Eq. (21) */
-		const double da = (u * sb + dz * cb) * cb;	/* Eq. (20) x cb */
-		const double dr = (u * cb + dz * sb) * cb;	/* Eq. (25) x cb */
-		const double Aa = A0 + da, Ar = A0 + dr;
-		const double Da = sqrt(Aa * Aa + B2), Dr = sqrt(Ar * Ar + B2);
-		/* one division for both contacts: 1/(Pa Pr) gives 1/Pa and
-		 * 1/Pr, P = D (D + l_p) */
-		const double Pa = Da * (Da + lp), Pr = Dr * (Dr + lp);
-		const double rp = 1.0 / (Pa * Pr);
-		const double ra = Pr * rp, rr = Pa * rp;
-		double ea = dp + da * (lps + da) * (Da * ra);
-		double er = dp + dr * (lps + dr) * (Dr * rr);
-		ea = ea > 0.0 ? ea : 0.0;
-		er = er > 0.0 ? er : 0.0;
-		const double Fa = ka * lp * (Da + lp) * ra * ea * sqrt(ea);
-		const double Fr = kr * lp * (Dr + lp) * rr * er * sqrt(er);
-		Fz += Fa;
-		Fx += Fr * sp;
-		Fy += Fr * cp;
+	for (int c = 0; c < n; c += BALL_CHUNK) {
+		const int k = n - c < BALL_CHUNK ? n - c : BALL_CHUNK;
+		const double *S = m->S + i0 + c, *C = m->C + i0 + c;
+		int j = 0;
+
+#pragma omp simd
+		for (int i = 0; i < k; i++) {
+			const double sp = S[i] * cps + C[i] * sps;	/* sin phi */
+			const double cp = C[i] * cps - S[i] * sps;	/* cos phi */
+			const double u = dx * sp + dy * cp;		/* Eq. (21) */
+			const double da = (u * sb + dz * cb) * cb;	/* Eq. (20) x cb */
+			const double dr = (u * cb + dz * sb) * cb;	/* Eq. (25) x cb */
+			const double Aa = A0 + da, Ar = A0 + dr;
+			const double Da = sqrt(Aa * Aa + B2), Dr = sqrt(Ar * Ar + B2);
+			/* one division for both contacts: 1/(Pa Pr) gives 1/Pa
+			 * and 1/Pr, P = D (D + l_p) */
+			const double Pa = Da * (Da + lp), Pr = Dr * (Dr + lp);
+			const double rp = 1.0 / (Pa * Pr);
+			const double ra = Pr * rp, rr = Pa * rp;
+			double ea = dp + da * (lps + da) * (Da * ra);
+			double er = dp + dr * (lps + dr) * (Dr * rr);
+			ea = ea > 0.0 ? ea : 0.0;
+			er = er > 0.0 ? er : 0.0;
+			const double Fa = ka * lp * (Da + lp) * ra * ea * sqrt(ea);
+			const double Fr = kr * lp * (Dr + lp) * rr * er * sqrt(er);
+			fa_b[i] = Fa;
+			fx_b[i] = Fr * sp;
+			fy_b[i] = Fr * cp;
+		}
+		/* c is a multiple of 4: whole groups of four, then the rest
+		 * into lane 0 */
+		for (; j + 4 <= k; j += 4) {
+			v4d a4, x4, y4;
+			memcpy(&a4, fa_b + j, sizeof a4);
+			memcpy(&x4, fx_b + j, sizeof x4);
+			memcpy(&y4, fy_b + j, sizeof y4);
+			z += a4;
+			x += x4;
+			y += y4;
+		}
+		for (; j < k; j++) {
+			z[0] += fa_b[j];
+			x[0] += fx_b[j];
+			y[0] += fy_b[j];
+		}
 	}
-	*fx = Fx;
-	*fy = Fy;
-	*fz = Fz;
+	*fz = (((0.0 + z[0]) + z[1]) + z[2]) + z[3];
+	*fx = (((0.0 + x[0]) + x[1]) + x[2]) + x[3];
+	*fy = (((0.0 + y[0]) + y[1]) + y[2]) + y[3];
 }
 
 /* Spall release of §6 at distance xi from the centreline:
@@ -274,14 +307,21 @@ static void solve_M(const ema_model *m, double *x)
 {
 	const double *L = m->Mmat;
 
+	/* unrolled whole (the same operations in the same order): the
+	 * triangular loops' data-dependent exits cost more than the
+	 * arithmetic (issue 14, perf: 13 % of a dop853 run before) */
+#pragma GCC unroll 8
 	for (int i = 0; i < EMA_NDOF; i++) {
 		double s = x[i];
+#pragma GCC unroll 8
 		for (int j = 0; j < i; j++)
 			s -= L[i * 8 + j] * x[j];
 		x[i] = s * m->Linv[i];
 	}
+#pragma GCC unroll 8
 	for (int i = EMA_NDOF - 1; i >= 0; i--) {
 		double s = x[i];
+#pragma GCC unroll 8
 		for (int j = i + 1; j < EMA_NDOF; j++)
 			s -= L[j * 8 + i] * x[j];
 		x[i] = s * m->Linv[i];

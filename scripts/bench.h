@@ -51,9 +51,16 @@ double compare(const double *a, size_t na, const double *r, size_t nr);
 
 /* bench_accuracy.c: every integrator against a common tight reference
  * (the equal-accuracy table of issue 14), and the per-point cost of the
- * exact steady-state harmonics.  Print their tables; return 0 or 1. */
-int bench_equal_accuracy(const ema_params p[2], int reps, int third,
+ * exact steady-state harmonics.  Print their tables; return 0 or 1.
+ * rhs_s: the CPU seconds of one right-hand side (the isolated loop), for
+ * the bound of each ratio: the other side's time over the emaref run's
+ * right-hand sides alone, the ratio if its integrator cost nothing else. */
+int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_s,
 			 double rk_wall[2], double rk_cpu[2]);
-int bench_harmonics(const ema_params p[2], int reps);
+int bench_harmonics(const ema_params p[2], int reps, double rhs_s);
+
+/* CPU ns per ball of four packed square roots and one division over
+ * balls balls, calls calls, median of reps (bench_floor.c). */
+double bench_floor_ns_ball(int balls, long calls, int reps);
 
 #endif

@@ -110,13 +110,13 @@ static void row(const char *cs, const char *solver, double rtol,
 	       s->out, dev);
 }
 
-int bench_equal_accuracy(const ema_params p[2], int reps, int third,
+int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_s,
 			 double rk_wall[2], double rk_cpu[2])
 {
 	static const char *const case_name[2] = { "normal", "faulty" };
 	static const char *const peer_name[2] = { "GSL rk8pd", "ARKODE DP5" };
 	summary es[2][NERUN], ps[2][2];
-	double best_sum[2] = { 0, 0 }, peer_sum[2] = { 0, 0 };
+	double best_sum[2] = { 0, 0 }, peer_sum[2] = { 0, 0 }, best_rhs[2] = { 0, 0 };
 	int best[2][2], ok_all[2] = { 1, 1 };
 
 	memset(ps, 0, sizeof ps);
@@ -218,6 +218,7 @@ int bench_equal_accuracy(const ema_params p[2], int reps, int third,
 			       eruns[best[f][k]].method, eruns[best[f][k]].rtol_factor * p[f].rtol,
 			       b->cpu, b->dev, ps[f][k].cpu / b->cpu);
 			best_sum[k] += b->cpu;
+			best_rhs[k] += (double)(b->rhs + b->out);
 			peer_sum[k] += ps[f][k].cpu;
 		}
 	printf("\ntargets (issue 14, normal + faulty, at equal or better accuracy):\n");
@@ -232,6 +233,12 @@ int bench_equal_accuracy(const ema_params p[2], int reps, int third,
 		       target, peer_name[k], best_sum[k], peer_sum[k],
 		       peer_sum[k] / best_sum[k],
 		       peer_sum[k] / best_sum[k] >= target ? "met" : "not met");
+		printf("     bound: those emaref runs make %.0f right-hand sides (samples included); "
+		       "at %.0f ns each, with nothing else, they would take %.3f s: ratio <= %.2f%s\n",
+		       best_rhs[k], 1e9 * rhs_s, best_rhs[k] * rhs_s,
+		       peer_sum[k] / (best_rhs[k] * rhs_s),
+		       peer_sum[k] / (best_rhs[k] * rhs_s) < target
+		       ? " (below the target: fewer right-hand sides needed, not a faster integrator)" : "");
 	}
 	printf("\n");
 	return 0;
@@ -253,11 +260,11 @@ static double harm_dev(const ema_case *c, const ema_case *r)
 	return worst;
 }
 
-int bench_harmonics(const ema_params p[2], int reps)
+int bench_harmonics(const ema_params p[2], int reps, double rhs_s)
 {
 	static const char *const case_name[2] = { "normal", "faulty" };
 	static const char *const method[2] = { "rk45", "dop853" };
-	double cost[2] = { 0, 0 };
+	double cost[2] = { 0, 0 }, nrhs[2] = { 0, 0 };
 
 	printf("exact steady-state harmonics of one point: t_settle + one period, "
 	       "rtol %g, quadrature components;\naccuracy against dop853 at rtol %g "
@@ -303,13 +310,21 @@ int bench_harmonics(const ema_params p[2], int reps)
 			       s.rejected, s.rhs, s.out, harm_dev(&c, &ref));
 			fflush(stdout);
 			cost[k] += s.cpu;
+			nrhs[k] += (double)(s.rhs + s.out);
 			ema_case_free(&c);
 		}
 		ema_case_free(&ref);
 	}
 	printf("\nper-point cost (normal + faulty, CPU): rk45 %.3f s, dop853 %.3f s, "
 	       "ratio %.2f\n", cost[0], cost[1], cost[0] / cost[1]);
-	printf("target (issue 14): dop853 >= %.0f x below rk45: %s\n\n", TARGET_HARM,
+	printf("target (issue 14): dop853 >= %.0f x below rk45: %s\n", TARGET_HARM,
 	       cost[0] / cost[1] >= TARGET_HARM ? "met" : "not met");
+	printf("  bound: right-hand sides rk45 %.0f, dop853 %.0f: count ratio %.2f, the time ratio at equal "
+	       "cost per evaluation;\n  cost per evaluation (integrator and quadrature included) rk45 %.0f ns, "
+	       "dop853 %.0f ns (the rhs alone %.0f ns);\n  %.0f x needs dop853 at <= %.2f of rk45's cost per "
+	       "evaluation, measured %.2f; with nothing but its rhs, ratio <= %.2f\n\n",
+	       nrhs[0], nrhs[1], nrhs[0] / nrhs[1], 1e9 * cost[0] / nrhs[0], 1e9 * cost[1] / nrhs[1],
+	       1e9 * rhs_s, TARGET_HARM, nrhs[0] / nrhs[1] / TARGET_HARM,
+	       (cost[1] / nrhs[1]) / (cost[0] / nrhs[0]), cost[0] / (nrhs[1] * rhs_s));
 	return 0;
 }

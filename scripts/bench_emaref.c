@@ -67,6 +67,9 @@
 /* Targets of issue 2. */
 #define TARGET_BOTH_S 1.0
 #define TARGET_NS_BALL 1.5
+/* Issue 14: the whole right-hand side per loaded ball (ns, CPU). */
+#define TARGET_NS_RHS 3.5
+
 /* Calls of the isolated force loop per repetition. */
 #define FORCE_CALLS 200000L
 
@@ -495,12 +498,13 @@ void summarise(const work *w, int reps, summary *s)
 static void usage(FILE *f)
 {
 	fprintf(f, "usage: bench_emaref [-n N] [-t T_END] [-r RTOL] [--no-third-party]\n"
-		"       [--no-harmonics]\n"
+		"       [--no-harmonics] [--forces]\n"
 		"  -n N    repetitions (1..64, default 5); medians are printed\n"
 		"  -t T    simulated time in s (default: simulation.t_end = 10)\n"
 		"  -r R    relative tolerance (default: solver.rtol = 1e-8)\n"
 		"  --no-third-party   skip GSL rk8pd and ARKODE\n"
-		"  --no-harmonics     skip the steady-state harmonics block\n");
+		"  --no-harmonics     skip the steady-state harmonics block\n"
+		"  --forces           only the isolated loops and their floor\n");
 }
 
 static int fail(const char *what, int rc)
@@ -515,7 +519,7 @@ int main(int argc, char **argv)
 	int reps = 5, third = 1;
 	double t_end = 0.0, rtol = 0.0;
 	double rk_sum = 0.0, rk_cpu = 0.0;
-	int harm = 1;
+	int harm = 1, forces_only = 0;
 	force_bench fb = { 0 };
 	ema_params p[2];
 
@@ -530,6 +534,8 @@ int main(int argc, char **argv)
 			third = 0;
 		} else if (strcmp(argv[i], "--no-harmonics") == 0) {
 			harm = 0;
+		} else if (strcmp(argv[i], "--forces") == 0) {
+			forces_only = 1;
 		} else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
 			usage(stdout);
 			return 0;
@@ -559,20 +565,22 @@ int main(int argc, char **argv)
 	fflush(stdout);
 
 	{
-		double rw[2] = { 0, 0 }, rc_[2] = { 0, 0 };
-		if (bench_equal_accuracy(p, reps, third, rw, rc_))
-			return 1;
-		rk_sum = rw[0] + rw[1];
-		rk_cpu = rc_[0] + rc_[1];
-	}
-	if (harm && bench_harmonics(p, reps))
-		return 1;
-
-	{
 		int rc = bench_forces(&p[0], reps, &fb);
 		if (rc)
 			return fail("force loop", rc);
 	}
+	/* the cost of one right-hand side, for the bounds of the ratios */
+	const double rhs_s = 1e-9 * fb.ns_call[1] * fb.ns_ball_cpu[1] / fb.ns_ball[1];
+
+	if (!forces_only) {
+		double rw[2] = { 0, 0 }, rc_[2] = { 0, 0 };
+		if (bench_equal_accuracy(p, reps, third, rhs_s, rw, rc_))
+			return 1;
+		rk_sum = rw[0] + rw[1];
+		rk_cpu = rc_[0] + rc_[1];
+	}
+	if (harm && !forces_only && bench_harmonics(p, reps, rhs_s))
+		return 1;
 
 	printf("isolated loop, normal case, segment [0, first event], %d loaded balls, "
 	       "%ld calls each:\n", fb.M, FORCE_CALLS);
@@ -580,7 +588,17 @@ int main(int argc, char **argv)
 		printf("  %-17s %7.1f ns per call  %6.2f ns per ball  (CPU time: %.2f)\n",
 		       k ? "ema_model_rhs:" : "ema_model_forces:", fb.ns_call[k],
 		       fb.ns_ball[k], fb.ns_ball_cpu[k]);
+	{
+		const double fl = bench_floor_ns_ball(fb.M, FORCE_CALLS, reps);
+		printf("  floor: 4 packed square roots + 1 division per ball alone (bench_floor.c): "
+		       "%.2f ns per ball (CPU)\n", fl);
+		printf("\ntarget (issue 14): the whole rhs <= %.1f ns per loaded ball: %.2f ns  %s; "
+		       "the floor is %.0f %% of the target\n", TARGET_NS_RHS, fb.ns_ball_cpu[1],
+		       fb.ns_ball_cpu[1] <= TARGET_NS_RHS ? "met" : "not met", 100 * fl / TARGET_NS_RHS);
+	}
 	printf("\n");
+	if (forces_only)
+		return 0;
 
 	printf("targets (issue 2):\n");
 	printf("  normal + faulty rk45 runs <= %.1f s on one core: %.3f s wall "

@@ -15,9 +15,12 @@ cd "$(dirname "$0")/.."
 
 strip_json() {	# strip_json IN OUT
 	python3 - "$1" "$2" <<'PY'
-import json, re, sys
+import json, os, re, sys
 DROP = re.compile(r'wall_time|revision|^date$|^machine$|^host|^generated|^command$')
+TMP = os.environ.get('CU_TMP', '')
 def clean(o):
+    if isinstance(o, str) and TMP:
+        return o.replace(TMP, 'TMP')
     if isinstance(o, dict):
         return {k: clean(v) for k, v in o.items() if not DROP.search(k)}
     if isinstance(o, list):
@@ -35,6 +38,7 @@ capture() {
 	local out=$1 bin=${2:-build/emaref} tmp
 	mkdir -p "$out"
 	tmp=$(mktemp -d)
+	export CU_TMP=$tmp	# temporary paths in the outputs compare as TMP
 	trap 'rm -rf "$tmp"' RETURN
 	for c in none spall; do
 		"$bin" simulate --quiet --fault $c --t-end 0.2 --out "$tmp/sim-$c" >/dev/null
