@@ -263,6 +263,20 @@ START_TEST(test_defect17_out_checked_first)
 	ck_assert_has(out, "plain-file/sub");
 	ck_assert_int_eq(emaref("verify --quick --out %s", dir), 2);
 	ck_assert_has(out, "plain-file/sub");
+	/* the other writers: a reference of hours, the uq study, spectrum */
+	t0 = time(NULL);
+	ck_assert_int_eq(emaref("reference --window 1 --rtol 1e-40 --bits 256 --out %s", dir), 2);
+	ck_assert_has(out, "plain-file/sub");
+	ck_assert_int_eq(emaref("uq --out %s", dir), 2);
+	ck_assert_has(out, "plain-file/sub");
+	{
+		char a[2400];
+		snprintf(a, sizeof a, "--input %s/reference/solutions/reference-normal-samples.csv "
+			 "--fb-search 20:60 --out %s", ema_test_src(), dir);
+		ck_assert_int_eq(emaref("spectrum %s", a), 2);
+	}
+	ck_assert_has(out, "plain-file/sub");
+	ck_assert_int_le(time(NULL) - t0, 20);
 }
 END_TEST
 

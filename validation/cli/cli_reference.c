@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "ema_error.h"
+#include "ema_io.h"
 #include "ema_reference.h"
 
 #define CMD "reference"
@@ -189,6 +190,8 @@ int cli_reference(int argc, char **argv)
 		return cli_usage_error(CMD, "nothing to compute: --window 0 and no whole period "
 				       "after t_settle (give --periods K)");
 
+	if ((rc = ema_out_dir_check(out_dir)))	/* before the computation */
+		return cli_fail(CMD, rc);
 	rc = ema_reference_compute(&p, &d, &rs, &r);
 	if (!rc)
 		rc = ema_reference_write(&r, &p, &d, out_dir, base, case_name, cmdline,

@@ -6,6 +6,7 @@
  */
 #include "cli.h"
 #include "ema_error.h"
+#include "ema_io.h"
 #include "ema_spectrum.h"
 
 #include <errno.h>
@@ -399,6 +400,8 @@ int cli_spectrum(int argc, char **argv)
 	}
 	/* arguments are validated before every GSL call; never abort */
 	gsl_set_error_handler_off();
+	if (c.out && (rc = ema_out_dir_check(c.out)))	/* before the analysis */
+		return cli_fail(CMD, rc);
 	rc = ema_spectrum_run(&c.o, &res);
 	if (!rc) {
 		size_t w0 = res->nwarn, i;

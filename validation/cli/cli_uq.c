@@ -2,6 +2,7 @@
  * calibration and the V&V 20 table (validation/uq/ema_uq.h). */
 #include "cli.h"
 #include "ema_error.h"
+#include "ema_io.h"
 #include "ema_expdata.h"
 #include "ema_params.h"
 #include "ema_uq.h"
@@ -125,8 +126,8 @@ int cli_uq(int argc, char **argv)
 	o->verification = a.verification;
 	ema_params p;
 	ema_derived d;
-	if ((rc = cli_config_load(&ca.cfg, &p, &d)))
-		return cli_fail("uq", rc);
+	if ((rc = cli_config_load(&ca.cfg, &p, &d)) || (rc = ema_out_dir_check(o->out_dir)))
+		return cli_fail("uq", rc);	/* the output directory before the study */
 	/* the study's points run on every MPI rank (ema_sweep_exec): a
 	 * singleton when started alone */
 	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {

@@ -67,10 +67,12 @@ int ema_reference_write(const ema_reference *r, const ema_params *p,
 	json_t *root = json_object(), *js, *jd, *jm, *jh, *je, *jx, *jc, *runs;
 	char path[4200], name[96], buf[256];
 	char *text;
-	ema_out o;
+	ema_out_group g;	/* the samples and the JSON: one unit */
+	FILE *of = NULL;
 	int rc = 0;
 
 	path[0] = '\0';
+	ema_out_group_init(&g);
 	mpfr_init2(tmp, best->prec + 64);
 	/* samples CSV */
 	if (best->ns > 0) {
@@ -80,41 +82,36 @@ int ema_reference_write(const ema_reference *r, const ema_params *p,
 			rc = ema_path_join(path, sizeof path, out_dir, name);
 		}
 		if (!rc)
-			rc = ema_out_open(&o, path);
+			rc = ema_out_group_open(&g, path, &of);
 		if (rc) {
 			mpfr_clear(tmp);
 			json_decref(root);
+			ema_out_group_abort(&g);
 			return rc;
 		}
-		fprintf(o.f, "# %s samples; co-moving frame (MODEL_SPEC §1); SI units; "
+		fprintf(of, "# %s samples; co-moving frame (MODEL_SPEC §1); SI units; "
 			"decimal columns carry only certified digits, *_f64 the nearest double\n",
 			SCHEMA);
-		fprintf(o.f, "n,t");
+		fprintf(of, "n,t");
 		for (int q = 0; q < NQ; q++) {
 			ema_reference_quantity(q, name, sizeof name);
-			fprintf(o.f, ",%s", name);
+			fprintf(of, ",%s", name);
 		}
 		for (int q = 0; q < NQ; q++) {
 			ema_reference_quantity(q, name, sizeof name);
-			fprintf(o.f, ",%s_f64", name);
+			fprintf(of, ",%s_f64", name);
 		}
-		fputc('\n', o.f);
+		fputc('\n', of);
 		for (size_t n = 0; n < best->ns; n++) {
-			fprintf(o.f, "%zu,%.17g", n, (double)n / p->sample_rate);
+			fprintf(of, "%zu,%.17g", n, (double)n / p->sample_rate);
 			for (int q = 0; q < NQ; q++) {
 				ema_reference_format(buf, sizeof buf, best->samp + NQ * n + q,
 					 check ? r->err[q] : 0, check ? cap : cap / 2);
-				fprintf(o.f, ",%s", buf);
+				fprintf(of, ",%s", buf);
 			}
 			for (int q = 0; q < NQ; q++)
-				fprintf(o.f, ",%.17g", mpfr_get_d(best->samp + NQ * n + q, MPFR_RNDN));
-			fputc('\n', o.f);
-		}
-		rc = ema_out_commit(&o);
-		if (rc) {
-			mpfr_clear(tmp);
-			json_decref(root);
-			return rc;
+				fprintf(of, ",%.17g", mpfr_get_d(best->samp + NQ * n + q, MPFR_RNDN));
+			fputc('\n', of);
 		}
 	}
 
@@ -265,19 +262,13 @@ int ema_reference_write(const ema_reference *r, const ema_params *p,
 		snprintf(name, sizeof name, "%s.json", base);
 		rc = ema_path_join(path, sizeof path, out_dir, name);
 	}
-	if (!rc) {
-		size_t len = strlen(text);
-		char *t2 = malloc(len + 2);
-		if (t2) {
-			memcpy(t2, text, len);
-			t2[len] = '\n';
-			t2[len + 1] = '\0';
-			rc = ema_out_write_string(path, t2);
-			free(t2);
-		} else {
-			rc = EMA_ERROR(EMA_ENOMEM, "reference: out of memory");
-		}
+	if (!rc && !(rc = ema_out_group_open(&g, path, &of))) {
+		fputs(text, of);
+		fputc('\n', of);
+		rc = ema_out_group_commit(&g);	/* both files renamed, or neither */
 	}
+	if (rc)
+		ema_out_group_abort(&g);
 	free(text);
 	if (!rc && json_path)
 		snprintf(json_path, json_n, "%s", path);
