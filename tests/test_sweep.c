@@ -106,6 +106,15 @@ START_TEST(mpi_identical)
 	csv = file("serial", "figures/fc_map_y_n.svg");
 	ck_assert_msg(csv && strstr(csv, "</svg>"), "no heat map");
 	free(csv);
+	/* the integrator chosen by measurement (EMA_SWEEP_METHOD) unless given */
+	csv = file("serial", "sweep.json");
+	ck_assert_msg(csv && strstr(csv, "\"method\": \"" EMA_SWEEP_METHOD "\""), "%.400s", csv);
+	free(csv);
+	ck_assert_msg(sweep("", "--grid operation.speed_rpm=200:300:2 --set solver.method=rk45",
+			    "given") == 0, "%s", out);
+	csv = file("given", "sweep.json");
+	ck_assert_msg(csv && strstr(csv, "\"method\": \"rk45\""), "%.400s", csv);
+	free(csv);
 }
 END_TEST
 

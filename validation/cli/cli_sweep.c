@@ -44,6 +44,8 @@ static const char usage_text[] =
 	"--grid: full factorial of the keys given (first key slowest); values in\n"
 	"the key's unit (emaref params); LO:HI:N evenly spaced, :log geometrically.\n"
 	"--design: a CSV file, a header of keys and one row of values per point.\n"
+	"--solver: the integrator; default dop853 (the fastest at equal accuracy,\n"
+	"`make bench`) unless solver.method is given by --config or --set.\n"
 	"Writes in DIR (default reports/sweep): sweep.csv, sweep.json, summary.md,\n"
 	"figures/ (one or two varied keys) and sweep.journal, the append-only\n"
 	"journal from which --resume skips the finished points.  A failing point\n"
@@ -248,9 +250,10 @@ static int run(int argc, char **argv)
 		err = 1;
 	if (!err) {
 		int fixed;
+		ema_sweep_method_default(&base);	/* dop853 unless given */
 		if (!ema_case_stepper(base.method, &fixed) || fixed)
 			rc = EMA_ERROR(EMA_ECONFIG, "solver.method = %s: the sweep needs an "
-				       "adaptive double-precision integrator (rk45, radau5)",
+				       "adaptive double-precision integrator (dop853, rk45, radau5)",
 				       base.method), err = 1;
 	}
 	if (!err && (rc = ema_sweep_design_finish(&d, &base)))

@@ -5,6 +5,7 @@
 #include "ema_io.h"
 #include "ema_expdata.h"
 #include "ema_params.h"
+#include "ema_run.h"
 #include "ema_uq.h"
 
 #include <errno.h>
@@ -26,7 +27,9 @@ static const char usage_text[] =
 	"Carlo propagation, identifiability, calibration to the paper's and the\n"
 	"rig's FC, and the ASME V&V 20 table E = S - D against u_val.  Writes\n"
 	"DIR/uq.html, uq.md, uq.json, sobol-design.csv and figures/ (default DIR\n"
-	"reports/uncertainty).\n"
+	"reports/uncertainty).  Every point runs dop853 (the fastest integrator at\n"
+	"equal accuracy, `make bench`) unless solver.method is given by --config\n"
+	"or --set.\n"
 	"  --samples N        Sobol base rows (default 256; quick 8), or QMC points\n"
 	"                     when only mc runs\n"
 	"  --trajectories R   Morris trajectories (default 20; quick 4)\n"
@@ -128,6 +131,7 @@ int cli_uq(int argc, char **argv)
 	ema_derived d;
 	if ((rc = cli_config_load(&ca.cfg, &p, &d)) || (rc = ema_out_dir_check(o->out_dir)))
 		return cli_fail("uq", rc);	/* the output directory before the study */
+	ema_sweep_method_default(&p);	/* dop853 unless solver.method is given */
 	/* the study's points run on every MPI rank (ema_sweep_exec): a
 	 * singleton when started alone */
 	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {

@@ -158,6 +158,16 @@ const ema_stepper_type *ema_case_stepper(const char *method, int *fixed)
 	return ema_stepper_lookup(method);
 }
 
+int ema_sweep_method_default(ema_params *p)
+{
+	const int i = ema_param_index("solver.method");
+
+	if (i < 0 || p->origin_of[i] >= 0)	/* given in a file or by --set */
+		return 0;
+	snprintf(p->method, sizeof p->method, "%s", EMA_SWEEP_METHOD);
+	return 1;
+}
+
 static int on_sample(void *ctx, double t, const double *y, const double *f)
 {
 	run_ctx *r = ctx;

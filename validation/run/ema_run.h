@@ -115,6 +115,11 @@ void ema_case_free(ema_case *c);
  * stays the default of simulate and report (params' solver.method). */
 #define EMA_SWEEP_METHOD "dop853"
 
+/* A sweep's or a study's integrator: solver.method when a file or a
+ * --set gave it, else EMA_SWEEP_METHOD (written into p->method).
+ * Returns 1 when the measured default was applied, else 0. */
+int ema_sweep_method_default(ema_params *p);
+
 /* The stepper type of a method name, with fixed-step flag; NULL if the
  * method has no double-precision stepper. */
 const ema_stepper_type *ema_case_stepper(const char *method, int *fixed);

@@ -29,12 +29,7 @@ static const struct ag_line {
 } methods[] = {
 	{ "rk45", { 1e-8, 1e-10, 1e-12 }, { 1e-7, 1e-9, 1e-11 } },
 	{ "radau5", { 1e-7, 1e-9, 1e-11 }, { 1e-6, 1e-8, 1e-10 } },
-	/* dop853 is not an entry yet: with it (quick levels 1e-7, 1e-9,
-	 * 1e-11) its u_num covers |Q - Q_MPFR| for only 44 of 56 quantities
-	 * (faulty theta_m P1 at 1.09 and 2.97 u_num) and 6 of 21 pairs fail,
-	 * measured on the merge of issues 10 and 14: an error of the faulty
-	 * case that does not shrink with rtol (its crossings are located on a
-	 * dense output of order 7) which tolerance refinement cannot see */
+	{ "dop853", { 1e-8, 1e-10, 1e-12 }, { 1e-7, 1e-9, 1e-11 } },
 };
 enum { NM = sizeof methods / sizeof methods[0], NA = 1 + 2 * NM };
 
