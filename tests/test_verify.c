@@ -13,7 +13,7 @@
  *   the agreement matrix states its rule (u_a + u_b), runs on the MPFR
  *   harmonics' window with MPFR as ground truth, pass == ratio <= 1;
  *   the GSL rk8pd work-precision line exists with finite errors;
- *   (issue 10) coverage: for each of the four double runs of the matrix,
+ *   (issue 10) coverage: for each of the six double runs of the matrix,
  *   >= 95 % of the 56 quantities have |Q - Q_MPFR| <= u_num and none
  *   exceeds 3 u_num, recomputed here from the JSON's ratios; every pair of
  *   the agreement matrix passes; radau5's tolerance-proportionality row is
@@ -142,9 +142,8 @@ END_TEST
 
 /* the agreement matrix states its rule, runs on the MPFR harmonics'
  * window, has the MPFR reference as ground truth (a row and column: with
- * 5 entries (MPFR, rk45 and radau5 at two tolerances each; dop853 is
- * not in the matrix, verify_agreement.c says why), 10 pairs, 4 of them
- * against MPFR), and every pair has a
+ * 7 entries (MPFR, rk45, radau5 and dop853 at two tolerances each), 21
+ * pairs, 6 of them against MPFR), and every pair has a
  * finite ratio |d| / (u_a + u_b + floor) whose pass flag is ratio <= 1 */
 START_TEST(agreement_matrix)
 {
@@ -159,14 +158,14 @@ START_TEST(agreement_matrix)
 	ck_assert(json_is_true(json_object_get(w, "mpfr")));
 	ck_assert_double_eq_tol(json_number_value(json_object_get(w, "t_settle_s")), 0.25, 1e-12);
 	ck_assert_int_eq(json_integer_value(json_object_get(w, "periods")), 2);
-	ck_assert_uint_eq(json_array_size(a), 10);
+	ck_assert_uint_eq(json_array_size(a), 21);
 	json_array_foreach(a, i, r) {
 		double x = json_number_value(json_object_get(r, "ratio"));
 		ck_assert_msg(isfinite(x) && x >= 0, "pair %zu: ratio %.17g", i, x);
 		ck_assert(json_is_true(json_object_get(r, "pass")) == (x <= 1));
 		truth += json_is_true(json_object_get(r, "ground_truth"));
 	}
-	ck_assert_int_eq(truth, 4);
+	ck_assert_int_eq(truth, 6);
 }
 END_TEST
 
@@ -200,7 +199,7 @@ START_TEST(coverage)
 	size_t i;
 	int nchk = 0;
 
-	ck_assert_uint_eq(json_array_size(a), 4);
+	ck_assert_uint_eq(json_array_size(a), 6);
 	json_array_foreach(a, i, r) {
 		int n = (int)json_integer_value(json_object_get(r, "quantities"));
 		int in = (int)json_integer_value(json_object_get(r, "covered"));
@@ -217,7 +216,7 @@ START_TEST(coverage)
 			nchk++;
 			ck_assert(json_is_true(json_object_get(c, "pass")));
 		}
-	ck_assert_int_eq(nchk, 4);
+	ck_assert_int_eq(nchk, 6);
 	/* u_num = GCI + the measured rounding floor, and the floor is there */
 	json_array_foreach(json_object_get(doc, "solution_verification"), i, r) {
 		double u = json_number_value(json_object_get(r, "u_num"));

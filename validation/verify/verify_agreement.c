@@ -29,7 +29,14 @@ static const struct ag_line {
 } methods[] = {
 	{ "rk45", { 1e-8, 1e-10, 1e-12 }, { 1e-7, 1e-9, 1e-11 } },
 	{ "radau5", { 1e-7, 1e-9, 1e-11 }, { 1e-6, 1e-8, 1e-10 } },
-	{ "dop853", { 1e-8, 1e-10, 1e-12 }, { 1e-7, 1e-9, 1e-11 } },
+	/* dop853 at tighter levels than rk45: from 1e-7 to 1e-11 its
+	 * faulty-case errors do not yet fall at a steady rate (theta_s P3
+	 * against the MPFR harmonics: -1.7e-8 at 1e-9, -2.1e-9 at 1e-11,
+	 * -1.1e-11 at 1e-13, relative; `emaref simulate --fault spall
+	 * --solver dop853` on this window), so the GCI of the levels 1e-7,
+	 * 1e-9, 1e-11 under-stated the finest one's error (44 of 56 covered,
+	 * worst 2.97 u_num); from 1e-9 down all 56 are */
+	{ "dop853", { 1e-9, 1e-11, 1e-13 }, { 1e-9, 1e-11, 1e-13 } },
 };
 enum { NM = sizeof methods / sizeof methods[0], NA = 1 + 2 * NM };
 
