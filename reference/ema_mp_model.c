@@ -369,13 +369,19 @@ out:
 }
 
 /* m->pv, m->dv of the binary64 set: every value as the double code holds
- * it, exactly (mpfr_set_d). */
+ * it, exactly (mpfr_set_d), but T_b and f_b: no equation uses them, they
+ * are the period theta/omega_bs of this problem and its inverse, so they
+ * are formed in MPFR from the set's theta and omega_bs (the double T_b is
+ * that quotient rounded to 53 bits: a harmonics window or a period of that
+ * length is off the problem's period by up to 1.1e-16 of it). */
 static void load_binary64(ema_mp_model *m)
 {
 	for (size_t i = 0; i < ema_param_count(); i++)
 		mpfr_set_d(m->pv + i, ema_param_value(&m->p, i), MPFR_RNDN);
 	for (size_t i = 0; i < ema_derived_count(); i++)
 		mpfr_set_d(m->dv + i, ema_derived_value(&m->d, i), MPFR_RNDN);
+	mpfr_div(DV(m, "T_b"), DV(m, "theta"), DV(m, "omega_bs"), MPFR_RNDN);
+	mpfr_div(DV(m, "f_b"), DV(m, "omega_bs"), DV(m, "theta"), MPFR_RNDN);
 }
 
 /* Primary entry i of the decimal set into v: num pi/den for a symbolic

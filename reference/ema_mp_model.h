@@ -13,7 +13,10 @@
  *    issue 5): every parameter of ema_params and every derived quantity of
  *    ema_derived (k_n, delta_p, l_p, omega_bs, theta, s_f, c_n, c_b, c_c,
  *    F_f, the preloads, ...) exactly as the double code holds it,
- *    converted exactly with mpfr_set_d.
+ *    converted exactly with mpfr_set_d; but T_b and f_b, which no equation
+ *    uses: they are the problem's period theta/omega_bs and its inverse
+ *    formed in MPFR (the double T_b, rounded to 53 bits, is not the period
+ *    of this problem: 6.6e-17 of it off in the paper case).
  *  - EMA_MP_PARAMS_DECIMAL (the decimal problem): every primary parameter
  *    from its decimal text, mpfr_set_str at working precision.  The text
  *    is ema_param_format()'s: the shortest decimal that reads back to the

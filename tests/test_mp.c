@@ -18,7 +18,9 @@
  *  - the decimal parameter set: derived quantities against the double
  *    derive and MODEL_SPEC §3, K and E by the AGM against GSL, the
  *    decimal and binary64 problems over 2 ms (different, within the
- *    inputs' double rounding), the decimal precision ladder.
+ *    inputs' double rounding), the decimal precision ladder;
+ *  - the binary64 set's T_b is the problem's period theta/omega_bs in
+ *    MPFR (the event sequence repeats after it to working precision).
  * Seed: EMA_TEST_SEED (default 20220805), printed when overridden. */
 #include "ema_test.h"
 
@@ -638,6 +640,68 @@ START_TEST(test_decimal_derived)
 }
 END_TEST
 
+/* The binary64 set's period: every derived quantity is the double's value
+ * exactly but T_b and f_b, which are theta/omega_bs and its inverse in
+ * MPFR (the double T_b, that quotient rounded to 53 bits, is off the
+ * problem's period by 6.6e-17 of it in the paper case: a harmonics window
+ * of that length left the reference harmonics 2e-11 off and the state
+ * change per period at 1e-15 of the scales).  Checked where it matters:
+ * the event sequence (faulty case: all six kinds) shifted by one T_b
+ * repeats to working precision. */
+START_TEST(test_binary64_period)
+{
+	const mpfr_prec_t prec = 192;
+	ema_params p;
+	ema_derived d;
+	ema_mp_model *m;
+	mpfr_t v, w, t, e1, e2;
+	double rel;
+
+	make_params(&p, &d, "paper", 1);
+	ck_assert_int_eq(ema_mp_model_create(&m, &p, &d, prec, EMA_MP_PARAMS_BINARY64), 0);
+	mpfr_inits2(prec, v, w, t, e1, e2, (mpfr_ptr)0);
+	for (size_t i = 0; i < ema_derived_count(); i++) {
+		const char *k = ema_derived_key(i);
+		if (!strcmp(k, "T_b") || !strcmp(k, "f_b"))
+			continue;
+		ck_assert_int_eq(ema_mp_model_value(m, k, v), 0);
+		ck_assert_msg(mpfr_cmp_d(v, ema_derived_value(&d, i)) == 0, "%s", k);
+	}
+	mpfr_set_d(w, d.theta, MPFR_RNDN);
+	mpfr_div_d(w, w, d.omega_bs, MPFR_RNDN);
+	ema_mp_model_value(m, "T_b", v);
+	ck_assert(mpfr_equal_p(v, w));
+	mpfr_sub_d(w, v, d.T_b, MPFR_RNDN);
+	rel = fabs(mpfr_get_d(w, MPFR_RNDN)) / d.T_b;
+	fprintf(stderr, "binary64 T_b = theta/omega_bs in MPFR; the double T_b is %.3g "
+		"of it off\n", rel);
+	ck_assert(rel > 0 && rel <= DBL_EPSILON / 2);
+	ema_mp_model_value(m, "f_b", w);
+	mpfr_mul(w, w, v, MPFR_RNDN);
+	mpfr_sub_ui(w, w, 1, MPFR_RNDN);
+	ck_assert(mpfr_zero_p(w) || mpfr_get_exp(w) < -(mpfr_exp_t)prec + 2);
+	/* 24 events (four periods) from 0.3 T_b, and the same one T_b later */
+	mpfr_mul_d(t, v, 0.3, MPFR_RNDN);
+	for (int n = 0; n < 24; n++) {
+		int k1, k2;
+		ck_assert_int_eq(ema_mp_model_next_event(m, t, e1, &k1), 0);
+		mpfr_add(w, t, v, MPFR_RNDN);
+		ck_assert_int_eq(ema_mp_model_next_event(m, w, e2, &k2), 0);
+		ck_assert_int_eq(k1, k2);
+		mpfr_sub(w, e2, e1, MPFR_RNDN);
+		mpfr_sub(w, w, v, MPFR_RNDN);
+		mpfr_div(w, w, e2, MPFR_RNDN);
+		ck_assert_msg(mpfr_zero_p(w) || mpfr_get_exp(w) < -(mpfr_exp_t)prec + 8,
+			      "event %d: %.3g of t off the period", n, mpfr_get_d(w, MPFR_RNDN));
+		/* on 0.1 us past it: no event time is a query point (the
+		 * events lie >= 30 us apart) */
+		mpfr_add_d(t, e1, 1e-7, MPFR_RNDN);
+	}
+	mpfr_clears(v, w, t, e1, e2, (mpfr_ptr)0);
+	ema_mp_model_free(m);
+}
+END_TEST
+
 /* K(m), E(m) by the AGM against GSL (modulus k exact in double, m = k^2
  * exact in MPFR), relative 1e-15. */
 START_TEST(test_ellint_agm)
@@ -730,6 +794,8 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_contact_crossings);
 	tc = ema_tcase(s, "decimal_derived", 0, 60);
 	tcase_add_test(tc, test_decimal_derived);
+	tc = ema_tcase(s, "binary64_period", 0, 60);
+	tcase_add_test(tc, test_binary64_period);
 	tc = ema_tcase(s, "ellint_agm", 0, 60);
 	tcase_add_test(tc, test_ellint_agm);
 	tc = ema_tcase(s, "decimal_vs_binary64", 0, 300);

@@ -134,7 +134,7 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 	const ema_mp_system *sys;
 	int harm;
 	mpfr_ptr y = NULL;
-	mpfr_t t0, t1, tw, Tb, u, v, tmp;
+	mpfr_t t0, t1, tw, Tb, eta, u, v, tmp;
 	double scale[EMA_MP_NSTATE], atol[EMA_MP_QUAD_DIM];
 	size_t dim;
 	int rc;
@@ -152,7 +152,7 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 	memset(&q, 0, sizeof q);
 	harm = rs->periods > 0;
 	dim = harm ? EMA_MP_QUAD_DIM : EMA_MP_NSTATE;
-	mpfr_inits2(prec, t0, t1, tw, Tb, u, v, tmp, (mpfr_ptr)0);
+	mpfr_inits2(prec, t0, t1, tw, Tb, eta, u, v, tmp, (mpfr_ptr)0);
 	y = ema_mp_vec_new(dim, prec);
 	if (!r->samp || !r->P || !y) {
 		rc = EMA_ERROR(EMA_ENOMEM, "reference: out of memory");
@@ -172,8 +172,10 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 			: scale[EMA_MP_NDOF + (i - EMA_MP_NSTATE) / (2 * NH)];
 		atol[i] = rtol * s;
 	}
-	/* T_b = theta / omega_bs of the chosen parameter set, in MPFR */
+	/* T_b = theta / omega_bs of the chosen parameter set, in MPFR (the
+	 * problem's period, not the double T_b: ema_mp_model.c) */
 	ema_mp_model_value(m, "T_b", Tb);
+	ema_mp_model_value(m, "eta", eta);
 	sys = ema_mp_model_system(m);
 	if (harm) {
 		/* the Fourier integrals appended (ema_quad.h), window
@@ -229,7 +231,7 @@ static int do_run(const ema_params *p, const ema_derived *d, const ema_ref_spec 
 						mpfr_sub(u, y + b + I_ZS, yprev + b + I_ZS, MPFR_RNDN);
 						mpfr_sub(tmp, tmp, u, MPFR_RNDN);
 						mpfr_sub(u, y + b + I_THS, yprev + b + I_THS, MPFR_RNDN);
-						mpfr_mul_d(u, u, d->eta, MPFR_RNDN);
+						mpfr_mul(u, u, eta, MPFR_RNDN);
 						mpfr_sub(tmp, tmp, u, MPFR_RNDN);
 					} else if (j == I_THS) {
 						mpfr_sub(u, y + b + I_THM, yprev + b + I_THM, MPFR_RNDN);
@@ -294,7 +296,7 @@ out:
 	ema_mp_quad_clear(&q);
 	ema_mp_model_free(m);
 	ema_mp_vec_free(y, dim);
-	mpfr_clears(t0, t1, tw, Tb, u, v, tmp, (mpfr_ptr)0);
+	mpfr_clears(t0, t1, tw, Tb, eta, u, v, tmp, (mpfr_ptr)0);
 	return rc;
 }
 
