@@ -6,7 +6,9 @@
 For every sampled quantity q: max over the samples of |new - old| (from the
 decimal columns, which carry only certified digits, read exactly), against
 the old and the new certified bounds (samples.max_abs_difference.q); for
-every exact harmonic |new - old| / |old| against the certified digits.
+every exact harmonic |new - old| / |old| against the certified digits,
+the largest relative change of the decimal strings and of the nearest
+doubles, and each file's state change per period (harmonics files).
 The two agree when every difference is within the larger of the two
 bounds (plus one unit of the last printed digit of each). Exit status 0
 when they agree, 1 otherwise."""
@@ -66,7 +68,7 @@ def main():
         ok = ok and worst <= 1
     ho, hn = old["harmonics"].get("exact_decimal", {}), new["harmonics"].get("exact_decimal", {})
     if ho:
-        worst = 0
+        worst, rel = 0, (0.0, "")
         for ch in ho:
             for k, (a, b) in enumerate(zip(ho[ch], hn[ch])):
                 da, db = Decimal(a), Decimal(b)
@@ -74,10 +76,26 @@ def main():
                 d = abs(da - db)
                 r = float(d / lim) if lim else 0.0
                 worst = max(worst, r)
+                if da and float(d / abs(da)) > rel[0]:
+                    rel = (float(d / abs(da)), "%s P%d" % (ch, k + 1))
                 print("%-8s P%d  old %s  new %s  digits %s/%s  |d|/last-digit %.2f" % (
                     ch, k + 1, a, b, old["harmonics"]["certified_digits"][ch][k],
                     new["harmonics"]["certified_digits"][ch][k], r))
         print("harmonics: worst |new - old| / (2 units of the coarser last digit) = %.3g" % worst)
+        print("harmonics: largest |new - old| / |old| = %.3g (%s)" % rel)
+        # the nearest doubles (harmonics.exact) and the state change per period
+        eo, en = old["harmonics"].get("exact", {}), new["harmonics"].get("exact", {})
+        drel = (0.0, "")
+        for ch in eo:
+            for k, (a, b) in enumerate(zip(eo[ch], en[ch])):
+                if a and abs(b - a) / abs(a) > drel[0]:
+                    drel = (abs(b - a) / abs(a), "%s P%d" % (ch, k + 1))
+        print("harmonics: largest relative change of the nearest doubles = %.3g (%s)" % drel)
+        for w, j in (("old", old), ("new", new)):
+            pp = j["harmonics"].get("per_period") or {}
+            if pp.get("state_change"):
+                print("state change per period (%s): %s" % (
+                    w, ", ".join("%.2g" % x for x in pp["state_change"])))
         ok = ok and worst <= 1
     return 0 if ok else 1
 

@@ -134,8 +134,9 @@ int ema_reference_write(const ema_reference *r, const ema_params *p,
 		"AGM elliptic integrals and bisection; event times, ball angles and all "
 		"arithmetic in MPFR. The params object holds the double values." :
 		"binary64: every parameter and derived quantity exactly as the double code "
-		"holds it (ema_params_derive), converted with mpfr_set_d; event times, ball "
-		"angles and all arithmetic in MPFR"));
+		"holds it (ema_params_derive), converted with mpfr_set_d, but T_b and f_b "
+		"(no equation uses them): the period theta/omega_bs and its inverse in MPFR; "
+		"event times, ball angles and all arithmetic in MPFR"));
 	json_object_set_new(root, "frame", json_string(
 		"co-moving (MODEL_SPEC 1): z_n, theta_s, theta_m are the tilde variables; add "
 		"eta*omega_s*t, omega_s*t, omega_s*t for absolute positions"));
