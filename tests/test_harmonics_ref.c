@@ -3,7 +3,8 @@
  * (reference/solutions/harmonics-<case>.json: an independent
  * implementation of the model, >= 20 certified digits).  Issue 3's
  * criterion: rk45's exact harmonics agree to 1e-6 relative on every
- * channel.  The errors at each tolerance are printed. */
+ * channel.  The errors at each tolerance are printed.  The file's own
+ * periodicity check (state change per period) is asserted. */
 #include "ema_test.h"
 #include "ema_error.h"
 #include "ema_run.h"
@@ -58,6 +59,19 @@ static void check_case(const char *name)
 	K = (int)json_integer_value(json_object_get(h, "periods"));
 	T = json_number_value(json_object_get(h, "T_b_s"));
 	ck_assert(settle > 0 && K >= 1 && T > 0);
+	{
+		/* the reference is the periodic steady state: the state change over
+		 * every period is at the MPFR runs' tolerance (measured 7.9e-32 ..
+		 * 2.8e-31 of the scales), not the 1.2e-15 of a window off the
+		 * period (README: the double T_b) */
+		json_t *sc = json_object_get(json_object_get(h, "per_period"), "state_change");
+		ck_assert_int_eq((int)json_array_size(sc), K);
+		for (int k = 0; k < K; k++) {
+			double x = json_number_value(json_array_get(sc, (size_t)k));
+			ck_assert_msg(x <= 1e-29, "%s: state change over period %d: %.3g", name,
+				      k + 1, x);
+		}
+	}
 	for (int k = 0; k < 3; k++) {
 		ema_params p;
 		ema_case c;
