@@ -11,7 +11,11 @@
  * near a bound, or a name of a text key - written with %.17g and applied
  * with ema_params_set() exactly as --set would.  Then ema_params_derive()
  * and, when it succeeds, ema_model_create(), ema_model_initial() and at
- * most FUZZ_STEPS rk45 steps over at most 3 sample intervals.
+ * most FUZZ_STEPS rk45 steps over at most 3 sample intervals, for sets of
+ * at most FUZZ_MAX_BALLS loaded balls (the derivation's own bound,
+ * EMA_MAX_BALLS = 1e5, is tested by test_run_limits; a 1e5-ball
+ * equilibrium takes about 18 s under the sanitizers, near libFuzzer's
+ * timeout, measured on tests/fuzz/crashes/simulate/many_balls_slow).
  * Invariants: every failure leaves a message and exit code 1 or 2; a
  * derived set is finite; no sanitizer report, abort or hang.
  * Seeds: tests/fuzz/corpus/simulate (records of the issue's reproducers).
@@ -27,6 +31,7 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 #define FUZZ_STEPS 200
+#define FUZZ_MAX_BALLS 5000
 #define REC 10
 
 static void make_value(const ema_params *def, size_t i, const uint8_t *r,
@@ -93,6 +98,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	}
 	for (size_t i = 0; i < ema_derived_count(); i++)
 		FUZZ_CHECK(isfinite(ema_derived_value(&d, i)));
+	if (d.n_loaded > FUZZ_MAX_BALLS)
+		return 0;
 	ema_error_clear();
 	if ((rc = ema_model_create(&m, &p)) || (rc = ema_model_initial(m, y))) {
 		FUZZ_CHECK_ERROR(rc);
