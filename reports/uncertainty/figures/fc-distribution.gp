@@ -22,7 +22,7 @@ unset logscale
 set autoscale
 set style data lines
 set ylabel 'fraction of points'
-set xrange [-13.935164989213151:1.213058139454537]
+set xrange [-13.935173632636685:1.2130581397713378]
 set xtics mirror
 set format x ''
 unset xlabel
@@ -41,7 +41,7 @@ set autoscale
 set style data lines
 set label 'FC y s' at graph 0.02, graph 0.88 left front
 set ylabel 'fraction'
-set xrange [-13.935164989213151:1.213058139454537]
+set xrange [-13.935173632636685:1.2130581397713378]
 set xtics mirror
 set format x ''
 unset xlabel
@@ -60,7 +60,7 @@ set autoscale
 set style data lines
 set label 'FC theta m' at graph 0.02, graph 0.88 left front
 set ylabel 'fraction'
-set xrange [-13.935164989213151:1.213058139454537]
+set xrange [-13.935173632636685:1.2130581397713378]
 set xtics mirror
 set format x '%g'
 set xlabel 'FC'

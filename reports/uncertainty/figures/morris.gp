@@ -22,7 +22,7 @@ unset logscale
 set autoscale
 set style data lines
 set ylabel 'sigma'
-set xrange [0:2.7087815745274981]
+set xrange [0:2.7087815827076982]
 set xtics mirror
 set format x '%g'
 set xlabel 'mu*'

@@ -6,7 +6,7 @@ set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
 set cblabel 'FC'
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-11.491451588275105:11.491451588275105]
+set cbrange [-11.490994622978985:11.490994622978985]
 set datafile missing 'NaN'
 set key off
 set tics out
