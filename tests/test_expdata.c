@@ -13,6 +13,7 @@
  */
 #include "ema_test.h"
 #include "ema_expdata.h"
+#include "ema_file.h"
 #include "ema_error.h"
 #include "ema_io.h"
 
@@ -415,6 +416,46 @@ START_TEST(test_schema_errors)
 }
 END_TEST
 
+/* the loader from memory: texts and parsed trees give the object that
+ * the files give; a broken text is named with the label */
+START_TEST(test_from_memory)
+{
+	static const char *const names[3] = { "table2.json", "rig.json", "simulated.json" };
+	char *text[3];
+	size_t len[3];
+	json_t *root[3] = { NULL, NULL, NULL };
+	ema_expdata *d = NULL, *ref = load_repo();
+	double a, b;
+	ema_expdata_prov p1;
+
+	for (int i = 0; i < 3; i++) {
+		char path[4096];
+		snprintf(path, sizeof path, "%s/experimental_data/%s", ema_test_src(), names[i]);
+		ck_assert_int_eq(ema_file_read(path, 1 << 20, "JSON", NULL, &text[i], &len[i]), 0);
+	}
+	root[1] = json_loadb(text[1], len[1], 0, NULL);
+	ck_assert_ptr_nonnull(root[1]);
+	ck_assert_int_eq(ema_expdata_load_trees("mem", (const char *const *)text, len, root, &d),
+			 EMA_OK);
+	ck_assert_str_eq(ema_expdata_dir(d), "mem");
+	ck_assert_int_eq(ema_expdata_rig_fb(d, &a, &p1), 0);
+	ck_assert_int_eq(ema_expdata_rig_fb(ref, &b, &p1), 0);
+	ck_assert(a == b);
+	ck_assert_uint_eq(ema_expdata_table2_nrows(d), ema_expdata_table2_nrows(ref));
+	ema_expdata_free(d);
+	ck_assert_int_eq(json_object_get(root[1], "kind") != NULL, 1);	/* still ours */
+	len[2] = 5;	/* simulated.json cut short */
+	ck_assert_int_eq(ema_expdata_load_trees(NULL, (const char *const *)text, len, NULL, &d),
+			 EMA_EINPUT);
+	ck_assert_ptr_null(d);
+	ck_assert_ptr_nonnull(strstr(ema_error_message(), "(memory)/simulated.json:"));
+	json_decref(root[1]);
+	for (int i = 0; i < 3; i++)
+		free(text[i]);
+	ema_expdata_free(ref);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("expdata");
@@ -429,6 +470,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_default_dir);
 	tc = ema_tcase(s, "errors", 1, 60);
 	tcase_add_test(tc, test_schema_errors);
+	tcase_add_test(tc, test_from_memory);
 	return s;
 }
 

@@ -80,15 +80,13 @@ const char *ema_expdata_default_dir(char *buf, size_t n);
  * NULL and EMA_EIO or EMA_EINPUT is returned with the file and key in the
  * message. */
 int ema_expdata_load(const char *dir, ema_expdata **out);
-/* The same from the three texts in memory, in the order of enum
- * ema_expdata_file (len[f] bytes each); label stands for the directory in
- * messages and ema_expdata_dir() ("(memory)" when NULL). */
-int ema_expdata_load_texts(const char *label, const char *const text[EMA_EXPDATA_NFILES],
-			   const size_t len[EMA_EXPDATA_NFILES], ema_expdata **out);
-/* The same where root[f], when not NULL, is file f already parsed (the
- * object takes a reference and only reads it; text[f] is then unused):
- * a tool that changes one file and keeps the others (a fuzzer, an editor)
- * checks the set without parsing them again. */
+/* The same from texts in memory: text[f] of len[f] bytes for file f (in
+ * the order of enum ema_expdata_file), or, where root[f] is not NULL
+ * (root itself may be NULL), file f already parsed: the object takes a
+ * reference and only reads it, so a tool that changes one file and keeps
+ * the others (a fuzzer, an editor) checks the set without parsing them
+ * again.  label stands for the directory in messages and
+ * ema_expdata_dir() ("(memory)" when NULL). */
 int ema_expdata_load_trees(const char *label, const char *const text[EMA_EXPDATA_NFILES],
 			   const size_t len[EMA_EXPDATA_NFILES],
 			   json_t *const root[EMA_EXPDATA_NFILES], ema_expdata **out);

@@ -586,18 +586,6 @@ int ema_expdata_load(const char *dir, ema_expdata **out)
 	return load_all(d, NULL, NULL, NULL, out);
 }
 
-int ema_expdata_load_texts(const char *label, const char *const text[EMA_EXPDATA_NFILES],
-			   const size_t len[EMA_EXPDATA_NFILES], ema_expdata **out)
-{
-	ema_expdata *d;
-	int rc;
-
-	*out = NULL;
-	if ((rc = new_object(label ? label : "(memory)", &d)))
-		return rc;
-	return load_all(d, text, len, NULL, out);
-}
-
 int ema_expdata_load_trees(const char *label, const char *const text[EMA_EXPDATA_NFILES],
 			   const size_t len[EMA_EXPDATA_NFILES],
 			   json_t *const root[EMA_EXPDATA_NFILES], ema_expdata **out)
