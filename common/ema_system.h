@@ -33,6 +33,13 @@ typedef struct ema_system {
 	 * turns this off). */
 	size_t nswitch;
 	int (*switches)(void *params, double t, const double *y, double *g);
+	/* optional: the last n_passive of the dim components are read by no
+	 * right-hand side (their derivative is a function of the others and
+	 * t, e.g. quadrature components): a stepper may leave their values
+	 * at intermediate stages uncomputed and interpolate them linearly
+	 * in its dense output (dop853 does); their step-end values are
+	 * exact; 0 = none */
+	size_t n_passive;
 } ema_system;
 
 #define EMA_MAX_SWITCHES 8

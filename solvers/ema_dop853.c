@@ -260,25 +260,26 @@ static int dense_stages(dop853_state *s, const ema_system *sys, double t,
 			ema_stats *st)
 {
 	const size_t n = s->n;
+	const size_t na = sys->n_passive < n ? n - sys->n_passive : n;
 	double *const *k = s->k, *yt = s->yt;
 	void *p = sys->params;
 	int rc;
 
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a141 * k[1][i] + a147 * k[7][i] + a148 * k[8][i] +
 				    a149 * k[9][i] + a1410 * k[10][i] +
 				    a1411 * k[11][i] + a1412 * k[12][i] +
 				    a1413 * k[13][i]);
 	if ((rc = sys->rhs(p, t + c14 * h, yt, k[14])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a151 * k[1][i] + a156 * k[6][i] + a157 * k[7][i] +
 				    a158 * k[8][i] + a1511 * k[11][i] +
 				    a1512 * k[12][i] + a1513 * k[13][i] +
 				    a1514 * k[14][i]);
 	if ((rc = sys->rhs(p, t + c15 * h, yt, k[15])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a161 * k[1][i] + a166 * k[6][i] + a167 * k[7][i] +
 				    a168 * k[8][i] + a169 * k[9][i] +
 				    a1613 * k[13][i] + a1614 * k[14][i] +
@@ -286,7 +287,13 @@ static int dense_stages(dop853_state *s, const ema_system *sys, double t,
 	if ((rc = sys->rhs(p, t + c16 * h, yt, k[16])))
 		return rc;
 	st->rhs_evals += 3;
-	for (size_t i = 0; i < n; i++) {
+	for (size_t i = na; i < n; i++) {	/* passive: linear in the step */
+		s->rt[0][i] = y[i];
+		s->rt[1][i] = y1[i] - y[i];
+		for (int j = 2; j < 8; j++)
+			s->rt[j][i] = 0.0;
+	}
+	for (size_t i = 0; i < na; i++) {
 		double ydiff = y1[i] - y[i], bspl = h * k[1][i] - ydiff;
 		s->rt[0][i] = y[i];
 		s->rt[1][i] = ydiff;
@@ -310,6 +317,8 @@ static int dop853_step(void *state, const ema_system *sys, const ema_tol *tol,
 {
 	dop853_state *s = state;
 	const size_t n = s->n;
+	/* the stages' states: the passive components are read by no rhs */
+	const size_t na = sys->n_passive < n ? n - sys->n_passive : n;
 	double *const *k = s->k, *yt = s->yt;
 	double e5 = 0.0, e3 = 0.0, deno;
 	void *p = sys->params;
@@ -322,54 +331,54 @@ static int dop853_step(void *state, const ema_system *sys, const ema_tol *tol,
 		st->rhs_evals++;
 		s->fsal = 1;
 	}
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * a21 * k[1][i];
 	if ((rc = sys->rhs(p, t + c2 * h, yt, k[2])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a31 * k[1][i] + a32 * k[2][i]);
 	if ((rc = sys->rhs(p, t + c3 * h, yt, k[3])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a41 * k[1][i] + a43 * k[3][i]);
 	if ((rc = sys->rhs(p, t + c4 * h, yt, k[4])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a51 * k[1][i] + a53 * k[3][i] + a54 * k[4][i]);
 	if ((rc = sys->rhs(p, t + c5 * h, yt, k[5])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a61 * k[1][i] + a64 * k[4][i] + a65 * k[5][i]);
 	if ((rc = sys->rhs(p, t + c6 * h, yt, k[6])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a71 * k[1][i] + a74 * k[4][i] + a75 * k[5][i] +
 				    a76 * k[6][i]);
 	if ((rc = sys->rhs(p, t + c7 * h, yt, k[7])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a81 * k[1][i] + a84 * k[4][i] + a85 * k[5][i] +
 				    a86 * k[6][i] + a87 * k[7][i]);
 	if ((rc = sys->rhs(p, t + c8 * h, yt, k[8])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a91 * k[1][i] + a94 * k[4][i] + a95 * k[5][i] +
 				    a96 * k[6][i] + a97 * k[7][i] + a98 * k[8][i]);
 	if ((rc = sys->rhs(p, t + c9 * h, yt, k[9])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a101 * k[1][i] + a104 * k[4][i] + a105 * k[5][i] +
 				    a106 * k[6][i] + a107 * k[7][i] + a108 * k[8][i] +
 				    a109 * k[9][i]);
 	if ((rc = sys->rhs(p, t + c10 * h, yt, k[10])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a111 * k[1][i] + a114 * k[4][i] + a115 * k[5][i] +
 				    a116 * k[6][i] + a117 * k[7][i] + a118 * k[8][i] +
 				    a119 * k[9][i] + a1110 * k[10][i]);
 	if ((rc = sys->rhs(p, t + c11 * h, yt, k[11])))
 		return rc;
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < na; i++)
 		yt[i] = y[i] + h * (a121 * k[1][i] + a124 * k[4][i] + a125 * k[5][i] +
 				    a126 * k[6][i] + a127 * k[7][i] + a128 * k[8][i] +
 				    a129 * k[9][i] + a1210 * k[10][i] +

@@ -157,6 +157,7 @@ static ema_system quad_system(const ema_system *in, ema_quad *q)
 	ema_system s = *in;
 
 	s.dim = EMA_QUAD_DIM;
+	s.n_passive = EMA_QUAD_DIM - in->dim;	/* quad_rhs reads the state only */
 	s.params = q;
 	s.rhs = quad_rhs;
 	s.jac = in->jac ? quad_jac : NULL;
