@@ -222,12 +222,11 @@ reports: $(PROG)
 browsertest: $(PROG)
 	bash tests/browser/run.sh $(PROG)
 
-install: $(PROG) $(LIB) $(SHLIB)
 # the operating map of record (reports/operating-map/, emaref sweep over MPI)
 operating-map: $(PROG)
 	bash scripts/operating-map.sh $(PROG)
 
-install: $(PROG) $(LIB)
+install: $(PROG) $(LIB) $(SHLIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
 		$(DESTDIR)$(PREFIX)/include/emaref
 	install -m 755 $(PROG) $(DESTDIR)$(PREFIX)/bin/emaref

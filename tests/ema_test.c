@@ -54,6 +54,24 @@ int ema_test_run(const char *cmd, char *out, size_t nout)
 	return WEXITSTATUS(st);
 }
 
+int ema_test_sub(const char *sub, const char *args, char *out, size_t nout)
+{
+	char cmd[8192];
+
+	snprintf(cmd, sizeof cmd, "'%s' %s %s 2>&1", ema_test_bin(), sub, args);
+	return ema_test_run(cmd, out, nout);
+}
+
+const char *ema_test_path(const char *dir, const char *name)
+{
+	static char p[8][4096];
+	static int k;
+
+	k = (k + 1) % 8;
+	snprintf(p[k], sizeof p[k], "%s/%s", dir, name);
+	return p[k];
+}
+
 char *ema_test_tmpdir(void)
 {
 	char *d = strdup("/tmp/emaref-test-XXXXXX");

@@ -44,6 +44,14 @@ int ema_test_valgrind(void);
  * stderr go to out/err files when non-NULL. */
 int ema_test_run(const char *cmd, char *out, size_t nout);
 
+/* Run `emaref SUB ARGS` (ARGS as shell words) with stderr folded into
+ * out; its exit status as ema_test_run. */
+int ema_test_sub(const char *sub, const char *args, char *out, size_t nout);
+
+/* dir/name in one of 8 rotating static buffers (so up to 8 paths can be
+ * live in one expression). */
+const char *ema_test_path(const char *dir, const char *name);
+
 /* A fresh temporary directory (mkdtemp), removed by ema_test_rmdir(). */
 char *ema_test_tmpdir(void);
 void ema_test_rmdir(char *dir);

@@ -32,15 +32,7 @@
 static char *tmp;
 static char out[OUTSZ];
 
-static const char *tpath(const char *name)
-{
-	static char p[8][1024];
-	static int k;
-
-	k = (k + 1) % 8;
-	snprintf(p[k], sizeof p[k], "%s/%s", tmp, name);
-	return p[k];
-}
+static const char *tpath(const char *name) { return ema_test_path(tmp, name); }
 
 static int emaref(const char *args)
 {

@@ -25,14 +25,7 @@ static char *tmp;
 	ck_assert_msg(strstr((msg), (sub)) != NULL, "message \"%s\" lacks \"%s\"", \
 		      (msg), (sub))
 
-static const char *tpath(const char *name)
-{
-	static char buf[8][4096];
-	static int k;
-	char *b = buf[k++ % 8];
-	snprintf(b, sizeof buf[0], "%s/%s", tmp, name);
-	return b;
-}
+static const char *tpath(const char *name) { return ema_test_path(tmp, name); }
 
 static void write_bytes(const char *name, const char *data, size_t n)
 {

@@ -46,21 +46,10 @@ static void teardown(void) { ema_test_rmdir(tmp); tmp = NULL; }
 /* Run `emaref spectrum ARGS` with stderr folded into out. */
 static int run(const char *args)
 {
-	char cmd[8192];
-
-	snprintf(cmd, sizeof cmd, "'%s' spectrum %s 2>&1", ema_test_bin(), args);
-	return ema_test_run(cmd, out, sizeof out);
+	return ema_test_sub("spectrum", args, out, sizeof out);
 }
 
-static const char *tpath(const char *name)
-{
-	static char p[4][1024];
-	static int k;
-
-	k = (k + 1) % 4;
-	snprintf(p[k], sizeof p[k], "%s/%s", tmp, name);
-	return p[k];
-}
+static const char *tpath(const char *name) { return ema_test_path(tmp, name); }
 
 /* CSV "t,a,b": a = sum_h amp[h] sin(2 pi h fb t + h), b = -a/2, plus
  * Gaussian noise of sd noise (seeded), n samples at fs. */

@@ -32,21 +32,10 @@ static void teardown(void) { ema_test_rmdir(tmp); tmp = NULL; }
 
 static int run(const char *args)
 {
-	char cmd[8192];
-
-	snprintf(cmd, sizeof cmd, "'%s' spectrum %s 2>&1", ema_test_bin(), args);
-	return ema_test_run(cmd, out, sizeof out);
+	return ema_test_sub("spectrum", args, out, sizeof out);
 }
 
-static const char *tpath(const char *name)
-{
-	static char p[4][1024];
-	static int k;
-
-	k = (k + 1) % 4;
-	snprintf(p[k], sizeof p[k], "%s/%s", tmp, name);
-	return p[k];
-}
+static const char *tpath(const char *name) { return ema_test_path(tmp, name); }
 
 /* The record above; tfmt prints the time (NULL: no time column), extra
  * adds a constant column "z" = 0. */
