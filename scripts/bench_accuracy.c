@@ -17,9 +17,11 @@
  *
  * bench_harmonics: the exact steady-state harmonics of one point (MODEL_SPEC
  * §10), normal + faulty at rtol BENCH_HARM_RTOL: t_end = t_settle + T_b,
- * one period, the default (quadrature-component) method, samples taken as
- * in every run.  The per-point cost is the sum of both cases' median
- * thread CPU times; the accuracy is the largest |P - P_ref| over the 24 amplitudes
+ * one period, the default (quadrature-component) method, with no samples
+ * (as a sweep or uq point computes its harmonics: ema_steady.c) and again
+ * with the samples at f_s (as simulate).  The per-point cost is the sum of
+ * both cases' median thread CPU times, and the target is judged on the
+ * no-samples form: the samples are not part of a point's harmonics; the accuracy is the largest |P - P_ref| over the 24 amplitudes
  * of a case, relative to the largest amplitude of its channel, against
  * dop853 at BENCH_REF_RTOL.  Target: dop853 <= rk45 / 2.
  */
@@ -260,18 +262,16 @@ static double harm_dev(const ema_case *c, const ema_case *r)
 	return worst;
 }
 
-int bench_harmonics(const ema_params p[2], int reps, double rhs_s)
+/* The harmonics table for one sampling mode (samples: 0 none, as a sweep
+ * or uq point; 1 at f_s, as simulate); the two methods' CPU seconds and
+ * right-hand sides (samples included), normal + faulty, into cost and nrhs. */
+static int harm_table(const ema_params p[2], int reps, int samples,
+		      double cost[2], double nrhs[2])
 {
 	static const char *const case_name[2] = { "normal", "faulty" };
 	static const char *const method[2] = { "rk45", "dop853" };
-	double cost[2] = { 0, 0 }, nrhs[2] = { 0, 0 };
 
-	printf("exact steady-state harmonics of one point: t_settle + one period, "
-	       "rtol %g, quadrature components;\naccuracy against dop853 at rtol %g "
-	       "(max |P - P_ref| / max_h P_ref over the 24 amplitudes)\n\n",
-	       BENCH_HARM_RTOL, BENCH_REF_RTOL);
-	printf("%-7s %-8s %7s %7s %8s %6s %9s %8s %10s\n", "case", "solver",
-	       "time_s", "cpu_s", "steps", "rejct", "rhs", "out_rhs", "max|dP|/P");
+	cost[0] = cost[1] = nrhs[0] = nrhs[1] = 0.0;
 	for (int f = 0; f < 2; f++) {
 		ema_case_opts o;
 		ema_params q = p[f];
@@ -289,6 +289,7 @@ int bench_harmonics(const ema_params p[2], int reps, double rhs_s)
 		memset(&o, 0, sizeof o);
 		o.harmonics = 1;
 		o.max_periods = 1;
+		o.no_samples = !samples;
 		if ((rc = ema_params_set(&q, kv, "bench")))
 			return report_fail("t_end", NULL, rc);
 		ema_params base = q;
@@ -303,11 +304,13 @@ int bench_harmonics(const ema_params p[2], int reps, double rhs_s)
 			if (!c.harm_ok || !ref.harm_ok) {
 				fprintf(stderr, "bench_emaref: no harmonics (%s)\n", method[k]);
 				ema_case_free(&c);
+				ema_case_free(&ref);
 				return 1;
 			}
-			printf("%-7s %-8s %7.3f %7.3f %8lu %6lu %9lu %8lu %10.2e\n",
-			       case_name[f], method[k], s.wall, s.cpu, s.steps,
-			       s.rejected, s.rhs, s.out, harm_dev(&c, &ref));
+			printf("%-7s %-8s %-7s %7.3f %7.3f %8lu %6lu %9lu %8lu %10.2e\n",
+			       case_name[f], method[k], samples ? "f_s" : "none",
+			       s.wall, s.cpu, s.steps, s.rejected, s.rhs, s.out,
+			       harm_dev(&c, &ref));
 			fflush(stdout);
 			cost[k] += s.cpu;
 			nrhs[k] += (double)(s.rhs + s.out);
@@ -315,16 +318,43 @@ int bench_harmonics(const ema_params p[2], int reps, double rhs_s)
 		}
 		ema_case_free(&ref);
 	}
-	printf("\nper-point cost (normal + faulty, CPU): rk45 %.3f s, dop853 %.3f s, "
-	       "ratio %.2f\n", cost[0], cost[1], cost[0] / cost[1]);
-	printf("target (issue 14): dop853 >= %.0f x below rk45: %s\n", TARGET_HARM,
-	       cost[0] / cost[1] >= TARGET_HARM ? "met" : "not met");
-	printf("  bound: right-hand sides rk45 %.0f, dop853 %.0f: count ratio %.2f, the time ratio at equal "
-	       "cost per evaluation;\n  cost per evaluation (integrator and quadrature included) rk45 %.0f ns, "
-	       "dop853 %.0f ns (the rhs alone %.0f ns);\n  %.0f x needs dop853 at <= %.2f of rk45's cost per "
-	       "evaluation, measured %.2f; with nothing but its rhs, ratio <= %.2f\n\n",
-	       nrhs[0], nrhs[1], nrhs[0] / nrhs[1], 1e9 * cost[0] / nrhs[0], 1e9 * cost[1] / nrhs[1],
-	       1e9 * rhs_s, TARGET_HARM, nrhs[0] / nrhs[1] / TARGET_HARM,
-	       (cost[1] / nrhs[1]) / (cost[0] / nrhs[0]), cost[0] / (nrhs[1] * rhs_s));
+	return 0;
+}
+
+int bench_harmonics(const ema_params p[2], int reps, double rhs_s)
+{
+	double cost[2][2], nrhs[2][2];
+
+	printf("exact steady-state harmonics of one point: t_settle + one period, "
+	       "rtol %g, quadrature components;\naccuracy against dop853 at rtol %g "
+	       "(max |P - P_ref| / max_h P_ref over the 24 amplitudes);\n"
+	       "samples: none (as a sweep or uq point computes its harmonics) or "
+	       "at f_s as well (as simulate)\n\n", BENCH_HARM_RTOL, BENCH_REF_RTOL);
+	printf("%-7s %-8s %-7s %7s %7s %8s %6s %9s %8s %10s\n", "case", "solver",
+	       "samples", "time_s", "cpu_s", "steps", "rejct", "rhs", "out_rhs",
+	       "max|dP|/P");
+	for (int smp = 0; smp < 2; smp++)
+		if (harm_table(p, reps, smp, cost[smp], nrhs[smp]))
+			return 1;
+	printf("\nper-point cost (normal + faulty, CPU), no samples: rk45 %.3f s, "
+	       "dop853 %.3f s, ratio %.2f\n", cost[0][0], cost[0][1],
+	       cost[0][0] / cost[0][1]);
+	printf("  with the samples at f_s as well: rk45 %.3f s, dop853 %.3f s, ratio %.2f\n",
+	       cost[1][0], cost[1][1], cost[1][0] / cost[1][1]);
+	printf("target (issue 14): dop853 >= %.0f x below rk45 per point: %s\n",
+	       TARGET_HARM, cost[0][0] / cost[0][1] >= TARGET_HARM ? "met" : "not met");
+	for (int smp = 0; smp < 2; smp++) {
+		const double *c = cost[smp], *r = nrhs[smp];
+		printf("  %s: right-hand sides rk45 %.0f, dop853 %.0f: count ratio %.2f "
+		       "(the time ratio at equal cost per evaluation);\n    cost per "
+		       "evaluation (integrator and quadrature included) rk45 %.0f ns, "
+		       "dop853 %.0f ns (the rhs alone %.0f ns): dop853/rk45 %.2f, "
+		       "%.0f x needs <= %.2f; with nothing but its rhs, ratio <= %.2f\n",
+		       smp ? "samples at f_s" : "no samples", r[0], r[1], r[0] / r[1],
+		       1e9 * c[0] / r[0], 1e9 * c[1] / r[1], 1e9 * rhs_s,
+		       (c[1] / r[1]) / (c[0] / r[0]), TARGET_HARM, r[0] / r[1] / TARGET_HARM,
+		       c[0] / (r[1] * rhs_s));
+	}
+	printf("\n");
 	return 0;
 }

@@ -27,11 +27,11 @@
  *   - sk_i = atol_i + rtol max(|y0_i|, |y1_i|) with the per-component
  *     atol of ema_tol (DOP853's ITOL = 1 form);
  *   - the FSAL stage f(t + h, y1) and the three dense-output stages are
- *     evaluated inside step(), on every successful attempt: accept()
- *     cannot evaluate the right-hand side (no system there, no error
- *     return; the fixed-step mode accepts any error), and the driver
- *     samples every step at the paper's 25.6 kHz anyway.  A rejected
- *     attempt therefore costs 15 right-hand sides instead of DOP853's 11;
+ *     evaluated by complete(), for every attempt the driver accepts
+ *     (ema_step_accept), whether or not a sample falls in it: the driver
+ *     samples nearly every step at the paper's 25.6 kHz anyway.  A
+ *     rejected attempt costs 11 right-hand sides, as in DOP853 (before
+ *     issue 14's last change step() made all 15 on every attempt);
  *   - no stiffness detection (the driver has no use for it).
  * Scaling: when every sk_i is halved (ema_run.c's augmented quadrature
  * system) and the number of components quadruples with error-free
@@ -205,6 +205,7 @@ typedef struct dop853_state {
 	double *rt[8];		/* dense output of the last attempt */
 	double t_old, h_old;	/* last accepted step */
 	double t_try, h_try;
+	const double *y_try, *y1_try;	/* the attempt's y and y1 (the caller's) */
 	int dense_try;		/* rt[] holds the last attempt's output */
 	int fsal;		/* k[1] holds f(t, y) of the next step */
 	ema_control_pi ctl;
@@ -409,11 +410,23 @@ static int dop853_step(void *state, const ema_system *sys, const ema_tol *tol,
 	*err = fabs(h) * e5 / sqrt((double)n * deno);
 	s->t_try = t;
 	s->h_try = h;
-	/* FSAL stage and the dense output, ready for accept() */
-	if ((rc = sys->rhs(p, t + h, y1, k[13])))
+	s->y_try = y;
+	s->y1_try = y1;
+	return EMA_OK;
+}
+
+/* The attempt will be accepted: its FSAL stage and dense output, ready
+ * for accept(); y and y1 are still the caller's (ema_step_accept). */
+static int dop853_complete(void *state, const ema_system *sys, ema_stats *st)
+{
+	dop853_state *s = state;
+	const double t = s->t_try, h = s->h_try;
+	int rc;
+
+	if ((rc = sys->rhs(sys->params, t + h, s->y1_try, s->k[13])))
 		return rc;
 	st->rhs_evals++;
-	if ((rc = dense_stages(s, sys, t, h, y, y1, st)))
+	if ((rc = dense_stages(s, sys, t, h, s->y_try, s->y1_try, st)))
 		return rc;
 	s->dense_try = 1;
 	return EMA_OK;
@@ -469,6 +482,7 @@ const ema_stepper_type ema_dop853_type = {
 	.err_order = 7,
 	.alloc = dop853_alloc,
 	.step = dop853_step,
+	.complete = dop853_complete,
 	.accept = dop853_accept,
 	.dense = dop853_dense,
 	.reset = dop853_reset,

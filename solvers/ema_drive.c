@@ -66,6 +66,16 @@ double ema_err_norm(size_t n, const double *err, const double *y0,
 	return sqrt(sum / (double)n);
 }
 
+int ema_step_accept(const ema_stepper_type *T, void *state,
+		    const ema_system *sys, ema_stats *st)
+{
+	int rc = T->complete ? T->complete(state, sys, st) : EMA_OK;
+
+	if (rc == EMA_OK)
+		T->accept(state);
+	return rc;
+}
+
 void ema_step_eval(const ema_step_view *v, double t, double *y)
 {
 	v->type->dense(v->state, t, y);
@@ -277,9 +287,9 @@ static int drive_fixed(drive_ctx *c, const ema_tol *tol, double *y,
 			t_next = o->t1;
 		hk = t_next - t;
 		if ((rc = c->type->step(c->state, sys, tol, t, hk, y, ynew,
-					&err, c->st)))
+					&err, c->st)) ||
+		    (rc = ema_step_accept(c->type, c->state, sys, c->st)))
 			return rc;
-		c->type->accept(c->state);
 		c->st->steps++;
 		if ((rc = emit_samples(c, t, t_next, y, 1)))
 			return rc;
@@ -369,6 +379,14 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 				goto out;
 			}
 			rc = type->step(c.state, sys, tol, t, h_try, y, ynew, &err, st);
+			if (rc == EMA_OK && !(err <= 1.0)) {
+				st->rejected++;
+				h = type->propose(c.state, h_try, err, 0);
+				last = 0;
+				continue;
+			}
+			if (rc == EMA_OK)
+				rc = ema_step_accept(type, c.state, sys, st);
 			if (rc == EMA_ERETRY) {
 				st->rejected++;
 				h = type->propose(c.state, h_try, INFINITY, 0);
@@ -377,13 +395,6 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 			}
 			if (rc)
 				goto out;
-			if (!(err <= 1.0)) {
-				st->rejected++;
-				h = type->propose(c.state, h_try, err, 0);
-				last = 0;
-				continue;
-			}
-			type->accept(c.state);
 			t_new = last ? t_goal : t + h_try;
 			if (use_sw && !to_cross) {
 				double tc;

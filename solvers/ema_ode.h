@@ -90,12 +90,19 @@ typedef struct ema_stepper_type {
 	int (*alloc)(void **state, size_t dim);
 	/* One attempt from (t, y) of size h.  On success returns 0, writes
 	 * y_new and *err, the error norm (accept when <= 1), and keeps what
-	 * dense output and accept() need.  Never modifies y.  Returns
+	 * complete(), dense output and accept() need.  Never modifies y.  Returns
 	 * EMA_ERETRY when the step could not be formed (e.g. Newton did not
 	 * converge): retry smaller.  Other negative values are fatal. */
 	int (*step)(void *state, const ema_system *sys, const ema_tol *tol,
 		    double t, double h, const double *y, double *y_new,
 		    double *err, ema_stats *st);
+	/* Optional (NULL: nothing to do): the work only an attempt that will
+	 * be accepted needs, done after step() and before accept() -- see
+	 * ema_step_accept().  dop853: the FSAL stage and the dense output's
+	 * three extra stages, so that a rejected attempt costs 11 right-hand
+	 * sides, as in DOP853.  Returns 0, EMA_ERETRY (the caller treats the
+	 * attempt as rejected) or a fatal error. */
+	int (*complete)(void *state, const ema_system *sys, ema_stats *st);
 	/* the attempt just made is accepted: its dense output becomes current */
 	void (*accept)(void *state);
 	/* y(t) for t in the last accepted step, from its dense output */
@@ -116,6 +123,12 @@ typedef struct ema_step_view {
 	void *state;
 	const ema_system *sys;
 } ema_step_view;
+
+/* Accept the attempt just made: T->complete (when the type has one), then
+ * T->accept.  Every caller of step() that accepts an attempt goes through
+ * this.  Returns complete()'s result; the attempt is accepted only on 0. */
+int ema_step_accept(const ema_stepper_type *T, void *state,
+		    const ema_system *sys, ema_stats *st);
 
 /* y(t) at t in [v->t0, v->t1] from the step's dense output. */
 void ema_step_eval(const ema_step_view *v, double t, double *y);

@@ -60,7 +60,7 @@ static double fixed_error(double h, int nsteps, int dense_probe)
 	T->reset(st);
 	for (int k = 0; k < nsteps; k++) {
 		ck_assert_int_eq(T->step(st, &sys, &tol, t, h, y, yn, &err, &stats), 0);
-		T->accept(st);
+		ck_assert_int_eq(ema_step_accept(T, st, &sys, &stats), 0);
 		if (dense_probe)
 			for (int j = 1; j < 4; j++) {
 				double tt = t + h * j / 4.0, yd[2];
@@ -133,7 +133,7 @@ START_TEST(quadrature_conditions)
 		ck_assert_int_eq(ema_dop853_type.step(s, &sys, &tol, 0.0, 1.0, y, yn,
 						       &err, &st), 0);
 		ck_assert_abs(yn[0], 1.0 / (pow_k + 1), 8 * DBL_EPSILON);
-		ema_dop853_type.accept(s);
+		ck_assert_int_eq(ema_step_accept(&ema_dop853_type, s, &sys, &st), 0);
 		/* the dense output (order 7) integrates t^k exactly for k <= 6 */
 		if (pow_k <= 6) {
 			ema_dop853_type.dense(s, 0.5, yd);
@@ -193,6 +193,42 @@ START_TEST(norm_invariant_under_augmentation)
 }
 END_TEST
 
+/* A rejected attempt costs 11 right-hand sides (k2 .. k12) and leaves the
+ * dense output alone; an accepted one costs 15 (k2 .. k12, the FSAL stage
+ * and the three dense stages), done by complete() through ema_step_accept. */
+START_TEST(rejected_attempt_costs_11)
+{
+	const ema_stepper_type *T = &ema_dop853_type;
+	ema_system sys = { .dim = 2, .rhs = osc_rhs };
+	double atol[2] = { 1e-12, 1e-12 }, y[2] = { 0.0, 1.0 }, y1[2], yd0[2],
+	       yd1[2], err;
+	ema_tol tol = { 1e-10, atol };
+	ema_stats st = { 0 };
+	void *s;
+
+	ck_assert_int_eq(T->alloc(&s, 2), 0);
+	T->reset(s);
+	ck_assert_int_eq(T->step(s, &sys, &tol, 0.0, 0.01, y, y1, &err, &st), 0);
+	ck_assert_msg(err <= 1, "err %.17g", err);
+	ck_assert_int_eq((int)st.rhs_evals, 12);	/* k1 .. k12 */
+	ck_assert_int_eq(ema_step_accept(T, s, &sys, &st), 0);
+	ck_assert_int_eq((int)st.rhs_evals, 16);
+	memcpy(y, y1, sizeof y);
+	T->dense(s, 0.005, yd0);
+	ck_assert_int_eq(T->step(s, &sys, &tol, 0.01, 2.0, y, y1, &err, &st), 0);
+	ck_assert_msg(err > 1, "err %.17g, expected a rejection", err);
+	ck_assert_int_eq((int)st.rhs_evals, 16 + 11);
+	T->dense(s, 0.005, yd1);
+	ck_assert_msg(memcmp(yd0, yd1, sizeof yd0) == 0, "dense output moved");
+	ck_assert_int_eq(T->step(s, &sys, &tol, 0.01, 0.01, y, y1, &err, &st), 0);
+	ck_assert_int_eq(ema_step_accept(T, s, &sys, &st), 0);
+	ck_assert_int_eq((int)st.rhs_evals, 16 + 11 + 15);
+	T->dense(s, 0.02, yd1);
+	ck_assert_abs(yd1[0], y1[0], 4 * DBL_EPSILON);
+	T->free(s);
+}
+END_TEST
+
 /* ---- the driver with dop853 ------------------------------------------ */
 
 /* tolerance proportionality and cost on the oscillator over 10 periods */
@@ -211,6 +247,9 @@ START_TEST(drive_adaptive_accuracy)
 		ck_assert_int_eq(ema_drive(&ema_dop853_type, &sys, &tol, &o, y, &st), 0);
 		e[l] = hypot(y[0], y[1] - 1.0);
 		steps[l] = st.steps;
+		/* the work: 2 (initial step) + k1 + 15 per accepted step + 11
+		 * per rejected attempt */
+		ck_assert_uint_eq(st.rhs_evals, 3 + 15 * st.steps + 11 * st.rejected);
 		fprintf(stderr, "dop853 oscillator rtol %.0e: error %.3e, %lu steps, "
 			"%lu rejected, %lu rhs\n", rt[l], e[l], st.steps, st.rejected,
 			st.rhs_evals);
@@ -236,6 +275,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, dense_order7);
 	tcase_add_test(tc, quadrature_conditions);
 	tcase_add_test(tc, norm_invariant_under_augmentation);
+	tcase_add_test(tc, rejected_attempt_costs_11);
 	tc = ema_tcase(s, "driver", 1, 30);
 	tcase_add_test(tc, drive_adaptive_accuracy);
 	return s;

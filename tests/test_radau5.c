@@ -193,7 +193,7 @@ static void toy_fixed(int N, int use_jac, double *eend, double *enl,
 
 		ck_assert_msg(rc == 0, "step %d of %d failed: %s", k, N,
 			      ema_error_message());
-		T->accept(s);
+		ck_assert_int_eq(ema_step_accept(T, s, &sys, st), 0);
 		for (int q = 1; q <= 3; q++) {
 			double tq = t + 0.25 * q * h;
 			T->dense(s, tq, yd);
@@ -290,7 +290,7 @@ START_TEST(newton_failure_retry)
 	T->reset(s);
 	/* one good step first, so that there is dense output to protect */
 	ck_assert_int_eq(T->step(s, &sys, &tol, t, 0.01, y, y1, &err, &st), 0);
-	T->accept(s);
+	ck_assert_int_eq(ema_step_accept(T, s, &sys, &st), 0);
 	y[0] = y1[0];
 	t = 0.01;
 	T->dense(s, 0.005, yd0);

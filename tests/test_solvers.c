@@ -50,7 +50,7 @@ static double fixed_error(const ema_stepper_type *T, const ema_system *sys,
 	T->reset(st);
 	for (int k = 0; k < nsteps; k++) {
 		ck_assert_int_eq(T->step(st, sys, &tol, t, h, y, yn, &err, &stats), 0);
-		T->accept(st);
+		ck_assert_int_eq(ema_step_accept(T, st, sys, &stats), 0);
 		if (dense_probe) {	/* worst dense error over interior points */
 			for (int j = 1; j < 4; j++) {
 				double tt = t + h * j / 4.0, yd[2];

@@ -136,7 +136,7 @@ START_TEST(failed_and_rejected_attempts_keep_state)
 		/* one accepted step, so that there is dense output to protect */
 		ck_assert_int_eq(T->step(s, &sys, &tol, 0.0, 0.01, y, y1, &err, &st), 0);
 		ck_assert_msg(err <= 1, "%s: err %.17g", T->name, err);
-		T->accept(s);
+		ck_assert_int_eq(ema_step_accept(T, s, &sys, &st), 0);
 		memcpy(y, y1, sizeof y);
 		T->dense(s, 0.005, yd0);
 		memcpy(ycopy, y, sizeof y);
@@ -181,7 +181,7 @@ START_TEST(reset_forgets)
 		T->reset(s);
 		for (int i = 0; i < 5; i++) {
 			ck_assert_int_eq(T->step(s, &sys, &tol, 0.1 * i, 0.1, y, y1, &ea, &st), 0);
-			T->accept(s);
+			ck_assert_int_eq(ema_step_accept(T, s, &sys, &st), 0);
 			memcpy(y, y1, sizeof y);
 		}
 		T->reset(s);
