@@ -299,33 +299,48 @@ static void sparse_sub(const ema_model *m, int w, const double *x, double *r)
 	}
 }
 
+/* M of build_matrices() is block diagonal: (x_s, x_n), (y_s, y_n),
+ * (z_s, z_n, theta_s), (theta_m).  Its Cholesky factor L has the same
+ * blocks: below the diagonal only these entries can be nonzero. */
+static int L_in_blocks(int i, int j)
+{
+	return (i == 1 && j == 0) || (i == 3 && j == 2) ||
+	       (i == 5 && j == 4) || (i == 6 && (j == 4 || j == 5));
+}
+
 /* Solve M x = b in place with the Cholesky factor L (M = L L^T) that
- * gsl_linalg_cholesky_decomp1 left in the lower triangle: two 8 x 8
- * triangular substitutions, written out because a BLAS call costs more
- * than the arithmetic at this size. */
+ * gsl_linalg_cholesky_decomp1 left in the lower triangle: the two
+ * triangular substitutions, within the blocks of L_in_blocks().  Each row
+ * does what the full 8 x 8 substitution did, in the same order, minus the
+ * products with the zeros outside the blocks (s - 0 x = s for finite
+ * s and x, up to the sign of a zero s, which the outputs do not show:
+ * scripts/check-unchanged.sh).  The full substitution was one dependent
+ * chain through all 8 rows each way, about 50 ns per call on Zen 5
+ * (issue 14, perf: 10 % of a dop853 run); the blocks are independent
+ * chains of at most 3. */
 static void solve_M(const ema_model *m, double *x)
 {
-	const double *L = m->Mmat;
-
-	/* unrolled whole (the same operations in the same order): the
-	 * triangular loops' data-dependent exits cost more than the
-	 * arithmetic (issue 14, perf: 13 % of a dop853 run before) */
-#pragma GCC unroll 8
-	for (int i = 0; i < EMA_NDOF; i++) {
-		double s = x[i];
-#pragma GCC unroll 8
-		for (int j = 0; j < i; j++)
-			s -= L[i * 8 + j] * x[j];
-		x[i] = s * m->Linv[i];
-	}
-#pragma GCC unroll 8
-	for (int i = EMA_NDOF - 1; i >= 0; i--) {
-		double s = x[i];
-#pragma GCC unroll 8
-		for (int j = i + 1; j < EMA_NDOF; j++)
-			s -= L[j * 8 + i] * x[j];
-		x[i] = s * m->Linv[i];
-	}
+	const double *L = m->Mmat, *r = m->Linv;
+#define L_(i, j) L[(i) * 8 + (j)]
+	/* forward: L y = b */
+	x[0] = x[0] * r[0];
+	x[1] = (x[1] - L_(1, 0) * x[0]) * r[1];
+	x[2] = x[2] * r[2];
+	x[3] = (x[3] - L_(3, 2) * x[2]) * r[3];
+	x[4] = x[4] * r[4];
+	x[5] = (x[5] - L_(5, 4) * x[4]) * r[5];
+	x[6] = ((x[6] - L_(6, 4) * x[4]) - L_(6, 5) * x[5]) * r[6];
+	x[7] = x[7] * r[7];
+	/* backward: L^T x = y */
+	x[7] = x[7] * r[7];
+	x[6] = x[6] * r[6];
+	x[5] = (x[5] - L_(6, 5) * x[6]) * r[5];
+	x[4] = ((x[4] - L_(5, 4) * x[5]) - L_(6, 4) * x[6]) * r[4];
+	x[3] = x[3] * r[3];
+	x[2] = (x[2] - L_(3, 2) * x[3]) * r[2];
+	x[1] = x[1] * r[1];
+	x[0] = (x[0] - L_(1, 0) * x[1]) * r[0];
+#undef L_
 }
 
 int ema_model_rhs(ema_model *m, double t, const double *y, double *dydt)
@@ -670,6 +685,16 @@ static int model_init(ema_model **out, ema_model *m)
 			return EMA_ERROR(EMA_ECONFIG, "the mass matrix of §8 is not "
 					 "positive definite (check the masses and inertias)");
 		}
+		/* solve_M() works within the blocks: a coupling outside them
+		 * would be a change of build_matrices(), not of the input */
+		for (int i = 0; i < EMA_NDOF; i++)
+			for (int j = 0; j < i; j++)
+				if (m->Mmat[i * 8 + j] != 0.0 && !L_in_blocks(i, j)) {
+					ema_model_free(m);
+					return EMA_ERROR(EMA_ECONFIG, "internal: the mass "
+							 "matrix couples (%d, %d), outside the "
+							 "blocks solve_M() assumes", i, j);
+				}
 	}
 	m->sys = (ema_system){
 		.dim = EMA_NSTATE, .params = m, .rhs = sys_rhs, .jac = sys_jac,

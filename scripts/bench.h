@@ -54,9 +54,11 @@ double compare(const double *a, size_t na, const double *r, size_t nr);
  * exact steady-state harmonics.  Print their tables; return 0 or 1.
  * rhs_s: the CPU seconds of one right-hand side (the isolated loop), for
  * the bound of each ratio: the other side's time over the emaref run's
- * right-hand sides alone, the ratio if its integrator cost nothing else. */
+ * right-hand sides alone, the ratio if its integrator cost nothing else;
+ * and the rhs cost a target would need, against floor_s, the CPU seconds
+ * of the ball loop's floor for one call (bench_floor_ns_ball x balls). */
 int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_s,
-			 double rk_wall[2], double rk_cpu[2]);
+			 double floor_s, double rk_wall[2], double rk_cpu[2]);
 int bench_harmonics(const ema_params p[2], int reps, double rhs_s);
 
 /* CPU ns per ball of four packed square roots and one division over

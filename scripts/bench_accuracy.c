@@ -112,13 +112,45 @@ static void row(const char *cs, const char *solver, double rtol,
 	       s->out, dev);
 }
 
+/* Both sides' time as N c + O: N right-hand sides (samples included) at
+ * c seconds each and O, everything else, measured at c = rhs_s.  The
+ * ratio (N_p c + O_p) / (N_e c + O_e) reaches target at
+ * c = (O_p - target O_e) / (target N_e - N_p), and with no emaref work but
+ * its right-hand sides (O_e = 0) at c = O_p / (target N_e - N_p): printed
+ * against the floor of the ball loop alone. */
+static void rhs_needed(double target, double t_p, double n_p, double t_e,
+		       double n_e, double rhs_s, double floor_s)
+{
+	const double o_p = t_p - n_p * rhs_s, o_e = t_e - n_e * rhs_s;
+	const double den = target * n_e - n_p;
+
+	printf("     the rest: %s %.3f s beyond its %.0f right-hand sides, emaref %.3f s beyond its %.0f;\n",
+	       "the peer", o_p, n_p, o_e, n_e);
+	if (!(den > 0)) {
+		printf("     (the peer makes %.2f x emaref's right-hand sides: any rhs cost "
+		       "above the break-even reaches the target)\n", n_p / n_e);
+		return;
+	}
+	if (o_p - target * o_e > 0)
+		printf("     %.0f x needs an rhs of <= %.0f ns per call at emaref's present overhead",
+		       target, 1e9 * (o_p - target * o_e) / den);
+	else
+		printf("     %.0f x is out of reach at emaref's present overhead for any rhs cost "
+		       "(the peer's %.3f s < %.0f x %.3f s)", target, o_p, target, o_e);
+	printf(", <= %.0f ns with none at all;\n     the ball loop's floor alone is %.0f ns "
+	       "per call, the rhs now %.0f ns%s\n", 1e9 * o_p / den, 1e9 * floor_s,
+	       1e9 * rhs_s, o_p / den < floor_s ? ": below the floor, not reachable on this "
+	       "processor by these integrators' right-hand-side counts" : "");
+}
+
 int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_s,
-			 double rk_wall[2], double rk_cpu[2])
+			 double floor_s, double rk_wall[2], double rk_cpu[2])
 {
 	static const char *const case_name[2] = { "normal", "faulty" };
 	static const char *const peer_name[2] = { "GSL rk8pd", "ARKODE DP5" };
 	summary es[2][NERUN], ps[2][2];
-	double best_sum[2] = { 0, 0 }, peer_sum[2] = { 0, 0 }, best_rhs[2] = { 0, 0 };
+	double best_sum[2] = { 0, 0 }, peer_sum[2] = { 0, 0 }, best_rhs[2] = { 0, 0 },
+	       peer_rhs[2] = { 0, 0 };
 	int best[2][2], ok_all[2] = { 1, 1 };
 
 	memset(ps, 0, sizeof ps);
@@ -222,6 +254,7 @@ int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_
 			best_sum[k] += b->cpu;
 			best_rhs[k] += (double)(b->rhs + b->out);
 			peer_sum[k] += ps[f][k].cpu;
+			peer_rhs[k] += (double)(ps[f][k].rhs + ps[f][k].out);
 		}
 	printf("\ntargets (issue 14, normal + faulty, at equal or better accuracy):\n");
 	for (int k = 0; k < 2; k++) {
@@ -241,6 +274,8 @@ int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_
 		       peer_sum[k] / (best_rhs[k] * rhs_s),
 		       peer_sum[k] / (best_rhs[k] * rhs_s) < target
 		       ? " (below the target: fewer right-hand sides needed, not a faster integrator)" : "");
+		rhs_needed(target, peer_sum[k], peer_rhs[k], best_sum[k], best_rhs[k],
+			   rhs_s, floor_s);
 	}
 	printf("\n");
 	return 0;

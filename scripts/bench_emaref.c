@@ -571,10 +571,11 @@ int main(int argc, char **argv)
 	}
 	/* the cost of one right-hand side, for the bounds of the ratios */
 	const double rhs_s = 1e-9 * fb.ns_call[1] * fb.ns_ball_cpu[1] / fb.ns_ball[1];
+	const double fl = bench_floor_ns_ball(fb.M, FORCE_CALLS, reps);
 
 	if (!forces_only) {
 		double rw[2] = { 0, 0 }, rc_[2] = { 0, 0 };
-		if (bench_equal_accuracy(p, reps, third, rhs_s, rw, rc_))
+		if (bench_equal_accuracy(p, reps, third, rhs_s, 1e-9 * fl * fb.M, rw, rc_))
 			return 1;
 		rk_sum = rw[0] + rw[1];
 		rk_cpu = rc_[0] + rc_[1];
@@ -589,7 +590,6 @@ int main(int argc, char **argv)
 		       k ? "ema_model_rhs:" : "ema_model_forces:", fb.ns_call[k],
 		       fb.ns_ball[k], fb.ns_ball_cpu[k]);
 	{
-		const double fl = bench_floor_ns_ball(fb.M, FORCE_CALLS, reps);
 		printf("  floor: 4 packed square roots + 1 division per ball alone (bench_floor.c): "
 		       "%.2f ns per ball (CPU)\n", fl);
 		printf("\ntarget (issue 14): the whole rhs <= %.1f ns per loaded ball: %.2f ns  %s; "
