@@ -124,23 +124,31 @@ static void rhs_needed(double target, double t_p, double n_p, double t_e,
 	const double o_p = t_p - n_p * rhs_s, o_e = t_e - n_e * rhs_s;
 	const double den = target * n_e - n_p;
 
-	printf("     the rest: %s %.3f s beyond its %.0f right-hand sides, emaref %.3f s beyond its %.0f;\n",
-	       "the peer", o_p, n_p, o_e, n_e);
-	if (!(den > 0)) {
-		printf("     (the peer makes %.2f x emaref's right-hand sides: any rhs cost "
-		       "above the break-even reaches the target)\n", n_p / n_e);
+	printf("     the rest: the peer %.3f s beyond its %.0f right-hand sides, emaref "
+	       "%.3f s beyond its %.0f;\n", o_p, n_p, o_e, n_e);
+	if (!(den > 0)) {	/* the ratio tends to n_p / n_e >= target */
+		printf("     the peer makes %.2f x emaref's right-hand sides: the ratio rises "
+		       "towards that as the rhs gets dearer\n", n_p / n_e);
 		return;
 	}
-	if (o_p - target * o_e > 0)
-		printf("     %.0f x needs an rhs of <= %.0f ns per call at emaref's present overhead",
-		       target, 1e9 * (o_p - target * o_e) / den);
+	const double c1 = (o_p - target * o_e) / den, c0 = o_p / den;
+	if (c1 > 0)
+		printf("     %.0f x needs an rhs of <= %.0f ns per call at emaref's present "
+		       "overhead", target, 1e9 * c1);
 	else
-		printf("     %.0f x is out of reach at emaref's present overhead for any rhs cost "
-		       "(the peer's %.3f s < %.0f x %.3f s)", target, o_p, target, o_e);
-	printf(", <= %.0f ns with none at all;\n     the ball loop's floor alone is %.0f ns "
-	       "per call, the rhs now %.0f ns%s\n", 1e9 * o_p / den, 1e9 * floor_s,
-	       1e9 * rhs_s, o_p / den < floor_s ? ": below the floor, not reachable on this "
-	       "processor by these integrators' right-hand-side counts" : "");
+		printf("     %.0f x is out of reach at emaref's present overhead for any rhs "
+		       "cost (%.3f s < %.0f x %.3f s)", target, o_p, target, o_e);
+	printf(", <= %.0f ns with no emaref work but its right-hand sides;\n", 1e9 * c0);
+	printf("     the ball loop's floor alone is %.0f ns per call (the rhs now %.0f ns): ",
+	       1e9 * floor_s, 1e9 * rhs_s);
+	if (c0 < floor_s)
+		printf("not reachable on this processor at these right-hand-side counts, "
+		       "whatever the integrator's overhead\n");
+	else if (c1 < floor_s)
+		printf("reachable only with emaref's overhead cut to <= %.3f s and the rhs "
+		       "at its floor\n", (o_p - floor_s * den) / target);
+	else
+		printf("reachable by a faster rhs alone\n");
 }
 
 int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_s,
