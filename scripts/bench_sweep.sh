@@ -5,9 +5,11 @@
 #      pinned to one core like scripts/bench.sh;
 #   2. the parallel efficiency of `emaref sweep` under mpirun --bind-to none
 #      (a shared machine: see scripts/operating-map.sh) at np = 2 on a
-#      grid of 16 points: T(1 rank) / (2 T(2 ranks)), from the sweeps' own
+#      grid of 64 points: T(1 rank) / (2 T(2 ranks)), from the sweeps' own
 #      wall times (sweep.json wall_time_s: MPI up to the last point
-#      journaled).
+#      journaled).  64, not 16 as before: since sweeps take dop853 (issue
+#      14) a point costs about 15 ms, and with 8 points per rank the last
+#      point alone held the load balance near 86 %.
 #   bash scripts/bench_sweep.sh PROG
 set -euo pipefail
 if [ $# -lt 1 ]; then
@@ -31,7 +33,7 @@ if ! command -v mpirun >/dev/null 2>&1; then
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-grid=(--grid operation.speed_rpm=150:195:4 --grid spall.width=0.0008:0.0011:4)
+grid=(--grid operation.speed_rpm=150:195:8 --grid spall.width=0.0008:0.0011:8)
 root=()
 [ "$(id -u)" = 0 ] && root=(--allow-run-as-root)
 "$prog" sweep --quiet "${grid[@]}" --out "$tmp/np1"
@@ -62,7 +64,7 @@ awk -v a="$c0" -v b="$c1" -v c="$c2" 'BEGIN {
 }'
 awk -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v same="$same" 'BEGIN {
 	e = t1 / (2 * t2);
-	printf "parallel efficiency at np = 2, 16 points: %.1f %% (1 rank %.3f s, 2 ranks %.3f s; %s); target >= 90 %%: %s\n",
+	printf "parallel efficiency at np = 2, 64 points: %.1f %% (1 rank %.3f s, 2 ranks %.3f s; %s); target >= 90 %%: %s\n",
 		100 * e, t1, t2, same, (e >= 0.9 ? "met" : "NOT met")
 	printf "  of which: load balance (sum of point times / (2 x wall)) %.1f %%; per-point time with 2 ranks / with 1 rank %.2f (above 1: the ranks slow each other or other jobs share the cores)\n",
 		100 * p2 / (2 * t2), p2 / p1
