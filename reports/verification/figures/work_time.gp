@@ -23,7 +23,7 @@ set autoscale
 set style data lines
 set ylabel 'max |d|/RMS'
 set logscale y
-set xrange [0.0016026200009946479:0.1718304009991698]
+set xrange [0.0011426430028222967:0.11302548100138665]
 set logscale x
 set xtics mirror
 set format x '%g'
