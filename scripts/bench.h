@@ -52,7 +52,8 @@ double compare(const double *a, size_t na, const double *r, size_t nr);
 /* bench_accuracy.c: every integrator against a common tight reference
  * (the equal-accuracy table of issue 14), and the per-point cost of the
  * exact steady-state harmonics.  Print their tables; return 0 or 1.
- * rhs_s: the CPU seconds of one right-hand side (the isolated loop), for
+ * rhs_s: the CPU seconds of one right-hand side (the fastest repetition of
+ * the isolated loop), for
  * the bound of each ratio: the other side's time over the emaref run's
  * right-hand sides alone, the ratio if its integrator cost nothing else;
  * and the rhs cost a target would need, against floor_s, the CPU seconds

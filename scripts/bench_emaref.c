@@ -386,6 +386,7 @@ typedef struct force_bench {
 	int M;				/* loaded balls in the segment */
 	double ns_call[2], ns_ball[2];	/* [0] ema_model_forces, [1] _rhs */
 	double ns_ball_cpu[2];		/* the same from thread CPU time */
+	double ns_call_cpu_min[2];	/* the fastest repetition, CPU ns per call */
 } force_bench;
 
 static volatile double sink;
@@ -452,6 +453,10 @@ static int bench_forces(const ema_params *p, int reps, force_bench *fb)
 		fb->ns_call[k] = 1e9 * median(wl, reps) / FORCE_CALLS;
 		fb->ns_ball[k] = 1e9 * median(wl + reps, reps);
 		fb->ns_ball_cpu[k] = 1e9 * median(wl + 2 * reps, reps);
+		fb->ns_call_cpu_min[k] = INFINITY;
+		for (int r = 0; r < reps; r++)
+			fb->ns_call_cpu_min[k] = fmin(fb->ns_call_cpu_min[k],
+						      1e9 * wl[2 * reps + r] * fb->M);
 	}
 out:
 	ema_model_free(m);
@@ -569,8 +574,12 @@ int main(int argc, char **argv)
 		if (rc)
 			return fail("force loop", rc);
 	}
-	/* the cost of one right-hand side, for the bounds of the ratios */
-	const double rhs_s = 1e-9 * fb.ns_call[1] * fb.ns_ball_cpu[1] / fb.ns_ball[1];
+	/* the cost of one right-hand side, for the bounds of the ratios: the
+	 * fastest repetition (CPU), the least disturbed; a disturbed figure
+	 * would overstate the rhs share of every run and could leave a
+	 * negative remainder (the median is the figure the target is judged
+	 * on, below) */
+	const double rhs_s = 1e-9 * fb.ns_call_cpu_min[1];
 	const double fl = bench_floor_ns_ball(fb.M, FORCE_CALLS, reps);
 
 	if (!forces_only) {
@@ -586,9 +595,11 @@ int main(int argc, char **argv)
 	printf("isolated loop, normal case, segment [0, first event], %d loaded balls, "
 	       "%ld calls each:\n", fb.M, FORCE_CALLS);
 	for (int k = 0; k < 2; k++)
-		printf("  %-17s %7.1f ns per call  %6.2f ns per ball  (CPU time: %.2f)\n",
+		printf("  %-17s %7.1f ns per call  %6.2f ns per ball  (CPU time: %.2f; the "
+		       "fastest of %d: %.1f ns per call%s)\n",
 		       k ? "ema_model_rhs:" : "ema_model_forces:", fb.ns_call[k],
-		       fb.ns_ball[k], fb.ns_ball_cpu[k]);
+		       fb.ns_ball[k], fb.ns_ball_cpu[k], reps, fb.ns_call_cpu_min[k],
+		       k ? ", the rhs cost in the bounds above" : "");
 	{
 		printf("  floor: 4 packed square roots + 1 division per ball alone (bench_floor.c): "
 		       "%.2f ns per ball (CPU)\n", fl);
