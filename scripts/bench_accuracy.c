@@ -146,7 +146,8 @@ static void rhs_needed(double target, double t_p, double n_p, double t_e,
 		       "whatever the integrator's overhead\n");
 	else if (c1 < floor_s)
 		printf("reachable only with emaref's overhead cut to <= %.3f s and the rhs "
-		       "at its floor\n", (o_p - floor_s * den) / target);
+		       "at its floor,\n     or to <= %.3f s with the rhs as now\n",
+		       (o_p - floor_s * den) / target, fmax(0.0, (o_p - rhs_s * den) / target));
 	else
 		printf("reachable by a faster rhs alone\n");
 }
