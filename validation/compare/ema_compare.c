@@ -272,8 +272,7 @@ int ema_cmp_ref_open(const char *ref, const ema_cmp_opts *o, ema_cmp_ref **out)
 	if (!(r = malloc(sizeof *r)))
 		return EMA_ERROR(EMA_ENOMEM, "out of memory");
 	if ((rc = ema_cmp_ref_load(ref, o, r))) {
-		ema_cmp_ref_free(r);
-		free(r);
+		ema_cmp_ref_close(r);
 		return rc;
 	}
 	*out = r;
