@@ -29,7 +29,7 @@ WARN     = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes $(WER
 OPT     ?= -O2 -g
 CFLAGS_ALL = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARN) \
 	-fno-math-errno -ffp-contract=off -fopenmp-simd \
-	$(addprefix -I,$(SRC_DIRS)) -Iinclude \
+	$(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref \
 	-DEMAREF_DATADIR='"$(PREFIX)/share/emaref"' \
 	$(shell pkg-config --cflags $(PKGS)) $(CFLAGS)
 LIBS_ALL = $(shell pkg-config --libs $(PKGS)) -lm $(LDLIBS)
@@ -44,7 +44,7 @@ CLI_SRC  = $(wildcard validation/cli/*.c)
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_AUX = $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
 BENCH_SRC = $(wildcard scripts/bench_*.c)
-HEADERS  = $(wildcard $(addsuffix /*.h,$(SRC_DIRS)) include/*.h)
+HEADERS  = $(wildcard $(addsuffix /*.h,$(SRC_DIRS)) include/emaref/*.h)
 
 LIB_OBJ  = $(LIB_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ  = $(CLI_SRC:%.c=$(BUILD)/%.o)
@@ -55,16 +55,15 @@ PROG     = $(BUILD)/emaref
 
 # The shared library: the same sources compiled position-independent into
 # their own objects (the program and the tests keep the static objects).
-VERSION := $(shell sed -n 's/^\#define EMAREF_VERSION "\(.*\)"/\1/p' include/emaref.h)
+VERSION := $(shell sed -n 's/^\#define EMAREF_VERSION "\(.*\)"/\1/p' include/emaref/emaref.h)
 SOMAJOR  = $(firstword $(subst ., ,$(VERSION)))
 SONAME   = libemaref.so.$(SOMAJOR)
 SHLIB    = $(BUILD)/libemaref.so.$(VERSION)
 PIC_OBJ  = $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
 
-# The public headers: what include/emaref.h includes, and nothing else
-# (report, verify, plot and doc internals stay private).
-PUBLIC_H = $(shell sed -n 's/^\#include "\(.*\)"/\1/p' include/emaref.h)
-PUBLIC_HEADERS = include/emaref.h $(foreach h,$(PUBLIC_H),$(firstword $(wildcard $(addsuffix /$(h),$(SRC_DIRS)))))
+# The public headers: exactly include/emaref/ (report, verify, plot and doc
+# internals stay private, beside their sources).
+PUBLIC_HEADERS = $(wildcard include/emaref/*.h)
 
 .PHONY: all vectorcheck layers installcheck check memcheck sanitize bench report install uninstall clean reports browsertest operating-map sanitize-regress fuzz fuzz-lib fuzz-build fuzz-replay
 .SECONDARY:
@@ -107,10 +106,10 @@ vectorcheck:
 
 # The dependency arrows of the layout (scripts/check-layers.sh states them).
 layers:
-	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude,$(CFLAGS_ALL))
+	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL))
 
 # A C user's view: install into a temporary DESTDIR and build a program with
-# exactly the line include/emaref.h documents.
+# exactly the line include/emaref/emaref.h documents.
 installcheck: all
 	bash tests/install/check.sh
 

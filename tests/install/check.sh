@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make installcheck: install into a temporary DESTDIR with PREFIX=/usr,
-# build tests/install/prog.c with exactly the line include/emaref.h
+# build tests/install/prog.c with exactly the line include/emaref/emaref.h
 # documents,
 #     cc prog.c $(pkg-config --cflags --libs emaref)
 # (pkg-config pointed at the staged tree by PKG_CONFIG_PATH and
