@@ -25,6 +25,7 @@ const char *ema_strerror(int status)
 	case EMA_ERETRY: return "step attempt failed";
 	case EMA_EMAXSTEP: return "step budget exhausted";
 	case EMA_ETOL: return "out of tolerance";
+	case EMA_EWRITE: return "output could not be written";
 	default: return "unknown error";
 	}
 }

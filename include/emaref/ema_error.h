@@ -23,7 +23,8 @@ enum ema_status {
 	EMA_ENOCONV = -7,	/* an iteration (Newton, root finder) did not converge */
 	EMA_ERETRY = -8,	/* a step attempt failed; retry with a smaller step */
 	EMA_EMAXSTEP = -9,	/* step budget exhausted */
-	EMA_ETOL = -10		/* a comparison found a quantity out of tolerance */
+	EMA_ETOL = -10,		/* a comparison found a quantity out of tolerance */
+	EMA_EWRITE = -11	/* an output could not be written (disk full, ...) */
 };
 
 /* Name of a status, never NULL. */
@@ -45,7 +46,8 @@ const char *ema_error_where(void);
 void ema_error_clear(void);
 
 /* Process exit code for a status: 0 success, 1 the computation failed
- * (divergence, step-size underflow, no convergence, out of tolerance),
+ * (divergence, step-size underflow, no convergence, out of tolerance, an
+ * output that could not be written),
  * 2 usage, configuration or input error. */
 int ema_exit_code(int status);
 

@@ -103,4 +103,18 @@ struct ema_derived;
 int cli_config_load(const cli_config *c, struct ema_params *p,
 		    struct ema_derived *d);
 
+/* The output directory of a writing command (cli_out.c): lock dir for cmd
+ * (a second writer refused, a stale lock taken over with a note, the
+ * temporaries of an interrupted run removed; ema_outdir.h) and start the
+ * command's output unit (ema_io.h).  0, or the exit code after printing
+ * the error.  Under mpirun only rank 0 calls it. */
+int cli_out_begin(const char *cmd, const char *dir);
+/* Commit the unit (every output of the command appears at once, the stale
+ * files of its previous run removed) and print its warnings (figures not
+ * drawn); 0 or an ema_status (error recorded: cli_fail()). */
+int cli_out_commit(void);
+/* After the command returned (main.c): a unit not committed is aborted
+ * (its temporaries removed) and the lock released. */
+void cli_out_end(void);
+
 #endif

@@ -192,10 +192,14 @@ int cli_reference(int argc, char **argv)
 
 	if ((rc = ema_out_dir_check(out_dir)))	/* before the computation */
 		return cli_fail(CMD, rc);
+	if ((rc = cli_out_begin(CMD, out_dir)))	/* one writer per directory */
+		return rc;
 	rc = ema_reference_compute(&p, &d, &rs, &r);
 	if (!rc)
 		rc = ema_reference_write(&r, &p, &d, out_dir, base, case_name, cmdline,
 					 t_all, path, sizeof path);
+	if (!rc)
+		rc = cli_out_commit();
 	if (!rc)
 		printf("emaref reference: wrote %s (%zu samples, %ld periods of harmonics, "
 		       "%.1f s)\n", path, r.best->ns, periods, ema_reference_clock() - t_all);

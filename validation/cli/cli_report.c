@@ -68,7 +68,9 @@ int cli_report(int argc, char **argv)
 		return cli_fail("report", rc);
 	if ((rc = ema_out_dir_check(o.out)))	/* before the computation */
 		return cli_fail("report", rc);
-	if ((rc = ema_report_run(&p, &o)))
+	if ((rc = cli_out_begin("report", o.out)))	/* one writer per directory */
+		return rc;
+	if ((rc = ema_report_run(&p, &o)) || (rc = cli_out_commit()))
 		return cli_fail("report", rc);
 	printf("report written: %s/report.html, %s/report.md, %s/results.json, %s/figures/\n",
 	       o.out, o.out, o.out, o.out);

@@ -102,6 +102,8 @@ int cli_simulate(int argc, char **argv)
 		return cli_fail("simulate", rc);
 	if ((rc = ema_out_dir_check(out)))	/* before the computation */
 		return cli_fail("simulate", rc);
+	if ((rc = cli_out_begin("simulate", out)))	/* one writer per directory */
+		return rc;
 	o.keep_samples = 1;
 	o.harmonics = 1;
 	if (!quiet && isatty(STDERR_FILENO))
@@ -121,6 +123,8 @@ int cli_simulate(int argc, char **argv)
 	fo.t_start = c.p.t_settle;
 	ema_case_results_compute(&c, &fo, &res);
 	rc = ema_case_write_results(&c, &res, out);
+	if (!rc)
+		rc = cli_out_commit();
 	if (rc) {
 		ema_case_free(&c);
 		return cli_fail("simulate", rc);

@@ -402,12 +402,16 @@ int cli_spectrum(int argc, char **argv)
 	gsl_set_error_handler_off();
 	if (c.out && (rc = ema_out_dir_check(c.out)))	/* before the analysis */
 		return cli_fail(CMD, rc);
+	if (c.out && (rc = cli_out_begin(CMD, c.out)))	/* one writer per directory */
+		return rc;
 	rc = ema_spectrum_run(&c.o, &res);
 	if (!rc) {
 		size_t w0 = res->nwarn, i;
 		ema_spectrum_print(stdout, &c.o, res);
 		if (c.out)
 			rc = ema_spectrum_write(&c.o, res, c.out, c.figures);
+		if (!rc && c.out)
+			rc = cli_out_commit();
 		for (i = w0; !rc && i < res->nwarn; i++)
 			printf("warning: %s\n", res->warnings[i]);
 	}

@@ -35,7 +35,7 @@ static const char usage_text[] =
 	"usage: emaref sweep [--config F] [--set section.key=value]...\n"
 	"                    (--grid KEY=V1,V2,... | --grid KEY=LO:HI:N[:log])... | --design FILE.csv)\n"
 	"                    [--cases normal,faulty] [--solver S] [--rtol X]\n"
-	"                    [--steady-tol X] [--max-periods N] [--out DIR] [--resume] [--quiet]\n\n"
+	"                    [--steady-tol X] [--max-periods N] [--out DIR] [--resume | --force] [--quiet]\n\n"
 	"Runs every point of a design: the normal (model.fault=none) and faulty\n"
 	"(model.fault=spall) cases to their periodic steady state, detected (whole\n"
 	"periods T_b until the period-to-period state change is below --steady-tol,\n"
@@ -48,7 +48,9 @@ static const char usage_text[] =
 	"`make bench`) unless solver.method is given by --config or --set.\n"
 	"Writes in DIR (default reports/sweep): sweep.csv, sweep.json, summary.md,\n"
 	"figures/ (one or two varied keys) and sweep.journal, the append-only\n"
-	"journal from which --resume skips the finished points.  A failing point\n"
+	"journal from which --resume skips the finished points; an existing journal\n"
+	"with finished points is refused without --resume unless --force discards\n"
+	"it.  One sweep at a time per DIR (a second is refused, exit 2).  A failing point\n"
 	"is recorded (status failed, message) and the sweep goes on.\n"
 	"Parallel: mpirun -np N emaref sweep ... (every rank computes; dynamic).\n"
 	"Exit: 0 the sweep completed (failed points included), 1 it could not\n"
@@ -181,7 +183,7 @@ static int run(int argc, char **argv)
 	const char *out = "reports/sweep";
 	static char solver_set[64], rtol_set[64];
 	char sig[17], command[8192];
-	int resume = 0, rc = EMA_OK, cmdlen, err = 0;
+	int resume = 0, force = 0, rc = EMA_OK, cmdlen, err = 0, lockcode = 0;
 	long *todo = NULL, ntodo = 0;
 	double t_start = 0;
 
@@ -197,6 +199,8 @@ static int run(int argc, char **argv)
 			continue;
 		if (!strcmp(a, "--resume")) {
 			resume = 1;
+		} else if (!strcmp(a, "--force")) {
+			force = 1;
 		} else if (!strcmp(a, "--quiet")) {
 			st.quiet = 1;
 		} else if (!strcmp(a, "--grid") || !strcmp(a, "--design") ||
@@ -282,7 +286,9 @@ static int run(int argc, char **argv)
 	set.steady.progress = on_period;
 	st.npoints = d.npoints;
 	/* rank 0: the journal and the to-do list */
-	if (rank == 0) {
+	if (rank == 0 && (lockcode = cli_out_begin("sweep", out)))	/* rank 0's lock */
+		ntodo = -1;
+	if (rank == 0 && !lockcode) {
 		const char *ka = getenv("EMAREF_SWEEP_KILL_AFTER");
 		st.kill_after = ka ? strtol(ka, NULL, 10) : 0;
 		st.tty = isatty(2);
@@ -293,7 +299,8 @@ static int run(int argc, char **argv)
 			rc = EMA_ERROR(EMA_ENOMEM, "sweep: out of memory for %zu points", d.npoints);
 		if (!rc) {
 			ema_sweep_signature(&d, &base, &set, sig);
-			rc = ema_sweep_journal_open(&st.journal, out, sig, resume, d.npoints,
+			rc = ema_sweep_journal_open(&st.journal, out, sig,
+						    resume ? 1 : force ? -1 : 0, d.npoints,
 						    st.done, st.res, &st.ndone);
 		}
 		if (!rc) {
@@ -312,7 +319,7 @@ static int run(int argc, char **argv)
 	}
 	MPI_Bcast(&ntodo, 1, MPI_LONG, 0, MPI_COMM_WORLD);
 	if (ntodo < 0) {
-		int code = rank ? 2 : cli_fail("sweep", rc);
+		int code = rank ? 2 : lockcode ? lockcode : cli_fail("sweep", rc);
 		free(todo);
 		free(st.res);
 		free(st.done);
@@ -349,6 +356,8 @@ static int run(int argc, char **argv)
 		ema_sweep_run_info info = { command, nranks, now_s() - t_start,
 					    d.npoints - st.nrun };
 		rc = ema_sweep_write(out, &d, &base, &set, st.res, &info);
+		if (!rc)
+			rc = cli_out_commit();	/* every output at once */
 		if (!st.quiet)
 			fprintf(stderr, "emaref sweep: %zu points (%zu failed) on %d rank%s in "
 				"%.3g s; wrote %s/sweep.csv, sweep.json, summary.md\n",

@@ -148,7 +148,17 @@ int cli_uq(int argc, char **argv)
 	}
 	if (rank != 0)
 		o->quiet = 1;
+	{	/* the lock is rank 0's; every rank learns whether it was taken */
+		int lc = rank == 0 ? cli_out_begin("uq", o->out_dir) : 0;
+		MPI_Bcast(&lc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+		if (lc) {
+			MPI_Finalize();
+			return lc;
+		}
+	}
 	rc = ema_uq_run(&p, o);
+	if (!rc && rank == 0)
+		rc = cli_out_commit();
 	MPI_Finalize();
 	if (rank != 0)
 		return ema_exit_code(rc);

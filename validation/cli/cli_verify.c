@@ -71,7 +71,11 @@ int cli_verify(int argc, char **argv)
 		o.progress = progress;
 	if ((rc = ema_out_dir_check(o.out)))	/* before the computation */
 		return cli_fail("verify", rc);
+	if ((rc = cli_out_begin("verify", o.out)))	/* one writer per directory */
+		return rc;
 	rc = ema_verify_run(&o, &s);
+	if (!rc)
+		rc = cli_out_commit();
 	if (rc)
 		return cli_fail("verify", rc);
 	if (!quiet)

@@ -50,8 +50,11 @@ int main(int argc, char **argv)
 	/* an interrupted run leaves no output temporaries (ema_io.h) */
 	ema_out_cleanup_on_signal();
 	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-		if (!strcmp(argv[1], commands[i].name))
-			return commands[i].fn(argc - 1, argv + 1);
+		if (!strcmp(argv[1], commands[i].name)) {
+			int rc = commands[i].fn(argc - 1, argv + 1);
+			cli_out_end();	/* an uncommitted unit removed, the lock released */
+			return rc;
+		}
 	fprintf(stderr, "emaref: unknown command '%s'\n", argv[1]);
 	usage(stderr);
 	return 2;

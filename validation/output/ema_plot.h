@@ -115,6 +115,15 @@ int ema_plot_set_program(ema_plot *fig, const char *program);
  * <name>.svg (see above). */
 int ema_plot_write(const ema_plot *fig, const char *dir, const char *name);
 
+/* Run gnuplot (program, or NULL for the default above) on dir/<name>.gp,
+ * which reads its data from the gnuplot variable emaref_data (the .dat or,
+ * inside an output unit, its pending temporary) and writes emaref_output:
+ * <name>.svg when complete.  Inside an output unit (ema_io.h) the .svg is
+ * committed with the unit, and a gnuplot that is missing or fails is a
+ * warning of the unit (EMA_OK; the old .svg removed in the commit), not
+ * an error; outside one, the errors above. */
+int ema_plot_draw(const char *program, const char *dir, const char *name);
+
 /* 1 if the gnuplot program of fig can be found (a path that is executable,
  * or a name found in PATH), else 0. */
 int ema_plot_have_gnuplot(const ema_plot *fig);

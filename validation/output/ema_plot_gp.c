@@ -169,8 +169,7 @@ static int same_labels(const struct panel *a, const struct panel *b)
 	return 1;
 }
 
-static void write_panel(const ema_plot *fig, FILE *f, const char *name,
-			size_t i, size_t *block, int have_x, double xlo,
+static void write_panel(const ema_plot *fig, FILE *f, size_t i, size_t *block, int have_x, double xlo,
 			double xhi)
 {
 	const struct panel *p = &fig->p[i];
@@ -213,9 +212,9 @@ static void write_panel(const ema_plot *fig, FILE *f, const char *name,
 		for (size_t c = 0; c < p->ncmd; c++)
 			fprintf(f, "%s\n", p->cmd[c]);
 		for (size_t g = 0; g < p->ngroups; g++) {
-			fprintf(f, "%s'%s.dat' index %zu using %zu%s with "
+			fprintf(f, "%semaref_data index %zu using %zu%s with "
 				"histograms title ", g ? ", \\\n     " : "plot ",
-				name, *block, g + 2, g ? "" : ":xtic(1)");
+				*block, g + 2, g ? "" : ":xtic(1)");
 			put_quoted(f, p->groups[g]);
 		}
 		fputs("\nset xzeroaxis lt 0\nset style fill empty\n", f);
@@ -265,8 +264,8 @@ static void write_panel(const ema_plot *fig, FILE *f, const char *name,
 	for (size_t k = 0; k < p->ns; k++) {
 		const struct series *s = &p->s[k];
 
-		fprintf(f, "%s'%s.dat' index %zu using 1:2 with %s ",
-			k ? ", \\\n     " : "plot ", name, *block,
+		fprintf(f, "%semaref_data index %zu using 1:2 with %s ",
+			k ? ", \\\n     " : "plot ", *block,
 			style_name(s->style));
 		if (s->label) {
 			fputs("title ", f);
@@ -304,6 +303,8 @@ int ema_plot_write_gp(const ema_plot *fig, const char *path, const char *name,
 		"'sans,11'\n", w, h);
 	fprintf(o.f, "if (exists(\"emaref_output\")) { set output "
 		"emaref_output } else { set output '%s.svg' }\n", name);
+	/* emaref runs it on the pending temporary of the .dat (ema_io.h) */
+	fprintf(o.f, "if (!exists(\"emaref_data\")) emaref_data = '%s.dat'\n", name);
 	fputs("set datafile missing 'NaN'\nset encoding utf8\n"
 	      "set grid lc rgb '#d8d8d8'\nset key top right noopaque\n"
 	      "set tics nomirror\nset border 3\n", o.f);
@@ -325,7 +326,7 @@ int ema_plot_write_gp(const ema_plot *fig, const char *path, const char *name,
 		fputc('\n', o.f);
 	}
 	for (size_t i = 0; i < fig->np; i++)
-		write_panel(fig, o.f, name, i, &block, have_x, xlo, xhi);
+		write_panel(fig, o.f, i, &block, have_x, xlo, xhi);
 	if (fig->np > 1)
 		fputs("unset multiplot\n", o.f);
 	fputs("unset output\n", o.f);

@@ -10,6 +10,7 @@
 #include "ema_io.h"
 
 #include <errno.h>
+#include <stdarg.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -128,6 +129,7 @@ static int run_gnuplot(const char *prog, const char *dir, const char *expr,
 		_exit(127);
 	}
 	close(fd[1]);
+	ema_out_child((long)pid);	/* a fatal signal kills and reaps it */
 	for (;;) {
 		char sink[512];
 		ssize_t r;
@@ -146,8 +148,11 @@ static int run_gnuplot(const char *prog, const char *dir, const char *expr,
 	err[len] = '\0';
 	close(fd[0]);
 	while (waitpid(pid, &st, 0) < 0)
-		if (errno != EINTR)
+		if (errno != EINTR) {
+			ema_out_child(0);
 			return -1;
+		}
+	ema_out_child(0);
 	if (!WIFEXITED(st))
 		return -1;
 	return WEXITSTATUS(st);
@@ -197,12 +202,106 @@ static int join_ext(char *buf, size_t n, const char *dir, const char *name,
 	return ema_path_join(buf, n, dir, base);
 }
 
-int ema_plot_write(const ema_plot *fig, const char *dir, const char *name)
+/* The figure's .svg could not be drawn: an error, or inside an output unit
+ * a warning of the unit with the old .svg removed in its commit (ema_io.h:
+ * figures are part of the unit, a failing gnuplot is a warning). */
+static int not_drawn(const char *svg, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+static int not_drawn(const char *svg, const char *fmt, ...)
+{
+	char msg[3 * ERRBUF + 8192];
+	va_list ap;
+	int rc;
+
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	if (!ema_out_unit_active()) {
+		remove(svg);
+		return EMA_ERROR(EMA_EIO, "%s", msg);
+	}
+	if ((rc = ema_out_unit_drop(svg)))
+		return rc;
+	return ema_out_unit_warn("figure %s not drawn: %s", svg, msg);
+}
+
+/* the name of the pending temporary of dir/file (ema_io.h), or file */
+static const char *pending_base(const char *path, const char *file)
+{
+	const char *t = ema_out_pending(path), *sl;
+
+	if (!t)
+		return file;
+	sl = strrchr(t, '/');
+	return sl ? sl + 1 : t;
+}
+
+int ema_plot_draw(const char *program, const char *dir, const char *name)
 {
 	char dat[4096], gp[4096], svg[4096], tmp[4096], tmpname[MAX_NAME + 40];
-	char expr[400], script[300], err[ERRBUF];
-	const char *prog = program_of(fig);
-	int w, h, rc, st;
+	char expr[1200], script[MAX_NAME + 40], datname[MAX_NAME + 40], err[ERRBUF];
+	const char *prog = program;
+	int rc, st, fd;
+
+	if (!prog) {
+		const char *e = getenv("EMAREF_GNUPLOT");
+		prog = e && *e ? e : "gnuplot";
+	}
+	if ((rc = check_name(name)))
+		return rc;
+	snprintf(tmpname, sizeof tmpname, "%s.svg.tmp.%ld", name, (long)getpid());
+	if ((rc = join_ext(dat, sizeof dat, dir, name, ".dat")) ||
+	    (rc = join_ext(gp, sizeof gp, dir, name, ".gp")) ||
+	    (rc = join_ext(svg, sizeof svg, dir, name, ".svg")) ||
+	    (rc = ema_path_join(tmp, sizeof tmp, dir, tmpname)))
+		return rc;
+	snprintf(script, sizeof script, "%s.gp", name);
+	snprintf(datname, sizeof datname, "%s.dat", name);
+	snprintf(expr, sizeof expr, "emaref_output='%s'; emaref_data='%s'", tmpname,
+		 pending_base(dat, datname));
+	snprintf(script, sizeof script, "%s", pending_base(gp, script));
+	{
+		ema_plot probe;
+		memset(&probe, 0, sizeof probe);
+		probe.program = (char *)prog;
+		if (!ema_plot_have_gnuplot(&probe))
+			return not_drawn(svg, "gnuplot is not installed ('%s' not found in "
+					 "PATH): %s and %s were written but not %s; install "
+					 "gnuplot (e.g. apt-get install gnuplot-nox) and run `cd "
+					 "%s && gnuplot %s.gp`", prog, dat, gp, svg, dir, name);
+	}
+	/* the SVG's temporary created here, never through a planted link
+	 * (gnuplot then opens the regular file it finds) */
+	if ((fd = ema_out_create_excl(tmp)) < 0)
+		return EMA_ERROR(EMA_EIO, "cannot write %s: %s", svg, strerror(errno));
+	close(fd);
+	ema_out_track(tmp);
+	st = run_gnuplot(prog, dir, expr, script, err, sizeof err);
+	one_line(err);
+	if (st != 0 || !svg_complete(tmp)) {
+		int e = errno;
+		ema_out_untrack(tmp);
+		remove(tmp);
+		if (st == 127)
+			return not_drawn(svg, "gnuplot is not installed (cannot run '%s'): %s "
+					 "and %s were written but not %s", prog, dat, gp, svg);
+		if (st == 126)
+			return not_drawn(svg, "cannot enter %s to run gnuplot", dir);
+		if (st < 0)
+			return not_drawn(svg, "cannot run %s: %s", prog, strerror(e));
+		return not_drawn(svg, "gnuplot failed on %s (exit status %d%s): %s", gp, st,
+				 st == 0 ? ", output is not a complete SVG file" : "",
+				 err[0] ? err : "(no message)");
+	}
+	if (!ema_out_unit_active())
+		ema_out_untrack(tmp);
+	return ema_out_unit_add(tmp, svg);	/* renamed now, or with the unit */
+}
+
+int ema_plot_write(const ema_plot *fig, const char *dir, const char *name)
+{
+	char dat[4096], gp[4096], svg[4096];
+	int w, h, rc;
 	size_t nseries = 0;
 
 	if ((rc = check_name(name)))
@@ -215,57 +314,17 @@ int ema_plot_write(const ema_plot *fig, const char *dir, const char *name)
 	w = fig->width ? fig->width : DEFAULT_W;
 	h = fig->height ? fig->height :
 		DEFAULT_H1 + DEFAULT_HPANEL * (int)(fig->np - 1);
-	snprintf(tmpname, sizeof tmpname, "%s.svg.tmp.%ld", name,
-		 (long)getpid());
-	snprintf(script, sizeof script, "%s.gp", name);
-	snprintf(expr, sizeof expr, "emaref_output='%s'", tmpname);
 	if ((rc = ema_mkdir_p(dir)))
 		return rc;
 	if ((rc = join_ext(dat, sizeof dat, dir, name, ".dat")) ||
 	    (rc = join_ext(gp, sizeof gp, dir, name, ".gp")) ||
-	    (rc = join_ext(svg, sizeof svg, dir, name, ".svg")) ||
-	    (rc = ema_path_join(tmp, sizeof tmp, dir, tmpname)))
+	    (rc = join_ext(svg, sizeof svg, dir, name, ".svg")))
 		return rc;
-
 	if ((rc = ema_plot_write_dat(fig, dat, name)) ||
 	    (rc = ema_plot_write_gp(fig, gp, name, w, h))) {
-		remove(svg);
+		if (!ema_out_unit_active())
+			remove(svg);
 		return rc;
 	}
-	if (!ema_plot_have_gnuplot(fig)) {
-		remove(svg);
-		return EMA_ERROR(EMA_EIO, "gnuplot is not installed ('%s' not "
-				 "found in PATH): %s and %s were written but "
-				 "not %s; install gnuplot (e.g. apt-get install "
-				 "gnuplot-nox) and run `cd %s && gnuplot %s`",
-				 prog, dat, gp, svg, dir, script);
-	}
-	st = run_gnuplot(prog, dir, expr, script, err, sizeof err);
-	one_line(err);
-	if (st != 0 || !svg_complete(tmp)) {
-		remove(tmp);
-		remove(svg);
-		if (st == 127)
-			return EMA_ERROR(EMA_EIO, "gnuplot is not installed "
-					 "(cannot run '%s'): %s and %s were "
-					 "written but not %s", prog, dat, gp,
-					 svg);
-		if (st == 126)
-			return EMA_ERROR(EMA_EIO, "cannot enter %s to run "
-					 "gnuplot", dir);
-		if (st < 0)
-			return EMA_ERROR(EMA_EIO, "cannot run %s: %s", prog,
-					 strerror(errno));
-		return EMA_ERROR(EMA_EIO, "gnuplot failed on %s (exit status "
-				 "%d%s): %s", gp, st, st == 0 ?
-				 ", output is not a complete SVG file" : "",
-				 err[0] ? err : "(no message)");
-	}
-	if (rename(tmp, svg) != 0) {
-		int e = errno;
-		remove(tmp);
-		return EMA_ERROR(EMA_EIO, "cannot rename %s to %s: %s", tmp,
-				 svg, strerror(e));
-	}
-	return EMA_OK;
+	return ema_plot_draw(program_of(fig), dir, name);
 }

@@ -162,7 +162,15 @@ int ema_sweep_method_default(ema_params *p)
 {
 	const int i = ema_param_index("solver.method");
 
-	if (i < 0 || p->origin_of[i] >= 0)	/* given in a file or by --set */
+	ema_params def;
+
+	if (i < 0)
+		return 0;
+	/* given by --set, or by a file that chooses another method than the
+	 * built-in default (a file restating the defaults, reference/paper.ini,
+	 * is the defaults: the same sweep) */
+	ema_params_default(&def);
+	if (p->origin_of[i] >= 0 && (p->origin_line[i] <= 0 || strcmp(p->method, def.method)))
 		return 0;
 	snprintf(p->method, sizeof p->method, "%s", EMA_SWEEP_METHOD);
 	return 1;

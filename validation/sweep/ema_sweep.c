@@ -10,6 +10,7 @@
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_spec.h"
+#include "emaref.h"
 
 #include <errno.h>
 #include <jansson.h>
@@ -147,7 +148,8 @@ void ema_sweep_signature(const ema_sweep_design *d, const ema_params *base,
 	ema_derived dd;
 	json_t *j;
 
-	fnv(&h, "emaref-sweep/1");
+	fnv(&h, "emaref-sweep/2");
+	fnv(&h, EMAREF_VERSION);	/* another emaref may compute other numbers */
 	for (int k = 0; k < d->nkeys; k++)
 		fnv(&h, d->keys[k]);
 	for (size_t i = 0; i < d->npoints * (size_t)d->nkeys; i++)
@@ -257,9 +259,9 @@ static int journal_new(ema_sweep_journal *j, const char *signature)
 
 	snprintf(head, sizeof head, "{\"emaref_sweep_journal\": 1, \"signature\": \"%s\"}\n",
 		 signature);
-	if ((rc = ema_out_write_string(j->path, head)))
+	if ((rc = ema_out_write_string_now(j->path, head)))	/* not in the unit */
 		return rc;
-	j->f = fopen(j->path, "a");
+	j->f = ema_out_append(j->path);
 	if (!j->f)
 		return EMA_ERROR(EMA_EIO, "%s: cannot append: %s", j->path, strerror(errno));
 	return EMA_OK;
@@ -281,7 +283,21 @@ int ema_sweep_journal_open(ema_sweep_journal *j, const char *dir,
 	if ((rc = ema_mkdir_p(dir)) ||
 	    (rc = ema_path_join(j->path, sizeof j->path, dir, "sweep.journal")))
 		return rc;
-	if (!resume || !(f = fopen(j->path, "r")))
+	if (resume <= 0) {	/* a journal of finished points is never discarded silently */
+		size_t lines = 0;
+		int ch;
+		if (resume == 0 && (f = fopen(j->path, "r"))) {
+			while ((ch = getc(f)) != EOF)
+				lines += ch == '\n';
+			fclose(f);
+			if (lines > 1)
+				return EMA_ERROR(EMA_ECONFIG, "%s holds %zu finished point(s) of "
+						 "an earlier sweep: --resume continues it, --force "
+						 "discards it", j->path, lines - 1);
+		}
+		return journal_new(j, signature);
+	}
+	if (!(f = fopen(j->path, "r")))
 		return journal_new(j, signature);
 	if (fseek(f, 0, SEEK_END) || (size = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) ||
 	    !(buf = malloc((size_t)size + 1)) ||
@@ -339,7 +355,7 @@ int ema_sweep_journal_open(ema_sweep_journal *j, const char *dir,
 	if (truncate(j->path, (off_t)complete) != 0)
 		return EMA_ERROR(EMA_EIO, "%s: cannot cut the torn last line: %s",
 				 j->path, strerror(errno));
-	j->f = fopen(j->path, "a");
+	j->f = ema_out_append(j->path);
 	if (!j->f)
 		return EMA_ERROR(EMA_EIO, "%s: cannot append: %s", j->path, strerror(errno));
 	return EMA_OK;

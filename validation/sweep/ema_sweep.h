@@ -116,9 +116,13 @@ void ema_sweep_run_params(const ema_params *p, const ema_sweep_settings *s,
 void ema_sweep_signature(const ema_sweep_design *d, const ema_params *base,
 			 const ema_sweep_settings *s, char out[17]);
 
-/* The journal.  open: with resume, read the finished points of an existing
- * journal with the same signature into done[] (flag per point) and res[]
- * (EMA_ECONFIG if it belongs to another sweep); without, start a new one.
+/* The journal.  open: with resume 1, read the finished points of an
+ * existing journal with the same signature into done[] (flag per point)
+ * and res[] (EMA_ECONFIG if it belongs to another sweep); with 0, start a
+ * new one, but refuse (EMA_ECONFIG) an existing journal that holds
+ * finished points; with -1 (--force), start a new one regardless.  The
+ * journal is appended to in place, never through a link, and is not part
+ * of the command's output unit.
  * append: one point, flushed and fsync'd. */
 typedef struct ema_sweep_journal {
 	FILE *f;

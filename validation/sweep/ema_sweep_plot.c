@@ -5,22 +5,17 @@
  *   two varied numeric keys (a grid): fc_map_<channel>.svg, a heat map of
  *     the FC of every channel, the paper's operating point marked.
  * Other designs get no figures.  The heat maps are written here (ema_plot
- * draws xy panels and bar charts only), with ema_plot's conventions: the
- * .dat and .gp atomically, gnuplot started by fork/execvp in the figure's
- * directory with -e "emaref_output='<name>.svg.tmp.<pid>'", the SVG renamed
- * into place only when gnuplot succeeded and the file is complete. */
+ * draws xy panels and bar charts only); their .svg is drawn by
+ * ema_plot_draw(), with ema_plot's conventions (the .gp reads emaref_data,
+ * the SVG committed only when complete, with the command's output unit). */
 #include "ema_sweep.h"
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_plot.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 /* the paper's value of key slot k (the defaults, derived) */
 static double paper_value(const ema_sweep_design *d, int k)
@@ -126,75 +121,6 @@ static int lines_figures(const char *dir, const ema_sweep_design *d,
 	return rc;
 }
 
-static int svg_complete(const char *path)
-{
-	FILE *f = fopen(path, "r");
-	char buf[4096];
-	size_t n;
-	int head = 0, tail = 0;
-
-	if (!f)
-		return 0;
-	n = fread(buf, 1, sizeof buf - 1, f);
-	buf[n] = '\0';
-	head = !strncmp(buf, "<?xml", 5) || !strncmp(buf, "<svg", 4);
-	if (fseek(f, -(long)(n < 64 ? n : 64), SEEK_END) == 0) {
-		n = fread(buf, 1, 64, f);
-		buf[n] = '\0';
-		tail = strstr(buf, "</svg>") != NULL;
-	}
-	fclose(f);
-	return head && tail;
-}
-
-/* gnuplot name.gp in dir, output name.svg (see the top) */
-static int run_gnuplot(const char *dir, const char *name)
-{
-	char expr[600], gp[300], tmp[300], svg[8600], tmpath[8900];
-	const char *prog = getenv("EMAREF_GNUPLOT");
-	pid_t pid;
-	int st;
-
-	if (!prog || !*prog)
-		prog = "gnuplot";
-	snprintf(tmp, sizeof tmp, "%s.svg.tmp.%ld", name, (long)getpid());
-	snprintf(expr, sizeof expr, "emaref_output='%s'", tmp);
-	snprintf(gp, sizeof gp, "%s.gp", name);
-	snprintf(svg, sizeof svg, "%s/%s.svg", dir, name);
-	snprintf(tmpath, sizeof tmpath, "%s/%s", dir, tmp);
-	fflush(NULL);
-	pid = fork();
-	if (pid < 0)
-		return EMA_ERROR(EMA_EIO, "%s: cannot start gnuplot: %s", svg, strerror(errno));
-	if (pid == 0) {
-		char *argv[] = { (char *)prog, "-e", expr, gp, NULL };
-		int fd = open("/dev/null", O_WRONLY);
-		if (chdir(dir) != 0)
-			_exit(127);
-		if (fd >= 0) {	/* gnuplot's warnings (an empty block) are noise */
-			dup2(fd, 1);
-			dup2(fd, 2);
-		}
-		execvp(prog, argv);
-		_exit(127);
-	}
-	while (waitpid(pid, &st, 0) < 0)
-		if (errno != EINTR)
-			return EMA_ERROR(EMA_EIO, "%s: waitpid: %s", svg, strerror(errno));
-	if (!WIFEXITED(st) || WEXITSTATUS(st) != 0 || !svg_complete(tmpath)) {
-		unlink(tmpath);
-		unlink(svg);
-		return EMA_ERROR(EMA_EIO, "%s: gnuplot (%s) failed%s", svg, prog,
-				 WIFEXITED(st) && WEXITSTATUS(st) == 127 ?
-				 " (not installed?)" : "");
-	}
-	if (rename(tmpath, svg) != 0) {
-		unlink(tmpath);
-		return EMA_ERROR(EMA_EIO, "%s: rename: %s", svg, strerror(errno));
-	}
-	return EMA_OK;
-}
-
 /* the cell edges of grid value j of n along key slot k: half-way to the
  * neighbours (geometric for a log key), the ends mirrored */
 static void cell(const ema_sweep_design *d, int k, size_t j, size_t n,
@@ -291,13 +217,14 @@ static int heat_map(const char *dir, const ema_sweep_design *d,
 		"set terminal svg size 860,620 dynamic enhanced font 'sans,11'\n"
 		"if (exists(\"emaref_output\")) { set output emaref_output } "
 		"else { set output '%s.svg' }\n"
+		"if (!exists(\"emaref_data\")) emaref_data = '%s.dat'\n"
 		"set title 'Fault characteristic FC (Eq. 34) of %s (colour saturates beyond "
 		"|FC| = %.3g; grey: failed point)'\n"
 		"set xlabel '%s'\nset ylabel '%s'\nset cblabel 'FC'\n"
 		"set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n"
 		"set cbrange [%.17g:%.17g]\nset datafile missing 'NaN'\n"
 		"set key off\nset tics out\nset style fill solid 1.0 noborder\n",
-		name, name, name, name, cl, m, xl, yl, -m, m);
+		name, name, name, name, name, cl, m, xl, yl, -m, m);
 	if (d->logscale[0])
 		fprintf(o.f, "set logscale x\n");
 	if (d->logscale[1])
@@ -310,16 +237,16 @@ static int heat_map(const char *dir, const ema_sweep_design *d,
 	cell(d, 1, 0, n1, 1, &y0, &t);
 	cell(d, 1, n1 - 1, n1, 1, &t, &y1);
 	fprintf(o.f, "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
-		"plot '%s.dat' index 0 using 1:2:3:4:5:6:7 with boxxyerror fc palette, \\\n"
-		"     '%s.dat' index 1 using 1:2:3:4:5:6 with boxxyerror fc rgb '#aaaaaa', \\\n"
-		"     '%s.dat' index 0 using 1:2 with points pt 1 ps 0.4 lc rgb '#555555'\n",
-		x0, x1, y0, y1, name, name, name);
+		"plot emaref_data index 0 using 1:2:3:4:5:6:7 with boxxyerror fc palette, \\\n"
+		"     emaref_data index 1 using 1:2:3:4:5:6 with boxxyerror fc rgb '#aaaaaa', \\\n"
+		"     emaref_data index 0 using 1:2 with points pt 1 ps 0.4 lc rgb '#555555'\n",
+		x0, x1, y0, y1);
 	(void)nfail;
 	if ((rc = ema_out_commit(&o))) {
 		ema_out_abort(&o);
 		return rc;
 	}
-	return run_gnuplot(dir, name);
+	return ema_plot_draw(NULL, dir, name);	/* the .svg (ema_plot.h) */
 }
 
 int ema_sweep_figures(const char *dir, const ema_sweep_design *d,
