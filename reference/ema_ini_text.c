@@ -16,6 +16,8 @@
 #include "ema_error.h"
 
 #include <errno.h>
+#include <ini.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -224,4 +226,141 @@ int ema_ini_text_read(const char *path, char **text, size_t *len)
 	*text = buf;
 	*len = n;
 	return EMA_OK;
+}
+
+/* ---- any INI file with the configuration's rules (ema_params.h) ------- */
+
+typedef struct ini_walk {
+	const char *text, *end;
+	int line, sec_line;
+	const char *path;
+	ema_ini_fn fn;
+	void *ctx;
+	int failed;
+	/* the keys seen, "section\n key" and line, for duplicates */
+	char **seen;
+	int *seen_line;
+	size_t nseen, cap;
+} ini_walk;
+
+static char *walk_reader(char *str, int num, void *stream)
+{
+	ini_walk *w = stream;
+	const char *nl;
+	size_t n;
+
+	if (w->text >= w->end || num < 2)
+		return NULL;
+	nl = memchr(w->text, '\n', (size_t)(w->end - w->text));
+	n = nl ? (size_t)(nl - w->text) + 1 : (size_t)(w->end - w->text);
+	if (n > (size_t)num - 1)
+		n = (size_t)num - 1;	/* not reached: lines are checked */
+	memcpy(str, w->text, n);
+	str[n] = '\0';
+	w->text += n;
+	w->line++;
+	if (str[0] == '[')	/* headers are not indented (checked) */
+		w->sec_line = w->line;
+	return str;
+}
+
+static int walk_handler(void *user, const char *section, const char *name,
+			const char *value)
+{
+	ini_walk *w = user;
+	size_t ls = strlen(section), ln = strlen(name), i;
+	char *k;
+
+	if (w->failed)
+		return 1;
+	k = malloc(ls + ln + 2);
+	if (!k) {
+		EMA_ERROR(EMA_ENOMEM, "reading %s: out of memory", w->path);
+		w->failed = 1;
+		return 0;
+	}
+	memcpy(k, section, ls);
+	k[ls] = '\n';
+	memcpy(k + ls + 1, name, ln + 1);
+	for (i = 0; i < w->nseen; i++)
+		if (!strcmp(w->seen[i], k)) {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: duplicate key (already "
+				  "set on line %d)", w->path, w->line, section, name, value,
+				  w->seen_line[i]);
+			free(k);
+			w->failed = 1;
+			return 0;
+		}
+	if (w->nseen == w->cap) {
+		size_t c = w->cap ? 2 * w->cap : 32;
+		char **s = realloc(w->seen, c * sizeof *s);
+		int *l = s ? realloc(w->seen_line, c * sizeof *l) : NULL;
+		if (s)
+			w->seen = s;
+		if (!s || !l) {
+			EMA_ERROR(EMA_ENOMEM, "reading %s: out of memory", w->path);
+			free(k);
+			w->failed = 1;
+			return 0;
+		}
+		w->seen_line = l;
+		w->cap = c;
+	}
+	w->seen[w->nseen] = k;
+	w->seen_line[w->nseen++] = w->line;
+	if (w->fn(w->ctx, section, name, value, w->line, w->sec_line) != EMA_OK) {
+		w->failed = 1;
+		return 0;
+	}
+	return 1;
+}
+
+int ema_ini_read(const char *path, ema_ini_fn fn, void *ctx)
+{
+	ini_walk w;
+	char *text;
+	size_t len;
+	int rc;
+
+	memset(&w, 0, sizeof w);
+	w.path = path;
+	w.fn = fn;
+	w.ctx = ctx;
+	if ((rc = ema_ini_text_read(path, &text, &len)) != EMA_OK)
+		return rc;
+	w.text = text;
+	w.end = text + len;
+	rc = ini_parse_stream(walk_reader, &w, walk_handler, &w);
+	free(text);
+	for (size_t i = 0; i < w.nseen; i++)
+		free(w.seen[i]);
+	free(w.seen);
+	free(w.seen_line);
+	if (w.failed)
+		return ema_error_status() ? ema_error_status() : EMA_ECONFIG;
+	if (rc > 0)
+		return EMA_ERROR(EMA_ECONFIG, "%s:%d: syntax error: expected [section] or "
+				 "key = value", path, rc);
+	if (rc != 0)
+		return EMA_ERROR(rc == -2 ? EMA_ENOMEM : EMA_EIO,
+				 "%s: inih could not parse the file (%d)", path, rc);
+	return EMA_OK;
+}
+
+int ema_ini_number(const char *s, double *v)
+{
+	const char *t = s;
+	char *end;
+
+	if (*t == '+' || *t == '-')
+		t++;
+	/* decimal digits, point and exponent only: no hexadecimal float, no
+	 * inf or nan (a range or a design value is finite) */
+	if (!*t || t[strspn(t, "0123456789.eE+-")] != '\0' || !strpbrk(t, "0123456789"))
+		return -1;
+	errno = 0;
+	*v = strtod(s, &end);
+	if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v))
+		return -1;
+	return 0;
 }

@@ -71,8 +71,11 @@ static void check_figure(const char *dir, const char *name)
 	ck_assert_ptr_nonnull(strstr(gp, " dynamic enhanced font 'sans,11'"));
 	snprintf(want, sizeof want, "set output '%s.svg'", name);
 	ck_assert_msg(strstr(gp, want) != NULL, "%s.gp lacks %s", name, want);
-	snprintf(want, sizeof want, "'%s.dat' index", name);
+	/* the data file by default; emaref passes its pending temporary */
+	snprintf(want, sizeof want, "emaref_data = '%s.dat'", name);
 	ck_assert_msg(strstr(gp, want) != NULL, "%s.gp lacks %s", name, want);
+	ck_assert_msg(strstr(gp, "plot emaref_data index") != NULL, "%s.gp lacks "
+		      "plot emaref_data index", name);
 	ck_assert_msg(strstr(gp, dir) == NULL, "%s.gp names the directory",
 		      name);
 	free(gp);

@@ -91,13 +91,46 @@ START_TEST(bad_ranges)
 	expect_bad("[spall.nonsense]\nlow = 1\nhigh = 2\n", "r.ini:1: [spall.nonsense]: not a parameter key");
 	expect_bad("[geometry.conformity_screw]\nlow = 0.56\nhigh = 0.52\n", "low = 0.56 must be smaller than high");
 	expect_bad("[material.poisson_ratio]\nlow = 0.3\nhigh = 0.7\n", "high 0.7 is not a usable value");
-	expect_bad("[spall.angle]\nlow = zero\nhigh = 1\n", "r.ini:2: [spall.angle] low = zero: not a finite number");
-	expect_bad("[spall.angle]\nlow = -1\nhigh = 1\n\n[spall.angle]\nlow = 0\nhigh = 1\n", "given twice");
+	expect_bad("[spall.angle]\nlow = zero\nhigh = 1\n",
+		   "r.ini:2: [spall.angle] low = zero: not a finite decimal number");
+	expect_bad("[spall.angle]\nlow = -1\nhigh = 1\n\n[spall.angle]\nlow = 0\nhigh = 1\n",
+		   "r.ini:5: [spall.angle]: repeated section (first on line 1)");
+	/* issue 21 item 4: the configuration reader's rules, at the key's line */
+	expect_bad("[stiffness.bearing]\nlow = 1e7\nhigh = 1e8\nlow = 2e7\n",
+		   "r.ini:4: [stiffness.bearing] low = 2e7: duplicate key (already set on line 2)");
+	expect_bad("[stiffness.bearing]\nlow = 1e7\nhigh = 1e8\n  9e9\n",
+		   "r.ini:4: '  9e9': an indented line continues the previous value");
+	expect_bad("[stiffness.bearing]\nlow = 0x1p24\nhigh = 1e8\n",
+		   "r.ini:2: [stiffness.bearing] low = 0x1p24: not a finite decimal number");
+	expect_bad("[stiffness.bearing]\nlow = 1e7\nhigh = 1e999\n",
+		   "r.ini:3: [stiffness.bearing] high = 1e999: not a finite decimal number");
+	expect_bad("[spall.crossing]\ndistribution = discrete\nvalues = 1,,2\n",
+		   "r.ini:3: [spall.crossing] values = 1,,2: item 2 is empty");
+	expect_bad("[spall.crossing]\ndistribution = discrete\nvalues = 1, 2,\n",
+		   "r.ini:3: [spall.crossing] values = 1, 2,: item 3 is empty");
 	expect_bad("[spall.angle]\nlow = -1\nhigh = 1\nshape = flat\n", "r.ini:4: [spall.angle] shape = flat: unknown field");
 	expect_bad("[spall.impact_time]\nlow = 1e-5\nhigh = 0.5\n", "[spall.impact_time] high 0.5 is not a usable value");
 	expect_bad("[stiffness.bearing]\ndistribution = loguniform\nlow = 0\nhigh = 1e9\n", "loguniform needs low > 0");
 	expect_bad("[spall.crossing]\ndistribution = discrete\n", "needs values");
 	expect_bad("; nothing\n", "no ranges");
+	{	/* a NUL byte and /dev/zero: bounded, named (the configuration's reader) */
+		char *dir = ema_test_tmpdir(), path[4096], cmd[8192], out[8192];
+		snprintf(path, sizeof path, "%s/r.ini", dir);
+		FILE *f = fopen(path, "w");
+		ck_assert_ptr_nonnull(f);
+		fwrite("[stiffness.bearing]\nlow = 1e7\0junk\nhigh = 1e8\n", 1, 46, f);
+		fclose(f);
+		snprintf(cmd, sizeof cmd, "%s uq --quiet --ranges %s --out %s/out 2>&1",
+			 ema_test_bin(), path, dir);
+		ck_assert_int_eq(ema_test_run(cmd, out, sizeof out), 2);
+		ck_assert_msg(strstr(out, "r.ini:2: ") && strstr(out, "a NUL byte"), "%s", out);
+		snprintf(cmd, sizeof cmd, "timeout 20 %s uq --quiet --ranges /dev/zero --out %s/out "
+			 "2>&1", ema_test_bin(), dir);
+		ck_assert_int_eq(ema_test_run(cmd, out, sizeof out), 2);
+		ck_assert_msg(strstr(out, "/dev/zero is a device or pipe, not a regular file"),
+			      "%s", out);
+		ema_test_rmdir(dir);
+	}
 }
 END_TEST
 

@@ -240,6 +240,7 @@ int ema_plot_draw(const char *program, const char *dir, const char *name)
 {
 	char dat[4096], gp[4096], svg[4096], tmp[4096], tmpname[MAX_NAME + 40];
 	char expr[1200], script[MAX_NAME + 40], datname[MAX_NAME + 40], err[ERRBUF];
+	char gpname[MAX_NAME + 40];
 	const char *prog = program;
 	int rc, st, fd;
 
@@ -255,11 +256,11 @@ int ema_plot_draw(const char *program, const char *dir, const char *name)
 	    (rc = join_ext(svg, sizeof svg, dir, name, ".svg")) ||
 	    (rc = ema_path_join(tmp, sizeof tmp, dir, tmpname)))
 		return rc;
-	snprintf(script, sizeof script, "%s.gp", name);
+	snprintf(gpname, sizeof gpname, "%s.gp", name);
 	snprintf(datname, sizeof datname, "%s.dat", name);
 	snprintf(expr, sizeof expr, "emaref_output='%s'; emaref_data='%s'", tmpname,
 		 pending_base(dat, datname));
-	snprintf(script, sizeof script, "%s", pending_base(gp, script));
+	snprintf(script, sizeof script, "%s", pending_base(gp, gpname));
 	{
 		ema_plot probe;
 		memset(&probe, 0, sizeof probe);

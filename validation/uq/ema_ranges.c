@@ -3,8 +3,6 @@
 
 #include "ema_error.h"
 
-#include <errno.h>
-#include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,49 +19,25 @@ const char *ema_dist_name(enum ema_dist d)
 }
 
 typedef struct rctx {
-	FILE *f;
-	int line;
+	int line;		/* the line of the key being read */
 	int failed;
 	ema_ranges *R;
 	const ema_params *base;
 	char cur[128];		/* the current section */
 	int has_lo, has_hi, has_dist;
-	int sec_line;		/* line of the last [section] header */
+	int sec_line;		/* line of the [section] header of the key */
 	int cur_line;		/* header line of the section being read */
 } rctx;
 
-static char *reader(char *str, int num, void *stream)
-{
-	rctx *c = stream;
-	char *s = fgets(str, num, c->f);
-	if (!s)
-		return NULL;
-	c->line++;
-	const char *b = s + strspn(s, " \t");
-	if (*b == '[')
-		c->sec_line = c->line;
-	size_t n = strlen(s);
-	if (n == (size_t)num - 1 && s[n - 1] != '\n' && !feof(c->f) && !c->failed) {
-		EMA_ERROR(EMA_ECONFIG, "%s:%d: line longer than %d characters (the reader's limit)",
-			  c->R->path, c->line, num - 2);
-		c->failed = 1;
-	}
-	return s;
-}
-
+/* a value as the configuration reads numbers (ema_ini_number): decimal,
+ * finite, nothing after it; the message names the key's line */
 static int number(rctx *c, const char *name, const char *value, double *out)
 {
-	char *end;
-	errno = 0;
-	double v = strtod(value, &end);
-	while (*end == ' ' || *end == '\t')
-		end++;
-	if (end == value || *end || errno == ERANGE || !isfinite(v)) {
-		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: not a finite number",
+	if (ema_ini_number(value, out)) {
+		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: not a finite decimal number",
 			  c->R->path, c->line, c->cur, name, value);
 		return -1;
 	}
-	*out = v;
 	return 0;
 }
 
@@ -107,41 +81,35 @@ static int finish(rctx *c)
 }
 
 static int handler(void *user, const char *section, const char *name,
-		   const char *value)
+		   const char *value, int line, int section_line)
 {
 	rctx *c = user;
 	ema_ranges *R = c->R;
-	if (c->failed)
-		return 0;
+	c->line = line;
+	c->sec_line = section_line;
 	if (strcmp(section, c->cur) != 0 || c->sec_line != c->cur_line) {	/* a new section */
-		if (finish(c)) {
-			c->failed = 1;
-			return 0;
-		}
+		if (finish(c))
+			return EMA_ECONFIG;
 		for (size_t i = 0; i < R->n; i++)
 			if (!strcmp(R->r[i].key, section)) {
 				EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] given twice (first at %s)",
 					  R->path, c->sec_line, section, R->r[i].where);
-				c->failed = 1;
-				return 0;
+				return EMA_ECONFIG;
 			}
 		int idx = ema_param_index(section);
 		if (idx < 0 || strlen(section) >= sizeof R->r[0].key) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a parameter key (see `emaref params`)",
 				  R->path, c->sec_line, section);
-			c->failed = 1;
-			return 0;
+			return EMA_ECONFIG;
 		}
 		if (ema_param_kind((size_t)idx) == EMA_KIND_TEXT) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a numeric parameter; a range needs numbers",
 				  R->path, c->sec_line, section);
-			c->failed = 1;
-			return 0;
+			return EMA_ECONFIG;
 		}
 		if (R->n == EMA_RANGES_MAX) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: more than %d ranges", R->path, c->line, EMA_RANGES_MAX);
-			c->failed = 1;
-			return 0;
+			return EMA_ECONFIG;
 		}
 		ema_range *r = &R->r[R->n++];
 		memset(r, 0, sizeof *r);
@@ -175,12 +143,23 @@ static int handler(void *user, const char *section, const char *name,
 		bad = number(c, name, value, &r->hi);
 		c->has_hi = 1;
 	} else if (!strcmp(name, "values")) {
-		char buf[1024], *save = NULL;
+		char buf[1024], *tok = buf;
 		snprintf(buf, sizeof buf, "%s", value);
 		r->nvalues = 0;
-		for (char *tok = strtok_r(buf, ",", &save); tok && !bad; tok = strtok_r(NULL, ",", &save)) {
-			while (*tok == ' ')
+		for (int item = 1; tok && !bad; item++) {
+			char *next = strchr(tok, ',');
+			if (next)
+				*next++ = '\0';
+			while (*tok == ' ' || *tok == '\t')
 				tok++;
+			for (char *e = tok + strlen(tok); e > tok && (e[-1] == ' ' || e[-1] == '\t');)
+				*--e = '\0';
+			if (!*tok) {
+				EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] values = %s: item %d is empty",
+					  R->path, c->line, section, value, item);
+				bad = 1;
+				break;
+			}
 			if (r->nvalues == EMA_RANGE_VALUES_MAX) {
 				EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] values: more than %d",
 					  R->path, c->line, section, EMA_RANGE_VALUES_MAX);
@@ -188,6 +167,7 @@ static int handler(void *user, const char *section, const char *name,
 				break;
 			}
 			bad = number(c, name, tok, &r->values[r->nvalues++]);
+			tok = next;
 		}
 		if (!bad && !r->nvalues) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] values is empty", R->path, c->line, section);
@@ -210,9 +190,7 @@ static int handler(void *user, const char *section, const char *name,
 			  "low, high, values, scope, source)", R->path, c->line, section, name, value);
 		bad = 1;
 	}
-	if (bad)
-		c->failed = 1;
-	return !bad;
+	return bad ? EMA_ECONFIG : 0;
 }
 
 int ema_ranges_load(ema_ranges *R, const char *path, const ema_params *base)
@@ -222,17 +200,13 @@ int ema_ranges_load(ema_ranges *R, const char *path, const ema_params *base)
 		return EMA_ERROR(EMA_ECONFIG, "ranges file path too long (%zu characters)", strlen(path));
 	snprintf(R->path, sizeof R->path, "%s", path);
 	rctx c = { .R = R, .base = base };
-	c.f = fopen(path, "r");
-	if (!c.f)
-		return EMA_ERROR(EMA_ECONFIG, "cannot read the ranges file %s: %s", path, strerror(errno));
-	int rc = ini_parse_stream(reader, &c, handler, &c);
-	fclose(c.f);
-	if (c.failed)
-		return EMA_ECONFIG;
-	if (rc > 0)
-		return EMA_ERROR(EMA_ECONFIG, "%s:%d: syntax error: expected [key] or field = value", path, rc);
-	if (rc < 0)
-		return EMA_ERROR(EMA_EIO, "%s: inih could not parse the file (%d)", path, rc);
+	/* the configuration's reader and rules (ema_params.h) */
+	int rc = ema_ini_read(path, handler, &c);
+	if (rc == EMA_EIO)
+		return EMA_ERROR(EMA_ECONFIG, "cannot read the ranges file: %s",
+				 ema_error_message());
+	if (rc)
+		return rc;
 	if (finish(&c))
 		return EMA_ECONFIG;
 	if (!R->n)
