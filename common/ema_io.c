@@ -382,7 +382,7 @@ int ema_out_unit_commit(void)
 		if (lstat(unit.f[i].path, &st) != 0)
 			continue;		/* no old file */
 		if (S_ISDIR(st.st_mode)) {
-			rc = EMA_ERROR(EMA_EIO, "cannot replace %s: it is a directory; no "
+			rc = EMA_ERROR(EMA_EWRITE, "cannot replace %s: it is a directory; no "
 				       "file of the run was replaced", unit.f[i].path);
 			break;
 		}
@@ -661,7 +661,7 @@ int ema_out_group_commit(ema_out_group *g)
 		 * through: linkat without AT_SYMLINK_FOLLOW links the link */
 		if (S_ISDIR(st.st_mode) ||
 		    linkat(AT_FDCWD, g->o[i].path, AT_FDCWD, bak[i], 0) != 0)
-			rc = EMA_ERROR(EMA_EIO, "cannot replace %s (%s); no file of the "
+			rc = EMA_ERROR(EMA_EWRITE, "cannot replace %s (%s); no file of the "
 				       "run was replaced", g->o[i].path,
 				       S_ISDIR(st.st_mode) ? "a directory" : strerror(errno));
 		else

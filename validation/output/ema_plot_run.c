@@ -10,6 +10,7 @@
 #include "ema_io.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <fcntl.h>
 #include <stdio.h>
@@ -96,13 +97,22 @@ static int run_gnuplot(const char *prog, const char *dir, const char *expr,
 	pid_t pid;
 	size_t len = 0;
 	int st;
+	sigset_t block, old;
 
 	err[0] = '\0';
 	if (pipe(fd) != 0)
 		return -1;
 	fflush(NULL);
+	/* the fatal signals blocked until the child is registered, so that a
+	 * SIGTERM at any moment kills it with us (ema_io.h) */
+	sigemptyset(&block);
+	sigaddset(&block, SIGINT);
+	sigaddset(&block, SIGTERM);
+	sigaddset(&block, SIGHUP);
+	sigprocmask(SIG_BLOCK, &block, &old);
 	pid = fork();
 	if (pid < 0) {
+		sigprocmask(SIG_SETMASK, &old, NULL);
 		close(fd[0]);
 		close(fd[1]);
 		return -1;
@@ -110,6 +120,8 @@ static int run_gnuplot(const char *prog, const char *dir, const char *expr,
 	if (pid == 0) {
 		int null = open("/dev/null", O_RDWR);
 		char *argv[5];
+
+		sigprocmask(SIG_SETMASK, &old, NULL);
 
 		if (null >= 0) {
 			dup2(null, 0);
@@ -130,6 +142,7 @@ static int run_gnuplot(const char *prog, const char *dir, const char *expr,
 	}
 	close(fd[1]);
 	ema_out_child((long)pid);	/* a fatal signal kills and reaps it */
+	sigprocmask(SIG_SETMASK, &old, NULL);
 	for (;;) {
 		char sink[512];
 		ssize_t r;
