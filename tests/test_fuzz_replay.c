@@ -26,6 +26,8 @@ static const struct {
 	{ "compare", ema_fuzz_one_compare },
 	{ "expdata", ema_fuzz_one_expdata },
 	{ "simulate", ema_fuzz_one_simulate },
+	{ "ranges", ema_fuzz_one_ranges },
+	{ "design", ema_fuzz_one_design },
 };
 #define NHARNESS (sizeof harness / sizeof harness[0])
 

@@ -9,6 +9,7 @@
  */
 #include "ema_sweep.h"
 #include "ema_error.h"
+#include "ema_file.h"
 #include "ema_io.h"
 
 #include <ctype.h>
@@ -310,8 +311,9 @@ static int add_point_row(ema_sweep_design *d, char **vals, int line)
 
 int ema_sweep_design_load(ema_sweep_design *d, const char *path)
 {
-	FILE *fp;
-	char line[8192], origin[4200], *f[EMA_SWEEP_MAXKEYS + 1];
+	char line[8192], origin[4200], *f[EMA_SWEEP_MAXKEYS + 1], *text;
+	const char *at, *end;
+	size_t len;
 	int lineno = 0, header = 0, rc = EMA_OK;
 
 	if (d->nkeys)
@@ -319,20 +321,24 @@ int ema_sweep_design_load(ema_sweep_design *d, const char *path)
 	if (strlen(path) >= sizeof d->file)
 		return EMA_ERROR(EMA_ECONFIG, "--design: path too long");
 	snprintf(d->file, sizeof d->file, "%s", path);
-	fp = fopen(path, "r");
-	if (!fp)
-		return EMA_ERROR(EMA_EIO, "%s: cannot open the design: %s", path,
-				 strerror(errno));
-	while (fgets(line, sizeof line, fp)) {
+	/* bounded, a NUL byte named with its line (ema_file.h) */
+	if ((rc = ema_file_read(path, EMA_FILE_MAX_BYTES, "CSV", NULL, &text, &len)))
+		return rc;
+	for (at = text, end = text + len; at < end; ) {
+		const char *nl = memchr(at, '\n', (size_t)(end - at));
+		size_t ll = nl ? (size_t)(nl - at) : (size_t)(end - at);
 		char *s;
 		int n;
 		lineno++;
 		snprintf(origin, sizeof origin, "%s:%d", path, lineno);
-		if (!strchr(line, '\n') && !feof(fp)) {
+		if (ll > sizeof line - 2) {
 			rc = EMA_ERROR(EMA_ECONFIG, "%s: line longer than %zu characters",
 				       origin, sizeof line - 2);
 			break;
 		}
+		memcpy(line, at, ll);
+		line[ll] = '\0';
+		at += ll + (nl != NULL);
 		s = trim(line);
 		if (!*s || *s == '#')
 			continue;
@@ -383,9 +389,7 @@ int ema_sweep_design_load(ema_sweep_design *d, const char *path)
 			}
 		}
 	}
-	if (rc == EMA_OK && ferror(fp))
-		rc = EMA_ERROR(EMA_EIO, "%s: read error", path);
-	fclose(fp);
+	free(text);
 	if (rc == EMA_OK && !header)
 		rc = EMA_ERROR(EMA_ECONFIG, "%s: no header line (the varied keys)", path);
 	if (rc == EMA_OK && d->npoints == 0)

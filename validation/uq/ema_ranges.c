@@ -87,6 +87,9 @@ static int handler(void *user, const char *section, const char *name,
 	ema_ranges *R = c->R;
 	c->line = line;
 	c->sec_line = section_line;
+	if (!*section)		/* found by fuzz_ranges: R->n - 1 underflowed */
+		return EMA_ERROR(EMA_ECONFIG, "%s:%d: %s = %s: a field before any [key] "
+				 "section", R->path, line, name, value);
 	if (strcmp(section, c->cur) != 0 || c->sec_line != c->cur_line) {	/* a new section */
 		if (finish(c))
 			return EMA_ECONFIG;
