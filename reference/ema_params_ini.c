@@ -45,6 +45,12 @@ static void lead_in(char *buf, size_t n, const char *origin, int line,
 		    const char *section, const char *key, const char *value,
 		    const char *unit)
 {
+	char *end;
+
+	/* the unit only after a number: "4mm", not "4mm m" */
+	(void)strtod(value, &end);
+	if (end == value || *end)
+		unit = "";
 	if (line > 0)
 		snprintf(buf, n, "%s:%d: [%s] %s = %s%s%s: ", origin, line, section,
 			 key, value, *unit ? " " : "", unit);
@@ -348,10 +354,14 @@ int ema_params_set(ema_params *p, const char *assignment, const char *origin)
 	name = strip(buf);
 	value = strip(eq + 1);
 	dot = strchr(name, '.');
-	if (!dot || dot == name || !dot[1])
+	if (!dot || dot == name)
 		return EMA_ERROR(EMA_ECONFIG,
 				 "%s: '%s': expected section.key=value (key '%s' has no "
 				 "section)", origin, assignment, name);
+	if (!dot[1])
+		return EMA_ERROR(EMA_ECONFIG,
+				 "%s: '%s': expected section.key=value (no key after "
+				 "'%s')", origin, assignment, name);
 	*dot = '\0';
 	rc = lookup(strip(name), strip(dot + 1), value, origin, 0, &i);
 	if (rc != EMA_OK)

@@ -478,6 +478,70 @@ START_TEST(paper_ini_lists_methods)
 }
 END_TEST
 
+/* ---- refusals and words (issue 21 items 5 and 6) --------------------- */
+
+static void expect(const char *cmd_args, int want_rc, const char *want, const char *not)
+{
+	char cmd[20000], out[16384];
+	int rc;
+
+	snprintf(cmd, sizeof cmd, "%s %s 2>&1", ema_test_bin(), cmd_args);
+	rc = run_sh(cmd, out, sizeof out);
+	ck_assert_msg(rc == want_rc, "%s: exit %d, want %d: %s", cmd_args, rc, want_rc, out);
+	ck_assert_msg(!want || strstr(out, want), "%s: '%s' not in: %s", cmd_args, want, out);
+	ck_assert_msg(!not || !strstr(out, not), "%s: '%s' in: %s", cmd_args, not, out);
+}
+
+START_TEST(refusals_and_words)
+{
+	char *dir = ema_test_tmpdir(), args[16384], *j;
+	char d[4096], csv[4200];
+
+	snprintf(d, sizeof d, "%s/out", dir);
+	/* sweep keys that do not change a point */
+	snprintf(args, sizeof args, "sweep --grid simulation.t_end=1,2 --out %s", d);
+	expect(args, 2, "simulation.t_end does not change a sweep point", NULL);
+	snprintf(args, sizeof args, "sweep --cases normal --grid spall.width=0.001,0.0012 "
+		 "--out %s", d);
+	expect(args, 2, "spall.width does not change a sweep point when only the normal case",
+	       NULL);
+	snprintf(csv, sizeof csv, "%s/fault.csv", dir);
+	write_file(csv, "model.fault\nnone\nspall\n");
+	snprintf(args, sizeof args, "sweep --design %s --out %s", csv, d);
+	expect(args, 2, "fault.csv: model.fault does not change a sweep point", NULL);
+	ck_assert_msg(!is_regular(ema_test_path(d, "sweep.journal")), "a refused sweep ran");
+	/* a NUL byte in a short design: named, with its line */
+	{
+		FILE *f = fopen(csv, "wb");
+		fwrite("operation.speed_rpm\n120\0x\n", 1, 26, f);
+		fclose(f);
+	}
+	expect(args, 2, "fault.csv:2: a NUL byte", "longer than");
+	/* control bytes of a design value or --set value are escaped */
+	write_file(csv, "operation.speed_rpm\n1\033]0;pwn\007\n");
+	expect(args, 2, "speed_rpm = 1\\x1b]0;pwn\\x07: not a number", "\033");
+	snprintf(args, sizeof args, "simulate --set 'operation.speed_rpm=\033[31m' --out %s", d);
+	expect(args, 2, "\\x1b[31m", "\033");
+	/* the option is blamed, not --set; the unit only after a number */
+	snprintf(args, sizeof args, "sweep --rtol 1 --grid operation.speed_rpm=120,240 --out %s", d);
+	expect(args, 2, "--rtol: [solver] rtol = 1: must be in", "--set");
+	snprintf(args, sizeof args, "simulate --set spall.width=4mm --out %s", d);
+	expect(args, 2, "[spall] width = 4mm: not a number", "4mm m");
+	snprintf(args, sizeof args, "simulate --set operation.=5 --out %s", d);
+	expect(args, 2, "(no key after 'operation.')", "has no section");
+	/* the RMS window said and stored is the one used; the normal case */
+	snprintf(args, sizeof args, "simulate --t-end 0.01 --out %s", d);
+	expect(args, 0, "acceleration RMS over [0, 0.01) s", "[0.5");
+	expect(args, 0, "normal case, ", "none case");
+	j = ema_test_slurp(ema_test_path(d, "run.json"));
+	ck_assert_ptr_nonnull(j);
+	ck_assert_msg(strstr(j, "\"acceleration_rms_window\": {\n    \"t_start\": 0.0,"),
+		      "run.json stores another window");
+	free(j);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("outputs");
@@ -493,6 +557,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "journal", 0, 60), journal_not_discarded);
 	tcase_add_test(ema_tcase(s, "signature", 1, 30), signature_of_settings);
 	tcase_add_test(ema_tcase(s, "paper_ini", 1, 10), paper_ini_lists_methods);
+	tcase_add_test(ema_tcase(s, "words", 0, 60), refusals_and_words);
 	return s;
 }
 

@@ -176,6 +176,11 @@ START_TEST(test_csv_errors)
 	snprintf(args, sizeof args, "--input '%s' --fb 40 --envelope 600:900", tpath("ok.csv"));
 	ck_assert_int_eq(run(args), 2);
 	ck_assert_ptr_nonnull(strstr(out, "above the Nyquist"));
+	/* a band narrower than 4 unpadded bins (1 Hz here) is refused (issue 21) */
+	snprintf(args, sizeof args, "--input '%s' --fb 40 --envelope 100:102", tpath("ok.csv"));
+	ck_assert_int_eq(run(args), 2);
+	ck_assert_msg(strstr(out, "--envelope 100:102 Hz is 2 Hz wide, narrower than 4 bins of 1 Hz"),
+		      "%s", out);
 	/* a search band beyond the spectrum */
 	snprintf(args, sizeof args, "--input '%s' --fb-search 700:800", tpath("ok.csv"));
 	ck_assert_int_eq(run(args), 2);

@@ -198,8 +198,8 @@ START_TEST(bad_designs)
 {
 	static const struct { const char *args, *want; } bad[] = {
 		{ "--grid operation.foo=1,2", "unknown key foo in [operation]" },
-		{ "--grid operation.speed_rpm=abc", "speed_rpm = abc rpm: not a number" },
-		{ "--grid operation.speed_rpm=60:x:3", "speed_rpm = x rpm: not a number" },
+		{ "--grid operation.speed_rpm=abc", "speed_rpm = abc: not a number" },
+		{ "--grid operation.speed_rpm=60:x:3", "speed_rpm = x: not a number" },
 		{ "--grid operation.speed_rpm=100:100:3", "empty range" },
 		{ "--grid operation.speed_rpm=", "empty value list" },
 		{ "--grid operation.speed_rpm=600:60:5", "reversed range" },

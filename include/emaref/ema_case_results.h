@@ -37,7 +37,10 @@ void ema_case_rms(const ema_case *c, double t_start, double rms[EMA_NDOF]);
 /* The results of a case that run.json reports beside the case itself. */
 typedef struct ema_case_results {
 	ema_fft_opts fft;		/* the settings used */
-	double rms[EMA_NDOF];		/* acceleration RMS over [fft.t_start, t_end) */
+	double rms[EMA_NDOF];		/* acceleration RMS over [rms_t_start, t_end) */
+	double rms_t_start;		/* fft.t_start, or the first sample's time
+					   when no sample lies after it (a run that
+					   ends before t_settle: all samples) */
 	/* FFT-peak harmonics: computed when the case has its exact harmonics
 	 * (harm_ok) and samples, and the samples after fft.t_start allow */
 	int fft_ok;

@@ -9,22 +9,38 @@
 #include <stdio.h>
 #include <string.h>
 
+/* s on f with its control bytes (those of a design file or a --set value
+ * echoed in a message: ESC, CR, BEL, ...) written as \xNN, so that no
+ * input can drive the terminal; newline and tab kept. */
+static void put_escaped(FILE *f, const char *s)
+{
+	for (const unsigned char *c = (const unsigned char *)s; *c; c++)
+		if ((*c < 0x20 && *c != '\n' && *c != '\t') || *c == 0x7f)
+			fprintf(f, "\\x%02x", *c);
+		else
+			fputc(*c, f);
+}
+
 int cli_fail(const char *cmd, int status)
 {
 	const char *msg = ema_error_message();
 
-	fprintf(stderr, "emaref %s: %s\n", cmd, *msg ? msg : ema_strerror(status));
+	fprintf(stderr, "emaref %s: ", cmd);
+	put_escaped(stderr, *msg ? msg : ema_strerror(status));
+	fputc('\n', stderr);
 	return ema_exit_code(status);
 }
 
 int cli_usage_error(const char *cmd, const char *fmt, ...)
 {
+	char buf[8192];
 	va_list ap;
 
 	fprintf(stderr, "emaref %s: ", cmd);
 	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
+	vsnprintf(buf, sizeof buf, fmt, ap);
 	va_end(ap);
+	put_escaped(stderr, buf);
 	fprintf(stderr, "\nTry 'emaref %s --help'.\n", cmd);
 	return 2;
 }

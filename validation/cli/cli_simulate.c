@@ -133,9 +133,9 @@ int cli_simulate(int argc, char **argv)
 		const double *rms = res.rms;
 		printf("%s case, %s, t_end = %g s: f_b = %.10g Hz, %lu steps "
 		       "(%lu rejected), %lu rhs evaluations, %.3f s\n",
-		       ema_fault_name(c.p.fault), c.method, c.t_end, c.d.f_b,
+		       c.p.fault == EMA_FAULT_NONE ? "normal" : "faulty", c.method, c.t_end, c.d.f_b,
 		       c.st.steps, c.st.rejected, c.st.rhs_evals, c.wall_s);
-		printf("  acceleration RMS over [%g, %g) s:", fo.t_start, c.t_end);
+		printf("  acceleration RMS over [%g, %g) s:", res.rms_t_start, c.t_end);
 		for (int ch = 0; ch < EMA_NDOF; ch++)
 			printf(" %s %.6g", ema_channel_names[ch], rms[ch]);
 		printf("\n  outputs: %s/samples.csv, %s/run.json\n", out, out);

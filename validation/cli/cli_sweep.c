@@ -181,7 +181,6 @@ static int run(int argc, char **argv)
 	ema_derived dd;
 	sweep_state st;
 	const char *out = "reports/sweep";
-	static char solver_set[64], rtol_set[64];
 	char sig[17], command[8192];
 	int resume = 0, force = 0, rc = EMA_OK, cmdlen, err = 0, lockcode = 0;
 	long *todo = NULL, ntodo = 0;
@@ -223,11 +222,12 @@ static int run(int argc, char **argv)
 					return rank ? 2 : cli_usage_error("sweep", "--cases %s: "
 						"give normal, faulty or normal,faulty", v);
 			} else if (!strcmp(a, "--solver") || !strcmp(a, "--rtol")) {
-				char *buf = a[2] == 's' ? solver_set : rtol_set;
-				snprintf(buf, 64, "solver.%s=%s", a[2] == 's' ? "method" : "rtol", v);
+				/* its messages name the option, not --set */
 				if (cfg.nsets >= CLI_MAX_SETS)
 					return rank ? 2 : cli_usage_error("sweep", "too many --set");
-				cfg.sets[cfg.nsets++] = buf;
+				cfg.keys[cfg.nsets] = a[2] == 's' ? "solver.method" : "solver.rtol";
+				cfg.origins[cfg.nsets] = a;
+				cfg.sets[cfg.nsets++] = v;
 			} else if (!strcmp(a, "--out")) {
 				out = v;
 			} else if (!strcmp(a, "--steady-tol")) {
@@ -260,7 +260,8 @@ static int run(int argc, char **argv)
 				       "adaptive double-precision integrator (dop853, rk45, radau5)",
 				       base.method), err = 1;
 	}
-	if (!err && (rc = ema_sweep_design_finish(&d, &base)))
+	if (!err && ((rc = ema_sweep_design_finish(&d, &base)) ||
+		     (rc = ema_sweep_design_check_keys(&d, set.cases))))
 		err = 1;
 	if (err) {
 		ema_sweep_design_free(&d);

@@ -5,6 +5,7 @@
 #include "ema_error.h"
 #include "ema_io.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -133,7 +134,7 @@ json_t *ema_case_json(const ema_case *c, const ema_case_results *r)
 		json_object_set_new(rms, ema_channel_names[ch], json_real(r->rms[ch]));
 	json_object_set_new(j, "acceleration_rms", rms);
 	json_object_set_new(j, "acceleration_rms_window",
-			    json_pack("{s:f,s:f}", "t_start", o->t_start, "t_end", c->t_end));
+			    json_pack("{s:f,s:f}", "t_start", r->rms_t_start, "t_end", c->t_end));
 	if (c->status) {
 		json_object_set_new(j, "failure", json_pack("{s:s,s:s}",
 			"status", ema_strerror(c->status), "message", c->message));
@@ -170,8 +171,10 @@ int ema_json_write(json_t *j, const char *path)
 	if ((rc = ema_out_open(&out, path)))
 		return rc;
 	if (json_dumpf(j, out.f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0) {
+		int e = errno;
 		ema_out_abort(&out);
-		return EMA_ERROR(EMA_EIO, "cannot write JSON to %s", path);
+		return EMA_ERROR(EMA_EWRITE, "cannot write JSON to %s: %s", path,
+				 strerror(e ? e : EIO));
 	}
 	fputc('\n', out.f);
 	return ema_out_commit(&out);
@@ -217,8 +220,11 @@ int ema_case_write_results(const ema_case *c, const ema_case_results *r,
 	    (rc = ema_out_group_open(&g, path, &f)))
 		goto fail;
 	j = ema_case_json(c, r);
+	errno = 0;
 	if (!j || json_dumpf(j, f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0) {
-		rc = EMA_ERROR(j ? EMA_EIO : EMA_ENOMEM, "cannot write JSON to %s", path);
+		rc = j ? EMA_ERROR(EMA_EWRITE, "cannot write JSON to %s: %s", path,
+				   strerror(errno ? errno : EIO)) :
+		     EMA_ERROR(EMA_ENOMEM, "cannot write JSON to %s", path);
 		json_decref(j);
 		goto fail;
 	}

@@ -70,6 +70,8 @@ void ema_case_results_compute(const ema_case *c, const ema_fft_opts *o,
 	memset(r, 0, sizeof *r);
 	r->fft = *o;
 	ema_case_rms(c, o->t_start, r->rms);
+	r->rms_t_start = first_sample(c, o->t_start) < c->ns ? o->t_start :
+			 c->ns ? c->t[0] : 0.0;	/* the window ema_case_rms used */
 	if (c->harm_ok && c->ns) {
 		/* too few samples after t_start: run.json has no FFT peaks */
 		r->fft_ok = ema_case_fft(c, o, r->fft_P, NULL) == EMA_OK;

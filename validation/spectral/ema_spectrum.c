@@ -196,6 +196,18 @@ static int spectra_of_time(const ema_spectrum_opts *o, ema_spectrum_rec *r,
 				       o->env_lo, o->env_hi, fs / 2);
 			goto done;
 		}
+		/* a band of fewer than 4 unpadded bins holds no envelope to
+		 * speak of (zero padding interpolates, it does not resolve) */
+		if (r->env_hi - r->env_lo < 4 * r->resolution) {
+			rc = EMA_ERROR(EMA_ECONFIG,
+				       "%s: --envelope %g:%g Hz is %g Hz wide, narrower "
+				       "than 4 bins of %g Hz (the record's resolution "
+				       "1/T, zero padding aside); give a band of at "
+				       "least %g Hz", rec->path, o->env_lo, o->env_hi,
+				       r->env_hi - r->env_lo, r->resolution,
+				       4 * r->resolution);
+			goto done;
+		}
 		if (r->env_hi < o->env_hi &&
 		    (rc = warn(res, "%s record: the envelope band's upper edge "
 			       "%g Hz is above its Nyquist frequency; the band "

@@ -374,7 +374,7 @@ int ema_sweep_journal_append(ema_sweep_journal *j, const ema_sweep_result *r)
 	      fsync(fileno(j->f));
 	free(s);
 	if (bad)
-		return EMA_ERROR(EMA_EIO, "%s: cannot append point %ld: %s", j->path,
+		return EMA_ERROR(EMA_EWRITE, "%s: cannot append point %ld: %s", j->path,
 				 r->point, strerror(errno));
 	return EMA_OK;
 }

@@ -63,6 +63,11 @@ typedef struct ema_sweep_design {
 /* Add one --grid specification; the point list is built by
  * ema_sweep_design_finish().  EMA_ECONFIG naming the problem. */
 int ema_sweep_design_add_grid(ema_sweep_design *d, const char *spec);
+/* EMA_ECONFIG when a varied key does not change a point: simulation.t_end
+ * and simulation.t_settle (the steady-state runner sets them),
+ * model.fault (the cases set it), and every spall.* key when cases (bit 0
+ * normal, bit 1 faulty) runs only the normal case. */
+int ema_sweep_design_check_keys(const ema_sweep_design *d, int cases);
 /* Read the design CSV (replaces any grid). */
 int ema_sweep_design_load(ema_sweep_design *d, const char *path);
 /* Expand the grid and check every point against base (each applied with

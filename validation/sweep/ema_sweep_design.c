@@ -416,6 +416,32 @@ int ema_sweep_point_params(const ema_sweep_design *d, const ema_params *base,
 	return EMA_OK;
 }
 
+int ema_sweep_design_check_keys(const ema_sweep_design *d, int cases)
+{
+	static const struct { const char *key, *why; } fixed[] = {
+		{ "simulation.t_end", "each case runs to its periodic steady state, "
+		  "not to t_end" },
+		{ "simulation.t_settle", "the steady-state window is found, not set" },
+		{ "model.fault", "every point runs the cases of --cases (normal: "
+		  "fault none, faulty: fault spall)" },
+	};
+	const char *what = d->file[0] ? d->file : "--grid";
+
+	for (int k = 0; k < d->nkeys; k++) {
+		for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
+			if (!strcmp(d->keys[k], fixed[i].key))
+				return EMA_ERROR(EMA_ECONFIG, "%s: %s does not change a sweep "
+						 "point (%s); its rows would be identical under "
+						 "different labels", what, d->keys[k], fixed[i].why);
+		if (!strncmp(d->keys[k], "spall.", 6) && (cases & 3) == 1)
+			return EMA_ERROR(EMA_ECONFIG, "%s: %s does not change a sweep point "
+					 "when only the normal case runs (--cases normal: no "
+					 "spall); add the faulty case or drop the key", what,
+					 d->keys[k]);
+	}
+	return EMA_OK;
+}
+
 int ema_sweep_design_finish(ema_sweep_design *d, const ema_params *base)
 {
 	size_t nk = (size_t)d->nkeys;
