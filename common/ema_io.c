@@ -138,6 +138,31 @@ int ema_out_unit_active(void)
 	return unit.active;
 }
 
+/* path relative to unit.dir, or NULL when it is not inside it */
+static const char *unit_rel(const char *path)
+{
+	size_t n = strlen(unit.dir);
+
+	if (strncmp(path, unit.dir, n) != 0 || path[n] != '/')
+		return NULL;
+	return path + n + 1;
+}
+
+/* 1 when the commit of path waits for the unit: a unit is active and path
+ * lies in its directory, but not in a hidden subdirectory of it (a
+ * command's scratch space, verify's .work/, read back during the run) */
+int ema_out_deferred(const char *path)
+{
+	const char *r, *sl;
+
+	if (!unit.active || !(r = unit_rel(path)))
+		return 0;
+	for (; (sl = strchr(r, '/')); r = sl + 1)
+		if (r[0] == '.')
+			return 0;
+	return 1;
+}
+
 static int unit_push(const char *tmp, const char *path)
 {
 	char *t = NULL, *p;
@@ -192,7 +217,7 @@ int ema_out_unit_begin(const char *dir, const char *command)
 
 int ema_out_unit_add(const char *tmp, const char *path)
 {
-	if (!unit.active) {
+	if (!ema_out_deferred(path)) {
 		if (rename(tmp, path) != 0) {
 			int e = errno;
 			unlink(tmp);
@@ -206,7 +231,7 @@ int ema_out_unit_add(const char *tmp, const char *path)
 
 int ema_out_unit_drop(const char *path)
 {
-	if (!unit.active)
+	if (!ema_out_deferred(path))
 		return remove(path) == 0 || errno == ENOENT ? EMA_OK :
 		       EMA_ERROR(EMA_EIO, "cannot remove %s: %s", path, strerror(errno));
 	return unit_push(NULL, path);
@@ -214,7 +239,7 @@ int ema_out_unit_drop(const char *path)
 
 const char *ema_out_pending(const char *path)
 {
-	for (size_t i = 0; unit.active && i < unit.n; i++)
+	for (size_t i = 0; ema_out_deferred(path) && i < unit.n; i++)
 		if (!strcmp(unit.f[i].path, path))
 			return unit.f[i].tmp;
 	return NULL;
@@ -277,16 +302,6 @@ void ema_out_unit_warnings_clear(void)
 	free(unit.warn);
 	unit.warn = NULL;
 	unit.nwarn = 0;
-}
-
-/* path relative to unit.dir, or NULL when it is not inside it */
-static const char *unit_rel(const char *path)
-{
-	size_t n = strlen(unit.dir);
-
-	if (strncmp(path, unit.dir, n) != 0 || path[n] != '/')
-		return NULL;
-	return path + n + 1;
 }
 
 /* A manifest line names a file to remove: relative, no "..", no control
@@ -491,7 +506,7 @@ int ema_out_commit(ema_out *o)
 		return EMA_ERROR(EMA_EWRITE, "writing %s failed: %s", o->path,
 				 strerror(e));
 	}
-	if (unit.active) {	/* renamed with the rest of the unit */
+	if (ema_out_deferred(o->path)) {	/* renamed with the rest of the unit */
 		int rc = unit_push(o->tmp, o->path);
 		if (rc) {
 			live_remove(o->tmp);
@@ -638,7 +653,7 @@ int ema_out_group_commit(ema_out_group *g)
 	}
 	if (rc)
 		goto fail;
-	if (unit.active) {	/* renamed with the rest of the command's unit */
+	if (g->n > 0 && ema_out_deferred(g->o[0].path)) {	/* renamed with the unit */
 		for (i = 0; i < g->n && rc == EMA_OK; i++)
 			rc = unit_push(g->o[i].tmp, g->o[i].path);
 		if (rc)

@@ -86,6 +86,10 @@ int ema_out_unit_commit(void);
 /* Remove every temporary of the unit and end it (no unit: nothing). */
 void ema_out_unit_abort(void);
 int ema_out_unit_active(void);
+/* 1 when the commit of path waits for the unit: a unit is active and path
+ * lies in its directory but not in a hidden subdirectory of it (scratch
+ * files a command reads back, verify's .work/, are renamed at once). */
+int ema_out_deferred(const char *path);
 /* Add the finished temporary tmp as the new content of path (without a
  * unit: rename it now).  EMA_EIO / EMA_ENOMEM. */
 int ema_out_unit_add(const char *tmp, const char *path);

@@ -229,7 +229,7 @@ static int not_drawn(const char *svg, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	if (!ema_out_unit_active()) {
+	if (!ema_out_deferred(svg)) {
 		remove(svg);
 		return EMA_ERROR(EMA_EIO, "%s", msg);
 	}
@@ -307,7 +307,7 @@ int ema_plot_draw(const char *program, const char *dir, const char *name)
 				 st == 0 ? ", output is not a complete SVG file" : "",
 				 err[0] ? err : "(no message)");
 	}
-	if (!ema_out_unit_active())
+	if (!ema_out_deferred(svg))
 		ema_out_untrack(tmp);
 	return ema_out_unit_add(tmp, svg);	/* renamed now, or with the unit */
 }
@@ -336,7 +336,7 @@ int ema_plot_write(const ema_plot *fig, const char *dir, const char *name)
 		return rc;
 	if ((rc = ema_plot_write_dat(fig, dat, name)) ||
 	    (rc = ema_plot_write_gp(fig, gp, name, w, h))) {
-		if (!ema_out_unit_active())
+		if (!ema_out_deferred(svg))
 			remove(svg);
 		return rc;
 	}
