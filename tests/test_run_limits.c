@@ -202,7 +202,9 @@ static int stray_files(const char *dir, const char *a, const char *b)
 		return 0;
 	while ((e = readdir(d)))
 		if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") &&
-		    (!a || strcmp(e->d_name, a)) && (!b || strcmp(e->d_name, b)))
+		    (!a || strcmp(e->d_name, a)) && (!b || strcmp(e->d_name, b)) &&
+		    /* the directory's lock and manifest (common/ema_outdir.h, ema_io.h) */
+		    strcmp(e->d_name, ".emaref.lock") && strncmp(e->d_name, ".emaref-", 8))
 			n++;
 	closedir(d);
 	return n;
@@ -225,7 +227,9 @@ START_TEST(test_defect15_output_unit)
 	snprintf(p, sizeof p, "%s/run.json", dir);
 	ck_assert_int_eq(unlink(p), 0);
 	ck_assert_int_eq(mkdir(p, 0777), 0);	/* run.json cannot be replaced */
-	ck_assert_int_eq(emaref("simulate --quiet --t-end 0.02 --out %s", dir), 2);
+	/* an output that cannot be written: the run could not complete (exit
+	 * 1, issue 21), like a full disk */
+	ck_assert_int_eq(emaref("simulate --quiet --t-end 0.02 --out %s", dir), 1);
 	ck_assert_has(out, "run.json");
 	ck_assert_has(out, "no file of the run was replaced");
 	ck_assert_int_eq(file_size(dir, "samples.csv"), before);	/* the old one */

@@ -124,6 +124,10 @@ int ema_plot_write(const ema_plot *fig, const char *dir, const char *name);
  * an error; outside one, the errors above. */
 int ema_plot_draw(const char *program, const char *dir, const char *name);
 
+/* 1 when dir/<name>.svg was drawn: pending in the output unit, or (outside
+ * one) present. */
+int ema_plot_drawn(const char *dir, const char *name);
+
 /* 1 if the gnuplot program of fig can be found (a path that is executable,
  * or a name found in PATH), else 0. */
 int ema_plot_have_gnuplot(const ema_plot *fig);

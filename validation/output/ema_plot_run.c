@@ -238,6 +238,18 @@ static int not_drawn(const char *svg, const char *fmt, ...)
 	return ema_out_unit_warn("figure %s not drawn: %s", svg, msg);
 }
 
+int ema_plot_drawn(const char *dir, const char *name)
+{
+	char svg[4096];
+	struct stat st;
+
+	if (join_ext(svg, sizeof svg, dir, name, ".svg"))
+		return 0;
+	if (ema_out_deferred(svg))
+		return ema_out_pending(svg) != NULL;
+	return stat(svg, &st) == 0;
+}
+
 /* the name of the pending temporary of dir/file (ema_io.h), or file */
 static const char *pending_base(const char *path, const char *file)
 {

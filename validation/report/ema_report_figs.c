@@ -4,6 +4,7 @@
  * ema_plot). */
 #include "ema_report_priv.h"
 #include "ema_error.h"
+#include "ema_io.h"
 #include "ema_plot.h"
 
 #include <math.h>
@@ -11,8 +12,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int note_fig(report *r, int rc, const char *name)
+static int note_fig(report *r, int rc, const char *dir, const char *name)
 {
+	if (rc == EMA_OK && !ema_plot_drawn(dir, name)) {
+		/* gnuplot failed inside the output unit: a warning of the run
+		 * (ema_plot.h), and the report does not show the figure */
+		size_t nw = ema_out_unit_nwarn();
+		snprintf(r->fig_error, sizeof r->fig_error, "%s",
+			 nw ? ema_out_unit_warning(nw - 1) : "a figure was not drawn");
+		return EMA_OK;
+	}
 	if (rc == EMA_OK) {
 		snprintf(r->fig[r->nfig++], sizeof r->fig[0], "%s", name);
 		return EMA_OK;
@@ -117,7 +126,7 @@ int ema_report_fig_spectra(report *r, const char *dir)
 		ema_plot_add_vlines(fig, pnl, marks, labels, 3);
 	}
 	ema_plot_set_xrange(fig, 0, EMA_FIG_FMAX_FB * fb);
-	rc = note_fig(r, ema_plot_write(fig, dir, "spectra"), "spectra");
+	rc = note_fig(r, ema_plot_write(fig, dir, "spectra"), dir, "spectra");
 out:
 	ema_plot_free(fig);
 	ema_spec_free(s);
@@ -178,7 +187,7 @@ int ema_report_fig_time(report *r, const char *dir)
 	}
 	ema_plot_add_vlines(fig, -1, ev, evl, nev);
 	ema_plot_set_xrange(fig, ta, ta + 3 * T);
-	rc = note_fig(r, ema_plot_write(fig, dir, "yn_time"), "yn_time");
+	rc = note_fig(r, ema_plot_write(fig, dir, "yn_time"), dir, "yn_time");
 out:
 	ema_plot_free(fig);
 	free(t);
@@ -211,7 +220,7 @@ int ema_report_fig_fc(report *r, const char *dir)
 		return rc;
 	ema_plot_add_command(fig, 0, "set key bottom right opaque box");
 	if (!(rc = ema_plot_set_bars(fig, 0, cats, EMA_NDOF, groups, 4, v)))
-		rc = note_fig(r, ema_plot_write(fig, dir, "fc"), "fc");
+		rc = note_fig(r, ema_plot_write(fig, dir, "fc"), dir, "fc");
 	ema_plot_free(fig);
 	return rc;
 }
