@@ -458,6 +458,11 @@ START_TEST(signature_of_settings)
 	ck_assert_str_eq(q.method, "rk45");
 	ema_sweep_signature(&d, &q, &s, b);
 	ck_assert_str_ne(a, b);
+	/* another emaref version: another sweep */
+	ema_sweep_signature(&d, &p, &s, b);
+	s.version = "0.0.0-other";
+	ema_sweep_signature(&d, &p, &s, a);
+	ck_assert_str_ne(a, b);
 	ema_sweep_design_free(&d);
 }
 END_TEST

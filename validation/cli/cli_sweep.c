@@ -21,6 +21,7 @@
 #include "ema_params.h"
 #include "ema_sweep.h"
 #include "ema_sweep_exec.h"
+#include "emaref.h"
 
 #include <math.h>
 #include <mpi.h>
@@ -176,7 +177,7 @@ static int run(int argc, char **argv)
 	int rank = env_rank(), nranks = 1;
 	cli_config cfg = { 0 };
 	ema_sweep_design d;
-	ema_sweep_settings set = { .cases = 3 };
+	ema_sweep_settings set = { .cases = 3, .version = EMAREF_VERSION };
 	ema_params base;
 	ema_derived dd;
 	sweep_state st;

@@ -10,7 +10,6 @@
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_spec.h"
-#include "emaref.h"
 
 #include <errno.h>
 #include <jansson.h>
@@ -149,7 +148,7 @@ void ema_sweep_signature(const ema_sweep_design *d, const ema_params *base,
 	json_t *j;
 
 	fnv(&h, "emaref-sweep/2");
-	fnv(&h, EMAREF_VERSION);	/* another emaref may compute other numbers */
+	fnv(&h, s->version ? s->version : "");	/* another emaref, other numbers */
 	for (int k = 0; k < d->nkeys; k++)
 		fnv(&h, d->keys[k]);
 	for (size_t i = 0; i < d->npoints * (size_t)d->nkeys; i++)

@@ -81,6 +81,9 @@ int ema_sweep_point_params(const ema_sweep_design *d, const ema_params *base,
 typedef struct ema_sweep_settings {
 	int cases;		/* bit 0: normal, bit 1: faulty */
 	ema_steady_opts steady;	/* tolerance and cap of the settling */
+	const char *version;	/* the emaref version, part of the signature
+				   (another emaref may compute other numbers);
+				   NULL: none */
 } ema_sweep_settings;
 
 typedef struct ema_sweep_case_result {
