@@ -63,6 +63,11 @@ typedef struct ema_sweep_design {
 /* Add one --grid specification; the point list is built by
  * ema_sweep_design_finish().  EMA_ECONFIG naming the problem. */
 int ema_sweep_design_add_grid(ema_sweep_design *d, const char *spec);
+/* EMA_ECONFIG when a varied key does not change a point: simulation.t_end
+ * and simulation.t_settle (the steady-state runner sets them),
+ * model.fault (the cases set it), and every spall.* key when cases (bit 0
+ * normal, bit 1 faulty) runs only the normal case. */
+int ema_sweep_design_check_keys(const ema_sweep_design *d, int cases);
 /* Read the design CSV (replaces any grid). */
 int ema_sweep_design_load(ema_sweep_design *d, const char *path);
 /* Expand the grid and check every point against base (each applied with
@@ -76,6 +81,9 @@ int ema_sweep_point_params(const ema_sweep_design *d, const ema_params *base,
 typedef struct ema_sweep_settings {
 	int cases;		/* bit 0: normal, bit 1: faulty */
 	ema_steady_opts steady;	/* tolerance and cap of the settling */
+	const char *version;	/* the emaref version, part of the signature
+				   (another emaref may compute other numbers);
+				   NULL: none */
 } ema_sweep_settings;
 
 typedef struct ema_sweep_case_result {
@@ -116,9 +124,13 @@ void ema_sweep_run_params(const ema_params *p, const ema_sweep_settings *s,
 void ema_sweep_signature(const ema_sweep_design *d, const ema_params *base,
 			 const ema_sweep_settings *s, char out[17]);
 
-/* The journal.  open: with resume, read the finished points of an existing
- * journal with the same signature into done[] (flag per point) and res[]
- * (EMA_ECONFIG if it belongs to another sweep); without, start a new one.
+/* The journal.  open: with resume 1, read the finished points of an
+ * existing journal with the same signature into done[] (flag per point)
+ * and res[] (EMA_ECONFIG if it belongs to another sweep); with 0, start a
+ * new one, but refuse (EMA_ECONFIG) an existing journal that holds
+ * finished points; with -1 (--force), start a new one regardless.  The
+ * journal is appended to in place, never through a link, and is not part
+ * of the command's output unit.
  * append: one point, flushed and fsync'd. */
 typedef struct ema_sweep_journal {
 	FILE *f;
