@@ -94,9 +94,8 @@ $(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) $(HEADERS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -Itests -o $@ $< $(TEST_AUX_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL)
 
-# Tests find the program and the shared data through these variables.
-TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR) \
-	EMAREF_SHARED=$(abspath ../shared)
+# Tests find the program and the source tree (its data) through these variables.
+TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR)
 
 # the ball loop must stay vectorised (production flags, whatever BUILD)
 vectorcheck:
@@ -140,7 +139,7 @@ sanitize-regress:
 		$(SAN_REGRESS:%=build-san/tests/%)
 	@fail=0; for t in $(SAN_REGRESS); do echo "== sanitized $$t"; \
 		EMAREF_BIN=$(abspath build-san/emaref) EMAREF_SRC=$(CURDIR) \
-		EMAREF_SHARED=$(abspath ../shared) build-san/tests/$$t || fail=1; \
+		build-san/tests/$$t || fail=1; \
 	done; test $$fail = 0
 
 # libFuzzer harnesses (tests/fuzz/fuzz_<name>.c, README "Fuzzing"): the

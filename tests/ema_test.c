@@ -25,7 +25,6 @@ static const char *env_or(const char *name, const char *fallback)
 
 const char *ema_test_bin(void) { return env_or("EMAREF_BIN", "build/emaref"); }
 const char *ema_test_src(void) { return env_or("EMAREF_SRC", "."); }
-const char *ema_test_shared(void) { return env_or("EMAREF_SHARED", "../shared"); }
 int ema_test_valgrind(void) { return getenv("EMAREF_VALGRIND") != NULL; }
 
 int ema_test_run(const char *cmd, char *out, size_t nout)

@@ -32,11 +32,10 @@
 /* Add a test case to s, optionally tagged for memcheck. */
 TCase *ema_tcase(Suite *s, const char *name, int memcheck, double timeout);
 
-/* Paths from the environment set by `make check` (EMAREF_BIN, EMAREF_SRC,
- * EMAREF_SHARED), with fallbacks for running a test binary by hand. */
+/* Paths from the environment set by `make check` (EMAREF_BIN, EMAREF_SRC),
+ * with fallbacks for running a test binary by hand from the source tree. */
 const char *ema_test_bin(void);
 const char *ema_test_src(void);
-const char *ema_test_shared(void);
 /* 1 when running under Valgrind (EMAREF_VALGRIND set). */
 int ema_test_valgrind(void);
 

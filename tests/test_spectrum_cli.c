@@ -15,14 +15,16 @@
  * the median within +-25 Hz.  Where there is no line, envelope-spectrum
  * bins of broadband noise are close to Rayleigh distributed; with median m
  * the chance that one bin exceeds r m is exp(-r^2 ln 2), so the largest of
- * the ~40 bins within +-2 Hz exceeds 10 m with probability ~40 e^{-69},
- * i.e. never, while r = 4 would already fire about once in 2000 records.
- * The measured values leave a wide margin both ways: 337..720 for the
- * faulty record's three lines, about 2 for the healthy records.
+ * the ~9 bins within +-2 Hz (2 s records: 0.5 Hz bins) exceeds 10 m with
+ * probability ~9 e^{-69}, i.e. never, while r = 4 would already fire about
+ * once in 7000 records.  The measured values on the 2 s excerpts leave a
+ * wide margin both ways: 139..248 for the faulty record's three lines,
+ * 1.3..2.3 for the healthy records (on the full records: 318..665, 1.9..4).
  *
- * The CWRU cases need ../shared/datasets/cwru (EMAREF_SHARED).  When it is
- * absent they FAIL (by design, with a message saying so): a validation
- * suite that silently passes without its data proves nothing.
+ * The CWRU records are the excerpts in experimental_data/records/cwru/
+ * (their README: source, citation, how they were cut).  When one is
+ * unreadable the cases FAIL, with a message saying so: a validation suite
+ * that silently passes without its data proves nothing.
  */
 #include "ema_test.h"
 
@@ -297,12 +299,13 @@ static const char *cwru(const char *file)
 	static int k;
 
 	k = !k;
-	snprintf(p[k], sizeof p[k], "%s/datasets/cwru/%s", ema_test_shared(), file);
+	snprintf(p[k], sizeof p[k], "%s/experimental_data/records/cwru/%s", ema_test_src(),
+		 file);
 	if (access(p[k], R_OK) != 0) {
-		fprintf(stderr, "CWRU dataset absent: %s is not readable.  This test "
-			"FAILS by design when the dataset is missing (set EMAREF_SHARED "
-			"to the directory holding datasets/cwru).\n", p[k]);
-		ck_abort_msg("CWRU dataset absent: %s", p[k]);
+		fprintf(stderr, "CWRU record absent: %s is not readable.  This test FAILS by "
+			"design when the record is missing (EMAREF_SRC: the source tree).\n",
+			p[k]);
+		ck_abort_msg("CWRU record absent: %s", p[k]);
 	}
 	return p[k];
 }

@@ -6,8 +6,8 @@
  *
  * Synthetic records: "t,a,b" at fs = 2560 Hz, a = sum_h A_h sin(2 pi h f_b
  * t + h) (+ seeded Gaussian noise), b = -a/2.  Tolerances are stated where
- * used.  The CWRU cases need ../shared/datasets/cwru (EMAREF_SHARED) and
- * FAIL with a message saying so when the data set is absent.
+ * used.  The CWRU case reads experimental_data/records/cwru/ and FAILS with
+ * a message saying so when the record is unreadable.
  */
 #include "ema_test.h"
 #include "ema_error.h"
@@ -115,12 +115,13 @@ static const char *cwru(const char *file)
 	static int k;
 
 	k = !k;
-	snprintf(p[k], sizeof p[k], "%s/datasets/cwru/%s", ema_test_shared(), file);
+	snprintf(p[k], sizeof p[k], "%s/experimental_data/records/cwru/%s", ema_test_src(),
+		 file);
 	if (access(p[k], R_OK) != 0) {
-		fprintf(stderr, "CWRU dataset absent: %s is not readable.  This test "
-			"FAILS by design when the dataset is missing (set EMAREF_SHARED "
-			"to the directory holding datasets/cwru).\n", p[k]);
-		ck_abort_msg("CWRU dataset absent: %s", p[k]);
+		fprintf(stderr, "CWRU record absent: %s is not readable.  This test FAILS by "
+			"design when the record is missing (EMAREF_SRC: the source tree).\n",
+			p[k]);
+		ck_abort_msg("CWRU record absent: %s", p[k]);
 	}
 	return p[k];
 }
