@@ -6,14 +6,19 @@
 #   make sanitize   the suite built with ASan + UBSan
 #   make sanitize-regress  the crash regressions built with ASan + UBSan
 #   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
-#   make bench      the speed benchmark (scripts/bench.sh)
+#   make bench      the speed benchmark (scripts/bench/bench.sh)
 #   make report     the paper-case validation report
 #   make layers     each folder compiled with only the include paths it may use
-#   make installcheck  install into a temporary DESTDIR, build a C program
+#   make installcheck  install into a temporary prefix, run the installed
+#                   program's jobs from outside the tree, build a C program
 #                   against it with the documented pkg-config line, run it
 #   make reports    the reports of record in reports/ (full settings, PDFs)
 #   make operating-map  the FC maps over speed, spall width, preload (MPI)
-#   make install    PREFIX (/usr/local) and DESTDIR honoured
+#   make install    PREFIX (/usr/local) and DESTDIR honoured; the data
+#                   files go to PREFIX/share/emaref, where the installed
+#                   program finds them by its own location (common/ema_data.h)
+#
+# Every output stays under build/ (BUILD, build/san, build/fuzz).
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -30,7 +35,6 @@ OPT     ?= -O2 -g
 CFLAGS_ALL = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARN) \
 	-fno-math-errno -ffp-contract=off -fopenmp-simd \
 	$(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref \
-	-DEMAREF_DATADIR='"$(PREFIX)/share/emaref"' \
 	$(shell pkg-config --cflags $(PKGS)) $(CFLAGS)
 LIBS_ALL = $(shell pkg-config --libs $(PKGS)) -lm $(LDLIBS)
 CHECK_LIBS = $(shell pkg-config --libs check)
@@ -43,8 +47,7 @@ LIB_SRC  = $(wildcard common/*.c reference/*.c solvers/*.c $(addsuffix /*.c,$(VA
 CLI_SRC  = $(wildcard validation/cli/*.c)
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_AUX = $(filter-out $(TEST_SRC),$(wildcard tests/*.c))
-BENCH_SRC = $(wildcard scripts/bench_*.c)
-HEADERS  = $(wildcard $(addsuffix /*.h,$(SRC_DIRS)) include/emaref/*.h)
+BENCH_SRC = $(wildcard scripts/bench/bench-*.c)
 
 LIB_OBJ  = $(LIB_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ  = $(CLI_SRC:%.c=$(BUILD)/%.o)
@@ -70,17 +73,22 @@ PUBLIC_HEADERS = $(wildcard include/emaref/*.h)
 
 all: $(PROG) $(LIB) $(SHLIB)
 
-$(BUILD)/%.o: %.c $(HEADERS) Makefile
+# Header dependencies: each compile writes its .d beside its output (-MMD,
+# the headers it included; -MP, a phony target per header so a removed
+# header does not stop the build), read back at the end of this file.
+DEPFLAGS = -MMD -MP
+
+$(BUILD)/%.o: %.c Makefile
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -c $< -o $@
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-$(BUILD)/pic/%.o: %.c $(HEADERS) Makefile
+$(BUILD)/pic/%.o: %.c Makefile
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -fPIC -c $< -o $@
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -fPIC -c $< -o $@
 
 $(SHLIB): $(PIC_OBJ)
 	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined -o $@ $^ $(LIBS_ALL)
@@ -90,25 +98,26 @@ $(SHLIB): $(PIC_OBJ)
 $(PROG): $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(LIBS_ALL)
 
-$(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) $(HEADERS)
+$(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) Makefile
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -Itests -o $@ $< $(TEST_AUX_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(TEST_AUX_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL)
 
 # Tests find the program and the source tree (its data) through these variables.
 TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR)
 
 # the ball loop must stay vectorised (production flags, whatever BUILD)
 vectorcheck:
-	bash scripts/check-vectorized.sh $(CC) -std=c11 -D_POSIX_C_SOURCE=200809L -O2 \
+	bash scripts/check/check-vectorized.sh $(CC) -std=c11 -D_POSIX_C_SOURCE=200809L -O2 \
 		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
-		$(shell pkg-config --cflags gsl)
+		-Iinclude/emaref $(shell pkg-config --cflags gsl)
 
-# The dependency arrows of the layout (scripts/check-layers.sh states them).
+# The dependency arrows of the layout (scripts/check/check-layers.sh states them).
 layers:
-	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL))
+	@bash scripts/check/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL))
 
-# A C user's view: install into a temporary DESTDIR and build a program with
-# exactly the line include/emaref/emaref.h documents.
+# A user's view (tests/install/check.sh): install into a temporary prefix,
+# run report, verify, uq and spectrum from outside the tree, build a C
+# program with exactly the line include/emaref/emaref.h documents.
 installcheck: all
 	bash tests/install/check.sh
 
@@ -127,19 +136,20 @@ memcheck: $(PROG) $(TEST_BIN)
 	done; test $$fail = 0
 
 SAN_OPT = -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+SAN_BUILD = $(BUILD)/san
 sanitize:
-	$(MAKE) BUILD=build-san OPT="$(SAN_OPT)" check
+	$(MAKE) BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" check
 
 # The regression tests of the issue-15 crashes (and the fuzz replays) with
 # the program and the tests built with ASan + UBSan (part of scripts/run
 # check; the whole suite under sanitizers is `make sanitize`).
 SAN_REGRESS = test_run_limits test_inputs test_fuzz_replay
 sanitize-regress:
-	$(MAKE) BUILD=build-san OPT="$(SAN_OPT)" build-san/emaref \
-		$(SAN_REGRESS:%=build-san/tests/%)
+	$(MAKE) BUILD=$(SAN_BUILD) OPT="$(SAN_OPT)" $(SAN_BUILD)/emaref \
+		$(SAN_REGRESS:%=$(SAN_BUILD)/tests/%)
 	@fail=0; for t in $(SAN_REGRESS); do echo "== sanitized $$t"; \
-		EMAREF_BIN=$(abspath build-san/emaref) EMAREF_SRC=$(CURDIR) \
-		build-san/tests/$$t || fail=1; \
+		EMAREF_BIN=$(abspath $(SAN_BUILD)/emaref) EMAREF_SRC=$(CURDIR) \
+		$(SAN_BUILD)/tests/$$t || fail=1; \
 	done; test $$fail = 0
 
 # libFuzzer harnesses (tests/fuzz/fuzz_<name>.c, README "Fuzzing"): the
@@ -149,7 +159,7 @@ sanitize-regress:
 # $(FUZZ_BUILD)/corpus), after replaying tests/fuzz/crashes/<name>.
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
-FUZZ_BUILD   ?= build-fuzz
+FUZZ_BUILD   ?= $(BUILD)/fuzz
 FUZZ_SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all \
 	-fno-omit-frame-pointer
 FUZZ_OPT      = -O1 -g $(FUZZ_SAN)
@@ -163,7 +173,7 @@ fuzz-lib:
 		OPT="$(FUZZ_OPT) -fsanitize=fuzzer-no-link" $(FUZZ_BUILD)/lib/libemaref.a
 
 $(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_common.h fuzz-lib
-	$(FUZZ_CC) $(subst $(OPT),$(FUZZ_OPT),$(CFLAGS_ALL)) -fsanitize=fuzzer -Itests/fuzz \
+	$(FUZZ_CC) $(subst $(OPT),$(FUZZ_OPT),$(CFLAGS_ALL)) $(DEPFLAGS) -fsanitize=fuzzer -Itests/fuzz \
 		-o $@ $< $(FUZZ_BUILD)/lib/libemaref.a $(LIBS_ALL)
 
 fuzz-build: $(FUZZ_BIN)
@@ -171,11 +181,14 @@ fuzz-build: $(FUZZ_BIN)
 # every crash input found so far, once each (regression; also in check's
 # test_fuzz_replay without sanitizers)
 fuzz-replay: $(FUZZ_BIN)
+	@mkdir -p $(FUZZ_BUILD)/artifacts
 	@for n in $(FUZZ_NAMES); do \
 		set -- tests/fuzz/crashes/$$n/*; [ -e "$$1" ] || continue; \
 		echo "== replay $$n ($$# inputs)"; \
-		EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n "$$@" >/dev/null 2>&1 || \
-		{ EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n "$$@" 2>&1 | tail -30; exit 1; }; \
+		EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n \
+			-artifact_prefix=$(FUZZ_BUILD)/artifacts/$$n- "$$@" >/dev/null 2>&1 || \
+		{ EMAREF_SRC=$(CURDIR) $(FUZZ_BUILD)/fuzz_$$n \
+			-artifact_prefix=$(FUZZ_BUILD)/artifacts/$$n- "$$@" 2>&1 | tail -30; exit 1; }; \
 	done
 
 fuzz: fuzz-replay
@@ -196,25 +209,25 @@ fuzz: fuzz-replay
 # The benchmark links the two third-party integrators it compares against
 # (Debian's libsundials-dev ships no pkg-config file).
 BENCH_LIBS = -lsundials_arkode -lsundials_nvecserial
-$(BUILD)/bench_emaref: $(BENCH_SRC) $(LIB) $(HEADERS) Makefile
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -o $@ $(BENCH_SRC) $(LIB) $(BENCH_LIBS) $(LIBS_ALL)
+BENCH_OBJ = $(BENCH_SRC:%.c=$(BUILD)/%.o)
+$(BUILD)/bench-emaref: $(BENCH_OBJ) $(LIB)
+	$(CC) $(CFLAGS_ALL) -o $@ $(BENCH_OBJ) $(LIB) $(BENCH_LIBS) $(LIBS_ALL)
 
-bench: $(PROG) $(BUILD)/bench_emaref $(BUILD)/perf_sweep
-	bash scripts/bench.sh $(PROG)
-	bash scripts/bench_sweep.sh $(PROG)
+bench: $(PROG) $(BUILD)/bench-emaref $(BUILD)/perf-sweep
+	bash scripts/bench/bench.sh $(PROG)
+	bash scripts/bench/bench-sweep.sh $(PROG)
 
-# the sweep's per-point cost (scripts/bench_sweep.sh)
-$(BUILD)/perf_sweep: scripts/perf_sweep.c $(LIB) $(HEADERS) Makefile
+# the sweep's per-point cost (scripts/bench/bench-sweep.sh)
+$(BUILD)/perf-sweep: scripts/bench/perf-sweep.c $(LIB) Makefile
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -o $@ scripts/perf_sweep.c $(LIB) $(LIBS_ALL)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ scripts/bench/perf-sweep.c $(LIB) $(LIBS_ALL)
 
 report: $(PROG)
 	$(PROG) report
 
-# the reports of record (reports/README.md); scripts/reports.sh says what
+# the reports of record (reports/README.md); scripts/reports/reports.sh says what
 reports: $(PROG)
-	bash scripts/reports.sh $(PROG)
+	bash scripts/reports/reports.sh $(PROG)
 
 # the reports opened in headless Chromium (tests/browser/README.md)
 browsertest: $(PROG)
@@ -222,7 +235,19 @@ browsertest: $(PROG)
 
 # the operating map of record (reports/operating-map/, emaref sweep over MPI)
 operating-map: $(PROG)
-	bash scripts/operating-map.sh $(PROG)
+	bash scripts/reports/operating-map.sh $(PROG)
+
+# The data every command reads, installed in the source tree's layout under
+# DATADIR (common/ema_data.h finds it from PREFIX/bin/emaref): the paper's
+# numbers, the assumed ranges and the measured records; the parameter file,
+# the model definition, the reference solutions and, when it exists, the
+# conformance suite (reference/suite/).
+DATADIR    = $(PREFIX)/share/emaref
+DATA_FILES = $(wildcard experimental_data/*.json experimental_data/*.ini \
+	experimental_data/README.md experimental_data/records/*/*.csv \
+	experimental_data/records/*/README.md) \
+	reference/paper.ini reference/MODEL_SPEC.md $(wildcard reference/solutions/*) \
+	$(if $(wildcard reference/suite),$(shell find reference/suite -type f))
 
 install: $(PROG) $(LIB) $(SHLIB)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
@@ -233,11 +258,9 @@ install: $(PROG) $(LIB) $(SHLIB)
 	ln -sf $(notdir $(SHLIB)) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libemaref.so
 	install -m 644 $(PUBLIC_HEADERS) $(DESTDIR)$(PREFIX)/include/emaref/
-	install -d $(DESTDIR)$(PREFIX)/share/emaref/experimental_data
-	install -m 644 experimental_data/*.json experimental_data/README.md \
-		$(DESTDIR)$(PREFIX)/share/emaref/experimental_data/
-	install -m 644 reference/paper.ini $(DESTDIR)$(PREFIX)/share/emaref/
-	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' scripts/emaref.pc.in \
+	rm -rf $(DESTDIR)$(DATADIR)
+	for f in $(DATA_FILES); do install -D -m 644 $$f $(DESTDIR)$(DATADIR)/$$f || exit 1; done
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' scripts/install/emaref.pc.in \
 		> $(DESTDIR)$(PREFIX)/lib/pkgconfig/emaref.pc
 
 uninstall:
@@ -247,4 +270,8 @@ uninstall:
 		$(DESTDIR)$(PREFIX)/share/emaref
 
 clean:
-	rm -rf $(BUILD) build-san $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD)
+
+# the header dependencies of every output (DEPFLAGS above)
+-include $(LIB_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_AUX_OBJ:.o=.d) \
+	$(TEST_BIN:=.d) $(BENCH_OBJ:.o=.d) $(BUILD)/perf-sweep.d $(FUZZ_BIN:=.d)

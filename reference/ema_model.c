@@ -125,7 +125,7 @@ typedef double v4d __attribute__((vector_size(32)));
  * partial sum j mod 4 (the last (i1 - i0) mod 4 balls to partial sum 0),
  * and the total is (((0 + s0) + s1) + s2) + s3 -- the order of the
  * four-lane AVX2 reduction this replaced, so the results are those of
- * before bit for bit (scripts/check-unchanged.sh), now on every machine.
+ * before bit for bit (scripts/check/check-unchanged.sh), now on every machine.
  * Measured (issue 14, Zen 5, `make bench`): 4 packed square roots and one
  * division per ball alone take 3.0 ns per ball with AVX2 and 1.6-1.8 ns
  * with AVX-512 ("floor"), so AVX2 alone could not reach 3.5 ns per ball
@@ -314,7 +314,7 @@ static int L_in_blocks(int i, int j)
  * does what the full 8 x 8 substitution did, in the same order, minus the
  * products with the zeros outside the blocks (s - 0 x = s for finite
  * s and x, up to the sign of a zero s, which the outputs do not show:
- * scripts/check-unchanged.sh).  The full substitution was one dependent
+ * scripts/check/check-unchanged.sh).  The full substitution was one dependent
  * chain through all 8 rows each way, about 50 ns per call on Zen 5
  * (issue 14, perf: 10 % of a dop853 run); the blocks are independent
  * chains of at most 3. */

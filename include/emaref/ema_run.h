@@ -109,7 +109,7 @@ int ema_case_run_derived(const ema_params *p, const ema_derived *d,
 void ema_case_free(ema_case *c);
 
 /* The integrator for sweeps and uncertainty studies, chosen by
- * measurement (`make bench`, scripts/bench_accuracy.c): the fastest
+ * measurement (`make bench`, scripts/bench/bench-accuracy.c): the fastest
  * emaref integrator at equal accuracy of the sampled accelerations from
  * rtol 1e-8 down and per steady-state harmonics point (issue 14).  rk45
  * stays the default of simulate and report (params' solver.method). */

@@ -2,7 +2,7 @@
 # The browser test (issue 11; make browsertest, scripts/run check):
 #   1. the checker must reject the fixtures (fixtures/shifted-table.html is
 #      the harmonics table exactly as the old report wrote it);
-#   2. fresh quick reports (scripts/reports.sh with REPORTS_QUICK=1, no PDF)
+#   2. fresh quick reports (scripts/reports/reports.sh with REPORTS_QUICK=1, no PDF)
 #      and the committed reports of record pass every check.
 # Screenshots: build/browser/shots/ (fresh-*, record-*, fixtures/).
 # Needs /usr/bin/chromium (or $CHROMIUM) and node; installs the pinned
@@ -33,7 +33,7 @@ grep -q 'table "Normal case": row 8 has 8 cells, the header 13' "$out/fixtures.l
 	{ echo "browser test: the shifted harmonics table was not caught" >&2; exit 1; }
 
 echo "== browser test: fresh quick reports"
-REPORTS_QUICK=1 REPORTS_DIR="$out/reports" REPORTS_PDF=0 bash "$root/scripts/reports.sh" "$bin" >/dev/null
+REPORTS_QUICK=1 REPORTS_DIR="$out/reports" REPORTS_PDF=0 bash "$root/scripts/reports/reports.sh" "$bin" >/dev/null
 node check-reports.mjs "$out/shots/fresh" "$out/reports/paper-case/report.html" \
 	"$out/reports/verification/verification.html"
 

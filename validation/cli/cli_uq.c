@@ -148,6 +148,9 @@ int cli_uq(int argc, char **argv)
 	}
 	if (rank != 0)
 		o->quiet = 1;
+	if (!o->verification && !o->quiet)	/* e.g. run outside the source tree */
+		fprintf(stderr, "emaref uq: no verification report (%s absent, no --verification): "
+			"u_num is measured here by tolerance refinement\n", vdef);
 	rc = ema_uq_run(&p, o);
 	MPI_Finalize();
 	if (rank != 0)

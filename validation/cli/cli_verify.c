@@ -2,6 +2,7 @@
  * Exit 0: every asserted check passed; 1: a check failed or a run failed;
  * 2: usage error or unreadable reference. */
 #include "cli.h"
+#include "ema_data.h"
 #include "ema_io.h"
 #include "ema_error.h"
 #include "ema_verify.h"
@@ -57,11 +58,11 @@ int cli_verify(int argc, char **argv)
 	ema_verify_opts o = { 0 };
 	ema_verify_summary s;
 	cli_args a;
+	char ref[4096];
 	int quiet, rc;
 
-	o.reference = "reference/solutions/reference-normal.json";
-	if (access(o.reference, R_OK) != 0)
-		o.reference = EMAREF_DATADIR "/reference-normal.json";
+	/* the shipped reference of the data root (ema_data.h) */
+	o.reference = ema_data_path("reference/solutions/reference-normal.json", ref, sizeof ref);
 	if ((rc = cli_parse("verify", usage_text, CLI_USE_OUT | CLI_USE_QUIET, options, option,
 			    &o, argc, argv, &a)))
 		return rc == 1 ? 0 : 2;

@@ -1,6 +1,7 @@
 /* main.c - the emaref program: one command, several subcommands. */
 #include "cli.h"
 #include "emaref.h"
+#include "ema_data.h"
 #include "ema_io.h"
 
 #include <stdio.h>
@@ -26,7 +27,8 @@ static void usage(FILE *f)
 {
 	fprintf(f, "usage: emaref <command> [options]   (emaref <command> --help)\n\n"
 		"EMA ball-screw spall model (Yin et al., Actuators 2022, 11, 226):\n"
-		"a verified numerical reference.  emaref --version: the version.\n\n"
+		"a verified numerical reference.  emaref --version: the version and\n"
+		"the data directory (EMAREF_DATADIR overrides it).\n\n"
 		"commands:\n");
 	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
 		fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].what);
@@ -39,7 +41,9 @@ int main(int argc, char **argv)
 		return 2;
 	}
 	if (!strcmp(argv[1], "--version")) {
-		printf("emaref %s\n", EMAREF_VERSION);
+		char root[4096];
+		printf("emaref %s\ndata %s (%s)\n", EMAREF_VERSION,
+		       ema_data_root(root, sizeof root), ema_data_origin());
 		return 0;
 	}
 	if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") ||

@@ -69,10 +69,10 @@ typedef struct ema_expdata_prov {
 	const char *citation;	/* the paper (file's source.citation) */
 } ema_expdata_prov;
 
-/* Default data directory: $EMAREF_EXPDATA if set, else
- * $EMAREF_SRC/experimental_data if EMAREF_SRC is set, else the compile-time
- * EMAREF_SRCDIR "/experimental_data" if that macro was defined, else
- * "experimental_data" (relative to the working directory).  Never NULL. */
+/* Default data directory: $EMAREF_EXPDATA if set, else experimental_data/
+ * of the data root (common/ema_data.h: $EMAREF_DATADIR, the installed
+ * PREFIX/share/emaref, the build tree, the working directory).  Never
+ * NULL. */
 const char *ema_expdata_default_dir(char *buf, size_t n);
 
 /* Load and validate the three files from dir (NULL: the default directory).

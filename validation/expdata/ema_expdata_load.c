@@ -14,6 +14,7 @@
  */
 #include "ema_expdata_priv.h"
 #include "ema_error.h"
+#include "ema_data.h"
 #include "ema_file.h"
 #include "ema_io.h"
 #include "ema_json.h"
@@ -498,19 +499,7 @@ const char *ema_expdata_default_dir(char *buf, size_t n)
 		snprintf(buf, n, "%s", e);
 		return buf;
 	}
-	e = getenv("EMAREF_SRC");
-	if (e && *e) {
-		snprintf(buf, n, "%s/experimental_data", e);
-		return buf;
-	}
-	/* ./experimental_data when it exists (running from the source tree),
-	 * else the installed copy (make install: PREFIX/share/emaref) */
-	snprintf(buf, n, "experimental_data");
-#ifdef EMAREF_DATADIR
-	if (access(buf, R_OK) != 0)
-		snprintf(buf, n, "%s/experimental_data", EMAREF_DATADIR);
-#endif
-	return buf;
+	return ema_data_path("experimental_data", buf, n);
 }
 
 void ema_expdata_free(ema_expdata *d)

@@ -16,7 +16,7 @@
 /* ---- GSL rk8pd on the model's right-hand side (third-party line) ---- */
 
 /* GSL's gsl_odeiv2_step_rk8pd (Prince & Dormand 8(7)) driven by
- * gsl_odeiv2_evolve_apply on ema_model_rhs, as scripts/bench_emaref.c
+ * gsl_odeiv2_evolve_apply on ema_model_rhs, as scripts/bench/bench-emaref.c
  * measures it and as solvers/ema_drive.c integrates: restarted at every
  * event of ema_event_next() after ema_model_segment(t_a, t_b) (the step
  * size carried over), atol_i = atol_scale rtol scale_i through GSL's

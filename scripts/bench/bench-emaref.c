@@ -1,5 +1,5 @@
-/* bench_emaref.c - the speed benchmark of issue 2 ("Speed (a benchmark,
- * not a test)"); run by scripts/bench.sh through `make bench`.
+/* bench-emaref.c - the speed benchmark of issue 2 ("Speed (a benchmark,
+ * not a test)"); run by scripts/bench/bench.sh through `make bench`.
  *
  * What it measures, each repeated N times (-n, default 5), medians printed:
  *
@@ -502,7 +502,7 @@ void summarise(const work *w, int reps, summary *s)
 
 static void usage(FILE *f)
 {
-	fprintf(f, "usage: bench_emaref [-n N] [-t T_END] [-r RTOL] [--no-third-party]\n"
+	fprintf(f, "usage: bench-emaref [-n N] [-t T_END] [-r RTOL] [--no-third-party]\n"
 		"       [--no-harmonics] [--forces]\n"
 		"  -n N    repetitions (1..64, default 5); medians are printed\n"
 		"  -t T    simulated time in s (default: simulation.t_end = 10)\n"
@@ -514,7 +514,7 @@ static void usage(FILE *f)
 
 static int fail(const char *what, int rc)
 {
-	fprintf(stderr, "bench_emaref: %s failed: %s: %s\n", what,
+	fprintf(stderr, "bench-emaref: %s failed: %s: %s\n", what,
 		ema_strerror(rc), ema_error_message());
 	return 1;
 }
@@ -601,7 +601,7 @@ int main(int argc, char **argv)
 		       fb.ns_ball[k], fb.ns_ball_cpu[k], reps, fb.ns_call_cpu_min[k],
 		       k ? ", the rhs cost in the bounds above" : "");
 	{
-		printf("  floor: 4 packed square roots + 1 division per ball alone (bench_floor.c): "
+		printf("  floor: 4 packed square roots + 1 division per ball alone (bench-floor.c): "
 		       "%.2f ns per ball (CPU)\n", fl);
 		printf("\ntarget (issue 14): the whole rhs <= %.1f ns per loaded ball: %.2f ns  %s; "
 		       "the floor is %.0f %% of the target\n", TARGET_NS_RHS, fb.ns_ball_cpu[1],

@@ -11,7 +11,11 @@ src=reference/ema_model.c
 loop=$(awk '/pragma omp simd/ { p = 1 } p && /for \(/ { print NR; exit }' "$src")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$cc" "$@" -fopt-info-vec-optimized -c "$src" -o "$tmp/m.o" 2> "$tmp/vec.txt"
+if ! "$cc" "$@" -fopt-info-vec-optimized -c "$src" -o "$tmp/m.o" 2> "$tmp/vec.txt"; then
+	echo "FAIL: $src does not compile with: $cc $*" >&2
+	cat "$tmp/vec.txt" >&2
+	exit 1
+fi
 # gcc names the loop by its header or its first statement
 pat="ema_model.c:($loop|$((loop + 1))):[0-9]*: optimized: loop vectorized"
 if ! grep -Eq "$pat" "$tmp/vec.txt"; then

@@ -1,5 +1,5 @@
-/* bench_accuracy.c - speed at equal accuracy (issue 14), part of the
- * benchmark program (scripts/bench_emaref.c has the third-party runners).
+/* bench-accuracy.c - speed at equal accuracy (issue 14), part of the
+ * benchmark program (scripts/bench/bench-emaref.c has the third-party runners).
  *
  * bench_equal_accuracy: for the paper case (normal, faulty; samples at
  * f_s kept), every run is compared with one common tight reference, emaref
@@ -66,7 +66,7 @@ static int set_method(ema_params *q, const char *method, double rtol)
 
 static int report_fail(const char *what, const ema_case *c, int rc)
 {
-	fprintf(stderr, "bench_emaref: %s: %s: %s\n", what, ema_strerror(rc),
+	fprintf(stderr, "bench-emaref: %s: %s: %s\n", what, ema_strerror(rc),
 		c && c->message[0] ? c->message : ema_error_message());
 	return 1;
 }
@@ -346,7 +346,7 @@ static int harm_table(const ema_params p[2], int reps, int samples,
 			    (rc = time_case(&q, &o, reps, &s, &c)))
 				return report_fail(method[k], NULL, rc);
 			if (!c.harm_ok || !ref.harm_ok) {
-				fprintf(stderr, "bench_emaref: no harmonics (%s)\n", method[k]);
+				fprintf(stderr, "bench-emaref: no harmonics (%s)\n", method[k]);
 				ema_case_free(&c);
 				ema_case_free(&ref);
 				return 1;

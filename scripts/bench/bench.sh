@@ -1,26 +1,26 @@
 #!/usr/bin/env bash
 # bench.sh - the speed benchmark of issue 2, run by `make bench`.
 #
-#   bash scripts/bench.sh PROG [bench_emaref options]
+#   bash scripts/bench/bench.sh PROG [bench-emaref options]
 #
-# PROG is the emaref program; the benchmark binary bench_emaref
-# (scripts/bench_emaref.c) is expected next to it, built by make.  This
+# PROG is the emaref program; the benchmark binary bench-emaref
+# (scripts/bench/bench-emaref.c) is expected next to it, built by make.  This
 # script builds nothing.  It pins the run to one core when taskset exists
 # (the targets are for one core), prints the machine, then the benchmark's
 # table: median wall time, steps and right-hand sides of the paper case
 # (normal and faulty, rk45) and of GSL rk8pd and ARKODE Dormand-Prince on
 # the same right-hand side, ns per ball-force evaluation, and the targets.
-# Options after PROG go to bench_emaref (-n N repetitions, default 5;
+# Options after PROG go to bench-emaref (-n N repetitions, default 5;
 # BENCH_ARGS in the environment does the same).  Exits 0 unless a run fails.
 set -euo pipefail
 
 if [ $# -lt 1 ]; then
-	echo "usage: bash scripts/bench.sh PROG [bench_emaref options]" >&2
+	echo "usage: bash scripts/bench/bench.sh PROG [bench-emaref options]" >&2
 	exit 2
 fi
 prog=$1
 shift
-bench="$(dirname "$prog")/bench_emaref"
+bench="$(dirname "$prog")/bench-emaref"
 if [ ! -x "$bench" ]; then
 	echo "bench.sh: $bench not found; build it with make bench" >&2
 	exit 2

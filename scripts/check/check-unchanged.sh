@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Proof that a restructuring moved no number (issue 9).
-#   bash scripts/check-unchanged.sh capture DIR [EMAREF]   write the outputs
-#   bash scripts/check-unchanged.sh compare DIR_A DIR_B    byte-compare them
+#   bash scripts/check/check-unchanged.sh capture DIR [EMAREF]   write the outputs
+#   bash scripts/check/check-unchanged.sh compare DIR_A DIR_B    byte-compare them
 # capture runs, with the given binary (default build/emaref):
 #   simulate normal and faulty, 0.2 s          -> samples.csv, run.json
 #   report --quick                             -> results.json
@@ -11,7 +11,7 @@
 # removed (python3's json, keys sorted), so that compare is a plain cmp of
 # files that must be identical byte for byte.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 
 strip_json() {	# strip_json IN OUT
 	python3 - "$1" "$2" <<'PY'

@@ -12,7 +12,7 @@
 # include paths its layer may use, so a wrong arrow is a missing header.
 # usage: check-layers.sh CC CFLAGS...   (CFLAGS without the project's -I)
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 cc=$1; shift
 jobs=$(find validation -mindepth 1 -maxdepth 1 -type d ! -name cli | sort)
 declare -A layer=(
@@ -35,7 +35,7 @@ fail=0 n=0
 err=$(mktemp); pub=$(mktemp -d); trap 'rm -rf "$err" "$pub"' EXIT
 for h in include/emaref/*.h; do
 	b=${h##*/}
-	[ -n "${owner[$b]:-}" ] || { echo "layers: $h has no layer in scripts/check-layers.sh"; fail=1; }
+	[ -n "${owner[$b]:-}" ] || { echo "layers: $h has no layer in scripts/check/check-layers.sh"; fail=1; }
 done
 for d in common reference solvers $jobs validation/cli include/emaref; do
 	case $d in

@@ -4,19 +4,19 @@
 # "name=seconds ..." overrides per harness), on the work corpus of
 # `make fuzz`; prints one summary line per harness:
 #   name  executions  seconds  exec/s  corpus  result
-#   bash scripts/fuzz-campaign.sh 600                 every harness 600 s
-#   bash scripts/fuzz-campaign.sh 600 record=1800     record 1800 s
-#   bash scripts/fuzz-campaign.sh 1e7x simulate=1800  1e7 executions each
+#   bash scripts/check/fuzz-campaign.sh 600                 every harness 600 s
+#   bash scripts/check/fuzz-campaign.sh 600 record=1800     record 1800 s
+#   bash scripts/check/fuzz-campaign.sh 1e7x simulate=1800  1e7 executions each
 #                                                     (a count ends in x),
 #                                                     simulate 1800 s
 # It prints the revision it ran on first (uncommitted changes flagged).
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 secs=${1:-600}; shift || true
 declare -A per
 for a in "$@"; do per[${a%%=*}]=${a#*=}; done
 make -s fuzz-build >/dev/null || exit 1
-B=${FUZZ_BUILD:-build-fuzz}
+B=${FUZZ_BUILD:-build/fuzz}
 mkdir -p "$B/artifacts"
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo "?")
 git diff --quiet HEAD -- tests/fuzz common reference solvers validation 2>/dev/null || rev="$rev (with uncommitted changes)"

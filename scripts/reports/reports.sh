@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The reports of record (issue 11), regenerated with the full settings:
-#   bash scripts/reports.sh [EMAREF]          (make reports)
+#   bash scripts/reports/reports.sh [EMAREF]          (make reports)
 #   reports/verification/   emaref verify   (first: the paper-case report
 #                                            takes its u_num from it)
 #   reports/uncertainty/    emaref uq under mpirun (its u_num from the
 #                           verification report; the paper-case report
 #                           shows its V&V 20 table)
 #   reports/paper-case/     emaref report
-#   reports/operating-map/  scripts/operating-map.sh (full settings only)
+#   reports/operating-map/  scripts/reports/operating-map.sh (full settings only)
 # each records the command, the git revision (EMAREF_REVISION: HEAD, with
 # "-dirty" when the source outside reports/ differs from it), the date and
 # the machine.  With Chromium installed, also report.pdf and
@@ -15,7 +15,7 @@
 # REPORTS_QUICK=1 runs the quick variants (CI), REPORTS_DIR another root,
 # REPORTS_PDF=0 writes no PDF.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 bin=${1:-build/emaref}
 root=${REPORTS_DIR:-reports}
 quick=()
@@ -43,7 +43,7 @@ start=$(date +%s)
 echo "reports: uncertainty study on $np rank(s): $(( $(date +%s) - start )) s"
 "$bin" report "${quick[@]}" --quiet --out "$root/paper-case"
 if [ "${REPORTS_QUICK:-0}" != 1 ] && [ "$root" = reports ]; then
-	bash scripts/operating-map.sh "$bin"
+	bash scripts/reports/operating-map.sh "$bin"
 fi
 
 chromium=$(command -v chromium || command -v chromium-browser || true)

@@ -1,4 +1,4 @@
-/* bench_floor.c - the floor of the right-hand side's ball loop: the five
+/* bench-floor.c - the floor of the right-hand side's ball loop: the five
  * correctly rounded operations of every ball that no rewriting of the
  * formula removes (the square roots of D_a, D_r, delta_a, delta_r and the
  * one division, reference/ema_model.c ball_forces()), alone, packed, over

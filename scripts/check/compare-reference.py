@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compare two certified reference solutions of `emaref reference` (issue 9).
 
-    python3 scripts/compare-reference.py OLD.json NEW.json
+    python3 scripts/check/compare-reference.py OLD.json NEW.json
 
 For every sampled quantity q: max over the samples of |new - old| (from the
 decimal columns, which carry only certified digits, read exactly), against

@@ -1,6 +1,6 @@
-/* bench.h - what the parts of the benchmark (scripts/bench_*.c, one
+/* bench.h - what the parts of the benchmark (scripts/bench/bench-*.c, one
  * program) share: timing, medians, the third-party runners and the
- * sample comparison of bench_emaref.c. */
+ * sample comparison of bench-emaref.c. */
 #ifndef EMA_BENCH_H
 #define EMA_BENCH_H
 
@@ -41,7 +41,7 @@ double cpu_s(void);
 double median(double *v, int n);
 void summarise(const work *w, int reps, summary *s);
 int tp_setup(tp_case *tc, const ema_params *p);
-/* GSL rk8pd / ARKODE Dormand-Prince on the model's rhs (bench_emaref.c
+/* GSL rk8pd / ARKODE Dormand-Prince on the model's rhs (bench-emaref.c
  * top); the accelerations at the samples into w->a */
 int run_gsl(tp_case *tc, work *w);
 int run_arkode(tp_case *tc, work *w);
@@ -49,7 +49,7 @@ int run_arkode(tp_case *tc, work *w);
  * counts differ */
 double compare(const double *a, size_t na, const double *r, size_t nr);
 
-/* bench_accuracy.c: every integrator against a common tight reference
+/* bench-accuracy.c: every integrator against a common tight reference
  * (the equal-accuracy table of issue 14), and the per-point cost of the
  * exact steady-state harmonics.  Print their tables; return 0 or 1.
  * rhs_s: the CPU seconds of one right-hand side (the fastest repetition of
@@ -63,7 +63,7 @@ int bench_equal_accuracy(const ema_params p[2], int reps, int third, double rhs_
 int bench_harmonics(const ema_params p[2], int reps, double rhs_s);
 
 /* CPU ns per ball of four packed square roots and one division over
- * balls balls, calls calls, median of reps (bench_floor.c). */
+ * balls balls, calls calls, median of reps (bench-floor.c). */
 double bench_floor_ns_ball(int balls, long calls, int reps);
 
 #endif

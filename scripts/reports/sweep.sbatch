@@ -5,7 +5,7 @@
 # job is killed (time limit, preemption), resubmit it: --resume skips every
 # point already in DIR/sweep.journal.
 #
-#   sbatch scripts/sweep.sbatch                 (edit the grid below first)
+#   sbatch scripts/reports/sweep.sbatch                 (edit the grid below first)
 #
 #SBATCH --job-name=emaref-sweep
 #SBATCH --ntasks=64

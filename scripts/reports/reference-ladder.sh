@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The third rung of the reference ladder (issue 10): is the agreement of
 # `emaref reference` stable?
-#   bash scripts/reference-ladder.sh [--case C] [--window S] [--bits B] [--rtol X] [EMAREF]
+#   bash scripts/reports/reference-ladder.sh [--case C] [--window S] [--bits B] [--rtol X] [EMAREF]
 # Rung 1 is (B, X), rung 2 (B + 64, X / 1e4), rung 3 (B + 128, X / 1e8).
 # `emaref reference` prints the digits on which rungs 1 and 2 agree
 # (agreeing digits); this script runs it twice, (1, 2) and (2, 3), with the
@@ -11,7 +11,7 @@
 # printed by the first run agrees with the third rung to its d12 digits.
 # Exit 0 stable, 1 not, 2 usage.  Defaults: normal, 2 ms, 64 bits, 1e-15.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 case_=normal window=0.002 bits=64 rtol=1e-15 bin=build/emaref
 while [ $# -gt 0 ]; do
 	case $1 in

@@ -1,5 +1,5 @@
-/* perf_sweep.c - the per-point cost of `emaref sweep` (issue 12), run by
- * scripts/bench_sweep.sh from `make bench`: the paper's operating point,
+/* perf-sweep.c - the per-point cost of `emaref sweep` (issue 12), run by
+ * scripts/bench/bench-sweep.sh from `make bench`: the paper's operating point,
  * normal + faulty, rk45 at rtol 1e-9, exact harmonics (quadrature
  * components), integrated
  *   fixed:  from t = 0 over t_settle = 0.25 s plus two periods, the window
@@ -8,7 +8,7 @@
  * Prints the median integration wall time of each over -n N repetitions
  * (default 5), steps, right-hand sides, the settling used, the ratio, and
  * the largest relative difference of the 48 harmonics between the two.
- *   build/perf_sweep [-n N] [-r RTOL] */
+ *   build/perf-sweep [-n N] [-r RTOL] */
 #include "ema_error.h"
 #include "ema_run.h"
 #include "ema_steady.h"
@@ -45,12 +45,12 @@ int main(int argc, char **argv)
 		else if (!strcmp(argv[i], "-r") && i + 1 < argc)
 			rtol = atof(argv[++i]);
 		else {
-			fprintf(stderr, "usage: perf_sweep [-n N] [-r RTOL]\n");
+			fprintf(stderr, "usage: perf-sweep [-n N] [-r RTOL]\n");
 			return 2;
 		}
 	}
 	if (n < 1 || n > 101) {
-		fprintf(stderr, "perf_sweep: -n must be in [1, 101]\n");
+		fprintf(stderr, "perf-sweep: -n must be in [1, 101]\n");
 		return 2;
 	}
 	for (int rep = 0; rep < n; rep++) {
@@ -66,7 +66,7 @@ int main(int argc, char **argv)
 			if (ema_params_set(&p, b, "perf") ||
 			    ema_params_set(&p, c ? "model.fault=spall" : "model.fault=none", "perf") ||
 			    ema_params_set(&p, "simulation.t_settle=0.25", "perf")) {
-				fprintf(stderr, "perf_sweep: %s\n", ema_error_message());
+				fprintf(stderr, "perf-sweep: %s\n", ema_error_message());
 				return 2;
 			}
 			{
@@ -76,7 +76,7 @@ int main(int argc, char **argv)
 				o.t_end = 0.25 + 2.0 / d.f_b;
 			}
 			if (ema_case_run(&p, &o, &fc) || ema_steady_run(&p, NULL, &st)) {
-				fprintf(stderr, "perf_sweep: %s\n", ema_error_message());
+				fprintf(stderr, "perf-sweep: %s\n", ema_error_message());
 				return 1;
 			}
 			wf[rep] += fc.wall_s;

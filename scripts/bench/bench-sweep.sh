@@ -1,25 +1,25 @@
 #!/usr/bin/env bash
-# bench_sweep.sh - the sweep's part of `make bench` (issue 12):
-#   1. the per-point cost at the paper's operating point (build/perf_sweep:
+# bench-sweep.sh - the sweep's part of `make bench` (issue 12):
+#   1. the per-point cost at the paper's operating point (build/perf-sweep:
 #      fixed t_settle 0.25 s + 2 periods against the detected steady state),
-#      pinned to one core like scripts/bench.sh;
+#      pinned to one core like scripts/bench/bench.sh;
 #   2. the parallel efficiency of `emaref sweep` under mpirun --bind-to none
-#      (a shared machine: see scripts/operating-map.sh) at np = 2 on a
+#      (a shared machine: see scripts/reports/operating-map.sh) at np = 2 on a
 #      grid of 64 points: T(1 rank) / (2 T(2 ranks)), from the sweeps' own
 #      wall times (sweep.json wall_time_s: MPI up to the last point
 #      journaled).  64, not 16 as before: since sweeps take dop853 (issue
 #      14) a point costs about 15 ms, and with 8 points per rank the last
 #      point alone held the load balance near 86 %.  Three alternating
 #      pairs of runs; the pair with the median efficiency is reported.
-#   bash scripts/bench_sweep.sh PROG
+#   bash scripts/bench/bench-sweep.sh PROG
 set -euo pipefail
 if [ $# -lt 1 ]; then
-	echo "usage: bash scripts/bench_sweep.sh PROG" >&2
+	echo "usage: bash scripts/bench/bench-sweep.sh PROG" >&2
 	exit 2
 fi
 prog=$1
-perf="$(dirname "$prog")/perf_sweep"
-[ -x "$perf" ] || { echo "bench_sweep.sh: $perf not found; build it with make bench" >&2; exit 2; }
+perf="$(dirname "$prog")/perf-sweep"
+[ -x "$perf" ] || { echo "bench-sweep.sh: $perf not found; build it with make bench" >&2; exit 2; }
 echo
 echo "== emaref sweep (issue 12); load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo '?')"
 pin=()
@@ -58,7 +58,7 @@ p2=$(psum "$tmp/np2")
 cmp <(cut -d, -f1-62 "$tmp/np1/sweep.csv") <(cut -d, -f1-62 "$tmp/np2/sweep.csv") >/dev/null &&
 	same="identical results" || same="RESULTS DIFFER"
 # control: what two independent processes get from this machine right now
-# (two copies of build/perf_sweep -n 1 at once against one alone: pure
+# (two copies of build/perf-sweep -n 1 at once against one alone: pure
 # computation, no MPI; another job sharing the cores lowers this, not the
 # sweep's hand-out)
 c0=$(date +%s.%N)
@@ -69,7 +69,7 @@ c1=$(date +%s.%N)
 wait
 c2=$(date +%s.%N)
 awk -v a="$c0" -v b="$c1" -v c="$c2" 'BEGIN {
-	printf "control: two independent runs of perf_sweep at once take %.3f s, one alone %.3f s: this machine now gives two processes %.1f %% of twice one\n",
+	printf "control: two independent runs of perf-sweep at once take %.3f s, one alone %.3f s: this machine now gives two processes %.1f %% of twice one\n",
 		c - b, b - a, 100 * (b - a) / (c - b)
 }'
 awk -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v same="$same" -v effs="$effs" 'BEGIN {
