@@ -31,6 +31,7 @@ static int beside(const char *file, char *buf, size_t n)
 {
 	static const struct { const char *rel; enum origin o; } cand[] = {
 		{ "/../share/emaref", INSTALLED }, { "/..", TREE }, { "/../..", TREE },
+		{ "/../../..", TREE },
 	};
 	char dir[PATH_MAX], c[PATH_MAX + 32], real[PATH_MAX];
 	char *slash;
@@ -80,10 +81,15 @@ const char *ema_data_root(char *buf, size_t n)
 
 const char *ema_data_path(const char *rel, char *buf, size_t n)
 {
-	char root[PATH_MAX];
+	char root[PATH_MAX], cwd[PATH_MAX];
 
-	find_root(root, sizeof root);
-	snprintf(buf, n, "%s/%s", root, rel);
+	/* relative when the root is where the user stands: the names in
+	 * outputs written from the source tree stay as they were */
+	if (find_root(root, sizeof root) == CWD ||
+	    (realpath(".", cwd) && !strcmp(cwd, root)))
+		snprintf(buf, n, "%s", rel);
+	else
+		snprintf(buf, n, "%s/%s", root, rel);
 	return buf;
 }
 

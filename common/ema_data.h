@@ -12,8 +12,9 @@
  *      resolved), then beside the object holding this code (dladdr: the
  *      shared library when emaref is used as a library):
  *      DIR/../share/emaref (installed: PREFIX/bin/emaref,
- *      PREFIX/lib/libemaref.so), DIR/.. (the build tree: build/emaref)
- *      and DIR/../.. (build/tests/test_*, build/fuzz/fuzz_*);
+ *      PREFIX/lib/libemaref.so), then the build tree up to three levels
+ *      above DIR (build/emaref; build/tests/test_*, build/fuzz/fuzz_*;
+ *      build/san/tests/test_*);
  *   3. the working directory.
  * A candidate of 2 counts when it holds reference/paper.ini; 3 is taken
  * whatever it holds, so that a missing file is named relative to where
@@ -28,8 +29,10 @@
  * buf, never NULL.  An absolute path but for the working directory ("."). */
 const char *ema_data_root(char *buf, size_t n);
 
-/* ROOT/rel into buf of n bytes; returns buf, never NULL (a name longer than
- * n is cut, and then fails to open under its shortened name). */
+/* ROOT/rel into buf of n bytes, or rel alone when the root is the working
+ * directory (so outputs written from the source tree name files as
+ * before); returns buf, never NULL (a name longer than n is cut, and then
+ * fails to open under its shortened name). */
 const char *ema_data_path(const char *rel, char *buf, size_t n);
 
 /* How the root was found, for messages: "EMAREF_DATADIR", "installed",
