@@ -7,7 +7,7 @@
 #   make sanitize-regress  the crash regressions built with ASan + UBSan
 #   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
 #   make bench      the speed benchmark (scripts/bench/bench.sh)
-#   make report     the paper-case validation report
+#   make report     the paper-case validation report, in build/report/
 #   make layers     each folder compiled with only the include paths it may use
 #   make installcheck  install into a temporary prefix, run the installed
 #                   program's jobs from outside the tree, build a C program
@@ -222,8 +222,9 @@ $(BUILD)/perf-sweep: scripts/bench/perf-sweep.c $(LIB) Makefile
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ scripts/bench/perf-sweep.c $(LIB) $(LIBS_ALL)
 
+# (into $(BUILD)/report: the committed reports of record are make reports')
 report: $(PROG)
-	$(PROG) report
+	$(PROG) report --out $(BUILD)/report
 
 # the reports of record (reports/README.md); scripts/reports/reports.sh says what
 reports: $(PROG)
