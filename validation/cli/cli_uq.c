@@ -156,6 +156,9 @@ int cli_uq(int argc, char **argv)
 			return lc;
 		}
 	}
+	if (!o->verification && !o->quiet)	/* e.g. run outside the source tree */
+		fprintf(stderr, "emaref uq: no verification report (%s absent, no --verification): "
+			"u_num is measured here by tolerance refinement\n", vdef);
 	rc = ema_uq_run(&p, o);
 	if (!rc && rank == 0)
 		rc = cli_out_commit();
