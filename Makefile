@@ -19,7 +19,24 @@ PREFIX  ?= /usr/local
 DESTDIR ?=
 BUILD   ?= build
 CC      ?= cc
-PKGS     = gsl mpfr jansson inih ompi-c
+PKGS     = gsl mpfr jansson inih
+# MPI, for the program only (libemaref is serial and links no MPI):
+# MPI_CFLAGS and MPI_LIBS as stated, else pkg-config's $(MPI_PC), else the
+# wrapper compiler $(MPICC) (Open MPI: --showme:compile/--showme:link;
+# MPICH and Intel MPI: -show, its -I/-D and -L/-l/-Wl/-pthread words).
+MPI_PC  ?= ompi-c
+MPICC   ?= mpicc
+MPI_SHOW = $(MPICC) -show 2>/dev/null | tr ' ' '\n'
+ifeq ($(origin MPI_CFLAGS),undefined)
+MPI_CFLAGS := $(shell pkg-config --cflags $(MPI_PC) 2>/dev/null || \
+	$(MPICC) --showme:compile 2>/dev/null || \
+	{ $(MPI_SHOW) | grep -E '^-(I|D|pthread)' | tr '\n' ' '; })
+endif
+ifeq ($(origin MPI_LIBS),undefined)
+MPI_LIBS := $(shell pkg-config --libs $(MPI_PC) 2>/dev/null || \
+	$(MPICC) --showme:link 2>/dev/null || \
+	{ $(MPI_SHOW) | grep -E '^-(L|l|Wl|pthread)' | tr '\n' ' '; })
+endif
 WERROR  ?= -Werror
 
 WARN     = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes $(WERROR)
@@ -61,6 +78,12 @@ SONAME   = libemaref.so.$(SOMAJOR)
 SHLIB    = $(BUILD)/libemaref.so.$(VERSION)
 PIC_OBJ  = $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
 
+# The library's objects export only what the public headers mark EMAREF_API
+# (include/emaref/ema_export.h; the list is include/emaref/API.txt); only
+# the program's front end sees MPI.
+$(LIB_OBJ) $(PIC_OBJ): CFLAGS_ALL += -fvisibility=hidden
+$(CLI_OBJ): CFLAGS_ALL += $(MPI_CFLAGS)
+
 # The public headers: exactly include/emaref/ (report, verify, plot and doc
 # internals stay private, beside their sources).
 PUBLIC_HEADERS = $(wildcard include/emaref/*.h)
@@ -88,7 +111,7 @@ $(SHLIB): $(PIC_OBJ)
 	ln -sf $(SONAME) $(BUILD)/libemaref.so
 
 $(PROG): $(CLI_OBJ) $(LIB)
-	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(LIBS_ALL)
+	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(LIBS_ALL) $(MPI_LIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) $(HEADERS)
 	@mkdir -p $(dir $@)
@@ -106,7 +129,7 @@ vectorcheck:
 
 # The dependency arrows of the layout (scripts/check-layers.sh states them).
 layers:
-	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL))
+	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL)) $(MPI_CFLAGS)
 
 # A C user's view: install into a temporary DESTDIR and build a program with
 # exactly the line include/emaref/emaref.h documents.

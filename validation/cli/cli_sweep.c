@@ -21,6 +21,7 @@
 #include "ema_params.h"
 #include "ema_sweep.h"
 #include "ema_sweep_exec.h"
+#include "cli_mpi.h"
 
 #include <math.h>
 #include <mpi.h>
@@ -268,6 +269,7 @@ static int run(int argc, char **argv)
 		ema_sweep_design_free(&d);
 		return 1;
 	}
+	ema_exec_set_engine(&cli_mpi_engine);
 	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
 	t_start = now_s();	/* the sweep's wall time: MPI is up */
@@ -368,6 +370,7 @@ int cli_sweep(int argc, char **argv)
 	int code, up = 0;
 
 	code = run(argc, argv);
+	ema_exec_set_engine(NULL);
 	MPI_Initialized(&up);
 	if (up)
 		MPI_Finalize();

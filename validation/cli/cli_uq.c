@@ -7,6 +7,7 @@
 #include "ema_params.h"
 #include "ema_run.h"
 #include "ema_uq.h"
+#include "cli_mpi.h"
 
 #include <errno.h>
 #include <mpi.h>
@@ -138,6 +139,7 @@ int cli_uq(int argc, char **argv)
 		fprintf(stderr, "emaref uq: MPI_Init failed\n");
 		return 1;
 	}
+	ema_exec_set_engine(&cli_mpi_engine);
 	int rank, nranks;
 	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
@@ -149,6 +151,7 @@ int cli_uq(int argc, char **argv)
 	if (rank != 0)
 		o->quiet = 1;
 	rc = ema_uq_run(&p, o);
+	ema_exec_set_engine(NULL);
 	MPI_Finalize();
 	if (rank != 0)
 		return ema_exit_code(rc);

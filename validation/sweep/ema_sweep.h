@@ -1,9 +1,9 @@
 /* ema_sweep.h - many independent cases: the design of a sweep, one point
  * run to its steady state, the journal, and the outputs (sweep.csv,
- * sweep.json, figures, summary).  The distribution over MPI ranks lives in
- * the front end (validation/cli/cli_sweep.c); everything here is serial
- * and deterministic, so a point gives bit for bit the same result on any
- * rank.
+ * sweep.json, figures, summary).  The distribution over ranks is an engine
+ * (ema_sweep_exec.h; the program's MPI engine is validation/cli/cli_mpi.c);
+ * everything here is serial and deterministic, so a point gives bit for
+ * bit the same result on any rank.
  *
  * Design: varied keys (full names "section.key") and the points, a full
  * factorial of --grid specifications (KEY=V1,V2,... or KEY=LO:HI:N[:log]),

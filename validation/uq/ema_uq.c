@@ -6,8 +6,6 @@
 #include "ema_calib.h"
 #include "ema_sweep_exec.h"
 
-#include <mpi.h>
-
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -136,10 +134,10 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 	if (ema_exec_size() > 1) {
 		uq_book bk = { s->evals, s->failed, { { 0 } }, s->eval_s, s->rhs };
 		memcpy(bk.fail_msg, s->fail_msg, sizeof bk.fail_msg);
-		MPI_Bcast(Q, (int)(n * UQ_NQ), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-		if (status)
-			MPI_Bcast(status, (int)n, MPI_INT, 0, MPI_COMM_WORLD);
-		MPI_Bcast(&bk, (int)sizeof bk, MPI_BYTE, 0, MPI_COMM_WORLD);
+		if ((rc = ema_exec_bcast(Q, n * UQ_NQ * sizeof *Q)) ||
+		    (status && (rc = ema_exec_bcast(status, n * sizeof *status))) ||
+		    (rc = ema_exec_bcast(&bk, sizeof bk)))
+			return rc;
 		s->evals = bk.evals;
 		s->failed = bk.failed;
 		memcpy(s->fail_msg, bk.fail_msg, sizeof bk.fail_msg);

@@ -34,7 +34,8 @@
  *            range over the assumed parameters" when D lies outside every
  *            value the study evaluated and calibration could not reach it).
  * Points are evaluated in batches through the sweep engine (ema_sweep_exec:
- * every MPI rank computes, rank 0 collects and broadcasts), each point a
+ * every rank of the installed engine computes, rank 0 collects and
+ * broadcasts; serial unless the caller installed one), each point a
  * sweep point run to its detected steady state (ema_uq_model.h); a failed
  * point is recorded (count and first messages) and left out.  The
  * calibration's simplex steps are single points, so that phase runs on
@@ -76,8 +77,8 @@ typedef struct ema_uq_opts {
 } ema_uq_opts;
 
 /* Run the study on base (the configuration); writes the outputs (rank 0).
- * MPI must be initialised (every rank calls this with the same arguments;
- * started alone, the process is a singleton).
+ * Every rank of the installed work-distribution engine (ema_sweep_exec.h;
+ * by default the serial one) calls this with the same arguments.
  * Returns 0, EMA_ECONFIG (bad ranges, options), EMA_EIO, or the failure
  * of the nominal point (the study cannot proceed without it). */
 int ema_uq_run(const ema_params *base, const ema_uq_opts *o);
