@@ -223,6 +223,23 @@ void ema_params_default(ema_params *p)
 	ema_params_resolve_errata(p);
 }
 
+ema_params *ema_params_new(void)
+{
+	ema_params *p = malloc(sizeof *p);
+
+	if (!p) {
+		EMA_ERROR(EMA_ENOMEM, "a parameter set of %zu bytes", sizeof *p);
+		return NULL;
+	}
+	ema_params_default(p);
+	return p;
+}
+
+void ema_params_free(ema_params *p)
+{
+	free(p);
+}
+
 /* ---- formatting ----------------------------------------------------- */
 
 void ema_fmt_number(char *buf, size_t n, double v)

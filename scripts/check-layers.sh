@@ -30,6 +30,7 @@ declare -A owner=(
 	[ema_run.h]=validation/run [ema_case_results.h]=validation/run
 	[ema_results.h]=validation/output [ema_record.h]=validation/spectral
 	[ema_compare.h]=validation/compare [emaref.h]=validation/cli
+	[ema_export.h]=common [ema_dop853.h]=solvers
 )
 fail=0 n=0
 err=$(mktemp); pub=$(mktemp -d); trap 'rm -rf "$err" "$pub"' EXIT

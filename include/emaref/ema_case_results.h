@@ -9,8 +9,13 @@
 #ifndef EMA_CASE_RESULTS_H
 #define EMA_CASE_RESULTS_H
 
+#include "ema_export.h"
 #include "ema_run.h"
 #include "ema_spec.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Spectral analysis settings, recorded in every output. */
 typedef struct ema_fft_opts {
@@ -22,17 +27,17 @@ typedef struct ema_fft_opts {
 /* The peak-search half-width used: o->delta, widened to half the
  * frequency resolution when the record is too short for it (recorded in
  * every output as delta_hz_used). */
-double ema_fft_delta(const ema_case *c, const ema_fft_opts *o);
+EMAREF_API double ema_fft_delta(const ema_case *c, const ema_fft_opts *o);
 
 /* FFT-peak harmonics P[ch][h] and their bin frequencies (f may be NULL)
  * of the samples in [o->t_start, t_end), around h f_b.  EMA_ECONFIG when
  * fewer than two samples lie there. */
-int ema_case_fft(const ema_case *c, const ema_fft_opts *o,
-		 double P[EMA_NDOF][EMA_NHARM], double f[EMA_NDOF][EMA_NHARM]);
+EMAREF_API int ema_case_fft(const ema_case *c, const ema_fft_opts *o,
+			    double P[EMA_NDOF][EMA_NHARM], double f[EMA_NDOF][EMA_NHARM]);
 
 /* RMS of each acceleration channel over the samples in [t_start, t_end)
  * (all samples when none lies there). */
-void ema_case_rms(const ema_case *c, double t_start, double rms[EMA_NDOF]);
+EMAREF_API void ema_case_rms(const ema_case *c, double t_start, double rms[EMA_NDOF]);
 
 /* The results of a case that run.json reports beside the case itself. */
 typedef struct ema_case_results {
@@ -46,7 +51,11 @@ typedef struct ema_case_results {
 } ema_case_results;
 
 /* Fill r for case c with the settings o (r->fft = *o). */
-void ema_case_results_compute(const ema_case *c, const ema_fft_opts *o,
-			      ema_case_results *r);
+EMAREF_API void ema_case_results_compute(const ema_case *c, const ema_fft_opts *o,
+					 ema_case_results *r);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -51,9 +51,14 @@
 #ifndef EMA_COMPARE_H
 #define EMA_COMPARE_H
 
+#include "ema_export.h"
 #include <stddef.h>
 
 #include <jansson.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 enum ema_cmp_quantity {
 	EMA_CMP_AUTO = 0,	/* from the candidate: a CSV with a t column,
@@ -63,9 +68,9 @@ enum ema_cmp_quantity {
 	EMA_CMP_HARMONICS,
 	EMA_CMP_FC
 };
-const char *ema_cmp_quantity_name(enum ema_cmp_quantity q);
+EMAREF_API const char *ema_cmp_quantity_name(enum ema_cmp_quantity q);
 /* 0 or EMA_ECONFIG for an unknown name. */
-int ema_cmp_quantity_parse(const char *s, enum ema_cmp_quantity *q);
+EMAREF_API int ema_cmp_quantity_parse(const char *s, enum ema_cmp_quantity *q);
 
 typedef struct ema_cmp_opts {
 	enum ema_cmp_quantity quantity;
@@ -75,7 +80,7 @@ typedef struct ema_cmp_opts {
 	double scd_ratio;	/* <= 0: RMS (samples, harmonics), 1 (FC) */
 	const char *ref_case;	/* case of a results.json ("normal") */
 } ema_cmp_opts;
-void ema_cmp_opts_default(ema_cmp_opts *o);
+EMAREF_API void ema_cmp_opts_default(ema_cmp_opts *o);
 
 #define EMA_CMP_DIGITS_MAX 17.0
 /* Fewest sample rows a samples candidate may have. */
@@ -110,8 +115,8 @@ typedef struct ema_cmp_result {
 /* Compare candidate cand with reference ref (file or directory).
  * Returns 0 (the comparison was made; see res->all_pass) or an error
  * (nothing allocated). */
-int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
-		ema_cmp_result **res);
+EMAREF_API int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
+			   ema_cmp_result **res);
 /* One reference, many candidates (a regression suite, a fuzzer): the
  * reference is read once by ema_cmp_ref_open() (its JSON now, its samples
  * on the first samples comparison) and each ema_cmp_run_ref() compares one
@@ -119,15 +124,19 @@ int ema_cmp_run(const char *ref, const char *cand, const ema_cmp_opts *o,
  * results.json is chosen at open (o->ref_case); the other options are
  * those of each run.  ema_cmp_ref_close(NULL) is a no-op. */
 typedef struct cmp_ref ema_cmp_ref;
-int ema_cmp_ref_open(const char *ref, const ema_cmp_opts *o, ema_cmp_ref **r);
-int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
-		    ema_cmp_result **res);
-void ema_cmp_ref_close(ema_cmp_ref *r);
-void ema_cmp_free(ema_cmp_result *r);
+EMAREF_API int ema_cmp_ref_open(const char *ref, const ema_cmp_opts *o, ema_cmp_ref **r);
+EMAREF_API int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
+			       ema_cmp_result **res);
+EMAREF_API void ema_cmp_ref_close(ema_cmp_ref *r);
+EMAREF_API void ema_cmp_free(ema_cmp_result *r);
 
 /* The result as JSON (schema emaref-compare/1). */
-json_t *ema_cmp_json(const ema_cmp_result *r);
+EMAREF_API json_t *ema_cmp_json(const ema_cmp_result *r);
 
 #define EMA_COMPARE_SCHEMA "emaref-compare/1"
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,7 +10,12 @@
 #ifndef EMA_ERROR_H
 #define EMA_ERROR_H
 
+#include "ema_export.h"
 #include <stdarg.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 enum ema_status {
 	EMA_OK = 0,
@@ -27,26 +32,30 @@ enum ema_status {
 };
 
 /* Name of a status, never NULL. */
-const char *ema_strerror(int status);
+EMAREF_API const char *ema_strerror(int status);
 
 /* Record status, the detecting file and line and a printf-style message;
  * returns status so that callers can write `return EMA_ERROR(...)`. */
-int ema_error_set(int status, const char *file, int line, const char *fmt, ...)
+EMAREF_API int ema_error_set(int status, const char *file, int line, const char *fmt, ...)
 	__attribute__((format(printf, 4, 5)));
-int ema_error_vset(int status, const char *file, int line, const char *fmt,
-		   va_list ap);
+EMAREF_API int ema_error_vset(int status, const char *file, int line, const char *fmt,
+			      va_list ap);
 #define EMA_ERROR(status, ...) \
 	ema_error_set((status), __FILE__, __LINE__, __VA_ARGS__)
 
 /* The last recorded message ("" if none), its status, and where it was set. */
-const char *ema_error_message(void);
-int ema_error_status(void);
-const char *ema_error_where(void);
-void ema_error_clear(void);
+EMAREF_API const char *ema_error_message(void);
+EMAREF_API int ema_error_status(void);
+EMAREF_API const char *ema_error_where(void);
+EMAREF_API void ema_error_clear(void);
 
 /* Process exit code for a status: 0 success, 1 the computation failed
  * (divergence, step-size underflow, no convergence, out of tolerance),
  * 2 usage, configuration or input error. */
-int ema_exit_code(int status);
+EMAREF_API int ema_exit_code(int status);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

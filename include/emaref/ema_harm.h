@@ -32,7 +32,12 @@
 #ifndef EMA_HARM_H
 #define EMA_HARM_H
 
+#include "ema_export.h"
 #include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Default number of Gauss-Legendre nodes per interval. */
 #define EMA_HARM_NODES 8
@@ -43,8 +48,8 @@
  * t_e = t_a + K T_b (never beyond t_end).  Returns 0 or EMA_ECONFIG when
  * T_b <= 0, t_end <= t_settle or not even one period fits (the message
  * gives the numbers). */
-int ema_harm_window(double t_settle, double t_end, double T_b, int *K,
-		    double *t_a, double *t_e);
+EMAREF_API int ema_harm_window(double t_settle, double t_end, double T_b, int *K,
+			       double *t_a, double *t_e);
 
 typedef struct ema_harm ema_harm;
 
@@ -52,36 +57,40 @@ typedef struct ema_harm ema_harm;
  * [t_a, t_a + K / f_b]; nodes Gauss-Legendre points per interval (0 =
  * EMA_HARM_NODES).  Returns 0, EMA_ECONFIG (nchan = 0, nharm < 1,
  * f_b <= 0, K < 1, nodes < 0 or > 64) or EMA_ENOMEM. */
-int ema_harm_alloc(ema_harm **h, size_t nchan, int nharm, double f_b,
-		   double t_a, int K, int nodes);
-void ema_harm_free(ema_harm *h);
+EMAREF_API int ema_harm_alloc(ema_harm **h, size_t nchan, int nharm, double f_b,
+			      double t_a, int K, int nodes);
+EMAREF_API void ema_harm_free(ema_harm *h);
 /* Forget what was accumulated (same window). */
-void ema_harm_reset(ema_harm *h);
+EMAREF_API void ema_harm_reset(ema_harm *h);
 
 /* The window [*t_a, *t_e]. */
-void ema_harm_get_window(const ema_harm *h, double *t_a, double *t_e);
+EMAREF_API void ema_harm_get_window(const ema_harm *h, double *t_a, double *t_e);
 
 /* Integrate over [t0, t1] intersected with the window.  eval(ctx, t, out)
  * writes the nchan channel values at t and returns 0 or a negative
  * ema_status, which is returned unchanged.  Returns EMA_ECONFIG when
  * t1 < t0 or either is not finite, EMA_EINPUT when eval gives a
  * non-finite value (the message names channel and time). */
-int ema_harm_add(ema_harm *h, double t0, double t1,
-		 int (*eval)(void *ctx, double t, double *out), void *ctx);
+EMAREF_API int ema_harm_add(ema_harm *h, double t0, double t1,
+			    int (*eval)(void *ctx, double t, double *out), void *ctx);
 
 /* Length of the window covered so far by ema_harm_add (seconds). */
-double ema_harm_covered(const ema_harm *h);
+EMAREF_API double ema_harm_covered(const ema_harm *h);
 /* 0 when the covered length equals K T_b to 64 DBL_EPSILON (t_e + |t_a|),
  * else EMA_ECONFIG with both lengths in the message: call it before
  * reading results to catch a driver that skipped part of the window. */
-int ema_harm_check(const ema_harm *h);
+EMAREF_API int ema_harm_check(const ema_harm *h);
 
 /* The complex coefficient c_h (h = 0 .. nharm) of channel chan;
  * returns 0 or EMA_ECONFIG for an index out of range. */
-int ema_harm_coeff(const ema_harm *h, size_t chan, int harm, double *re,
-		   double *im);
+EMAREF_API int ema_harm_coeff(const ema_harm *h, size_t chan, int harm, double *re,
+			      double *im);
 /* P_h = |c_h| and the phase arg c_h in (-pi, pi] (phase may be NULL). */
-int ema_harm_amplitude(const ema_harm *h, size_t chan, int harm,
-		       double *amp, double *phase);
+EMAREF_API int ema_harm_amplitude(const ema_harm *h, size_t chan, int harm,
+				  double *amp, double *phase);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,8 +12,13 @@
 #ifndef EMA_MODEL_H
 #define EMA_MODEL_H
 
+#include "ema_export.h"
 #include "ema_params.h"
 #include "ema_system.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define EMA_NDOF 8
 #define EMA_NSTATE 16
@@ -21,20 +26,20 @@
 enum { EMA_XS, EMA_XN, EMA_YS, EMA_YN, EMA_ZS, EMA_ZN, EMA_THS, EMA_THM };
 
 /* Channel names in the order of q: "x_s", ..., "theta_m". */
-extern const char *const ema_channel_names[EMA_NDOF];
+EMAREF_API extern const char *const ema_channel_names[EMA_NDOF];
 
 /* Event kinds of §7. */
 enum ema_event_kind {
 	EMA_EV_ENTER, EMA_EV_LEAVE, EMA_EV_SPALL_IN, EMA_EV_IMPACT,
 	EMA_EV_IMPACT_END, EMA_EV_SPALL_OUT, EMA_EV_NKIND
 };
-const char *ema_event_name(enum ema_event_kind k);
+EMAREF_API const char *ema_event_name(enum ema_event_kind k);
 
 /* Smallest event time strictly greater than t (§7; spall events only when
  * fault is spall), with its kind in *kind (may be NULL).  A pure function
  * of (d, fault, t); shared by every implementation of the model. */
-double ema_event_next(const ema_derived *d, enum ema_fault fault, double t,
-		      enum ema_event_kind *kind);
+EMAREF_API double ema_event_next(const ema_derived *d, enum ema_fault fault, double t,
+				 enum ema_event_kind *kind);
 
 /* Ball set of a segment: loaded balls s = psi + i theta, i = 0..M-1, with
  * psi = omega_bs (t - t_ref) + psi_ref; the spall ball (index, -1 none) and
@@ -45,8 +50,8 @@ typedef struct ema_ballset {
 	int spall_ball;		/* index i of the ball over the spall, or -1 */
 	int impact;		/* 1 while an impact force acts */
 } ema_ballset;
-void ema_ballset_at(const ema_derived *d, enum ema_fault fault, double t,
-		    ema_ballset *bs);
+EMAREF_API void ema_ballset_at(const ema_derived *d, enum ema_fault fault, double t,
+			       ema_ballset *bs);
 
 /* Ball force totals (§5-§6) for a configuration. */
 typedef struct ema_forces {
@@ -55,36 +60,36 @@ typedef struct ema_forces {
 
 typedef struct ema_model ema_model;
 
-int ema_model_create(ema_model **m, const ema_params *p);
+EMAREF_API int ema_model_create(ema_model **m, const ema_params *p);
 /* The same for a parameter set already derived: p and d must come from
  * ema_params_derive(p, d) (not repeated here). */
-int ema_model_create_derived(ema_model **m, const ema_params *p,
-			     const ema_derived *d);
-void ema_model_free(ema_model *m);
-const ema_params *ema_model_params(const ema_model *m);
-const ema_derived *ema_model_derived(const ema_model *m);
+EMAREF_API int ema_model_create_derived(ema_model **m, const ema_params *p,
+					const ema_derived *d);
+EMAREF_API void ema_model_free(ema_model *m);
+EMAREF_API const ema_params *ema_model_params(const ema_model *m);
+EMAREF_API const ema_derived *ema_model_derived(const ema_model *m);
 
 /* The model as an ODE system (events, segments, physical-range check). */
-const ema_system *ema_model_system(ema_model *m);
+EMAREF_API const ema_system *ema_model_system(ema_model *m);
 
 /* Fix the ball set for [t0, t1] (mid point rule); NAN, NAN: decide from t
  * at every evaluation (the paper's fixed-step setup). */
-int ema_model_segment(ema_model *m, double t0, double t1);
+EMAREF_API int ema_model_segment(ema_model *m, double t0, double t1);
 
 /* dy/dt for the current segment. */
-int ema_model_rhs(ema_model *m, double t, const double *y, double *dydt);
+EMAREF_API int ema_model_rhs(ema_model *m, double t, const double *y, double *dydt);
 
 /* Ball force totals at (t, q) for the current segment, fault included. */
-int ema_model_forces(ema_model *m, double t, const double *q, ema_forces *f);
+EMAREF_API int ema_model_forces(ema_model *m, double t, const double *q, ema_forces *f);
 
 /* df/dy (16 x 16, row-major) analytically, for the current segment. */
-int ema_model_jacobian(ema_model *m, double t, const double *y, double *J);
+EMAREF_API int ema_model_jacobian(ema_model *m, double t, const double *y, double *J);
 
 /* Initial state of §9 (equilibrium by Newton or rest, per params). */
-int ema_model_initial(ema_model *m, double *y0);
+EMAREF_API int ema_model_initial(ema_model *m, double *y0);
 /* Equilibrium residual of the last ema_model_initial(): force rows (N) and
  * torque row (N m), max norms. */
-void ema_model_residual(const ema_model *m, double *force, double *torque);
+EMAREF_API void ema_model_residual(const ema_model *m, double *force, double *torque);
 
 /* Switching functions of the current segment (§7: where the ball over
  * the spall loses or regains contact its force is only C^1): g[0], g[1]
@@ -92,14 +97,14 @@ void ema_model_residual(const ema_model *m, double *force, double *torque);
  * before the clip at 0 (delta_p when no ball is over the spall).  Other
  * balls keep contact in the paper case; their losses are not located. */
 #define EMA_NSWITCH 2
-int ema_model_switches(ema_model *m, double t, const double *y, double *g);
+EMAREF_API int ema_model_switches(ema_model *m, double t, const double *y, double *g);
 
 /* Physical range of §12: EMA_EDIVERGE naming the quantity, else 0. */
-int ema_model_check(ema_model *m, double t, const double *y);
+EMAREF_API int ema_model_check(ema_model *m, double t, const double *y);
 
 /* Absolute positions and velocities at t from the co-moving state. */
-void ema_model_absolute(const ema_model *m, double t, const double *y,
-			double *q_abs, double *v_abs);
+EMAREF_API void ema_model_absolute(const ema_model *m, double t, const double *y,
+				   double *q_abs, double *v_abs);
 
 /* Tolerance scales per state component: atol_i = atol_scale * rtol *
  * scale_i.  Each coordinate is scaled by its own physical magnitude (its
@@ -107,13 +112,17 @@ void ema_model_absolute(const ema_model *m, double t, const double *y,
  * jump of one ball entering or leaving; angles by the coupling torsion);
  * velocities by those times sqrt(k_lin/m_n).  See set_scales() in
  * ema_model.c for the numbers and why. */
-void ema_model_scales(const ema_model *m, double *scale);
+EMAREF_API void ema_model_scales(const ema_model *m, double *scale);
 
 /* The contact deformation delta(d) of §5 for a deformation projection d,
  * in the cancellation-free form (may be negative: no contact). */
-double ema_model_delta(const ema_model *m, double d);
+EMAREF_API double ema_model_delta(const ema_model *m, double d);
 
 /* Counter of ball-force evaluations (balls x calls), for benchmarks. */
-unsigned long ema_model_ball_evals(const ema_model *m);
+EMAREF_API unsigned long ema_model_ball_evals(const ema_model *m);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

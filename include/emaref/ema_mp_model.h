@@ -51,10 +51,15 @@
 #ifndef EMA_MP_MODEL_H
 #define EMA_MP_MODEL_H
 
+#include "ema_export.h"
 #include <mpfr.h>
 
 #include "ema_params.h"
 #include "ema_mp_system.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define EMA_MP_NDOF 8
 #define EMA_MP_NSTATE 16
@@ -63,9 +68,9 @@ enum ema_mp_paramset {
 	EMA_MP_PARAMS_BINARY64,	/* the double code's values, mpfr_set_d */
 	EMA_MP_PARAMS_DECIMAL	/* decimal texts, derived quantities in MPFR */
 };
-const char *ema_mp_paramset_name(enum ema_mp_paramset s);	/* "binary64", "decimal" */
+EMAREF_API const char *ema_mp_paramset_name(enum ema_mp_paramset s);	/* "binary64", "decimal" */
 /* "binary64" or "decimal" into *s: 0, or EMA_ECONFIG. */
-int ema_mp_paramset_parse(const char *name, enum ema_mp_paramset *s);
+EMAREF_API int ema_mp_paramset_parse(const char *name, enum ema_mp_paramset *s);
 
 /* The ball set of a segment, decided in MPFR at the segment's mid point:
  * loaded balls j = j_lo .. j_lo + M - 1 (s_j = omega_bs t + j theta), the
@@ -84,20 +89,20 @@ typedef struct ema_mp_model ema_mp_model;
  * ema_params_derive) in the representation set.  Returns 0, EMA_ECONFIG
  * (precision out of range, a degenerate Hertz contact of the decimal set)
  * or EMA_ENOMEM. */
-int ema_mp_model_create(ema_mp_model **m, const ema_params *p,
-			const ema_derived *d, mpfr_prec_t prec,
-			enum ema_mp_paramset set);
-void ema_mp_model_free(ema_mp_model *m);
-mpfr_prec_t ema_mp_model_prec(const ema_mp_model *m);
-enum ema_mp_paramset ema_mp_model_paramset(const ema_mp_model *m);
-const ema_params *ema_mp_model_params(const ema_mp_model *m);
-const ema_derived *ema_mp_model_derived(const ema_mp_model *m);
+EMAREF_API int ema_mp_model_create(ema_mp_model **m, const ema_params *p,
+				   const ema_derived *d, mpfr_prec_t prec,
+				   enum ema_mp_paramset set);
+EMAREF_API void ema_mp_model_free(ema_mp_model *m);
+EMAREF_API mpfr_prec_t ema_mp_model_prec(const ema_mp_model *m);
+EMAREF_API enum ema_mp_paramset ema_mp_model_paramset(const ema_mp_model *m);
+EMAREF_API const ema_params *ema_mp_model_params(const ema_mp_model *m);
+EMAREF_API const ema_derived *ema_mp_model_derived(const ema_mp_model *m);
 
 /* The model's MPFR value (at its precision) of a derived quantity (a key
  * of ema_derived_key: "k_n", "T_b", "ph_leave", ...) or of a primary
  * parameter ("geometry.contact_angle"; auto entries resolved) into v.
  * Returns 0, or EMA_ECONFIG for an unknown name. */
-int ema_mp_model_value(const ema_mp_model *m, const char *name, mpfr_ptr v);
+EMAREF_API int ema_mp_model_value(const ema_mp_model *m, const char *name, mpfr_ptr v);
 
 /* Complete elliptic integrals of parameter mm in [0, 1) at the precision
  * of K (E the same): K = pi / (2 AGM(1, sqrt(1 - m))) (mpfr_agm), and
@@ -105,7 +110,7 @@ int ema_mp_model_value(const ema_mp_model *m, const char *name, mpfr_ptr v);
  * b_0 = sqrt(1 - m), c_0 = sqrt(m), c_(n+1) = (a_n - b_n)/2 = c_n^2 /
  * (4 a_(n+1)) (Abramowitz & Stegun 17.6.3-17.6.4; DLMF 19.8.6).  Returns
  * 0, or EMA_ECONFIG for m outside [0, 1). */
-int ema_mp_ellint_KE(mpfr_ptr K, mpfr_ptr E, mpfr_srcptr mm);
+EMAREF_API int ema_mp_ellint_KE(mpfr_ptr K, mpfr_ptr E, mpfr_srcptr mm);
 
 /* Hertz constant of §3.1 (both contacts in series) in MPFR at the
  * precision of k_n, from d_b, d_s, alpha, f_s, f_n, E, nu: the elliptic
@@ -113,27 +118,27 @@ int ema_mp_ellint_KE(mpfr_ptr K, mpfr_ptr E, mpfr_srcptr mm);
  * adjacent numbers at p + 32 bits (the residual rises from -F to 1 - F),
  * m = 8F/3 when the root lies below (series).  Returns 0 or EMA_ECONFIG
  * (degenerate contact). */
-int ema_mp_hertz_constant(mpfr_ptr k_n, mpfr_srcptr d_b, mpfr_srcptr d_s,
-			  mpfr_srcptr alpha, mpfr_srcptr f_s, mpfr_srcptr f_n,
-			  mpfr_srcptr E, mpfr_srcptr nu);
+EMAREF_API int ema_mp_hertz_constant(mpfr_ptr k_n, mpfr_srcptr d_b, mpfr_srcptr d_s,
+				     mpfr_srcptr alpha, mpfr_srcptr f_s, mpfr_srcptr f_n,
+				     mpfr_srcptr E, mpfr_srcptr nu);
 
 /* The model as an MPFR ODE system (rhs, segment, next_event, switches). */
-const ema_mp_system *ema_mp_model_system(ema_mp_model *m);
+EMAREF_API const ema_mp_system *ema_mp_model_system(ema_mp_model *m);
 
 /* Fix the ball set for [t0, t1] from its mid point (t0 if t1 is +Inf). */
-int ema_mp_model_segment(ema_mp_model *m, mpfr_srcptr t0, mpfr_srcptr t1);
+EMAREF_API int ema_mp_model_segment(ema_mp_model *m, mpfr_srcptr t0, mpfr_srcptr t1);
 /* The current segment's ball set. */
-void ema_mp_model_ballset(const ema_mp_model *m, ema_mp_ballset *bs);
+EMAREF_API void ema_mp_model_ballset(const ema_mp_model *m, ema_mp_ballset *bs);
 
 /* Smallest event time strictly greater than t (§7, computed in MPFR from
  * the phases' definitions: s_j = 0, Phi, s_f -+ Delta_f/2, s_f and the
  * crossing time + t_f), its kind (enum ema_event_kind, may be NULL). */
-int ema_mp_model_next_event(ema_mp_model *m, mpfr_srcptr t, mpfr_ptr t_next,
-			    int *kind);
+EMAREF_API int ema_mp_model_next_event(ema_mp_model *m, mpfr_srcptr t, mpfr_ptr t_next,
+				       int *kind);
 
 /* dy/dt (16 values) at (t, y) for the current segment. */
-int ema_mp_model_rhs(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
-		     mpfr_ptr dydt);
+EMAREF_API int ema_mp_model_rhs(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
+				mpfr_ptr dydt);
 
 /* Switching functions of the current segment (§7: where a ball loses or
  * regains contact the force is only C^1), EMA_MP_NSWITCH values in m (the
@@ -144,30 +149,34 @@ int ema_mp_model_rhs(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
  *               balls (continuous; its zeros are contact losses too).
  * Also the system's switches() callback (nswitch = EMA_MP_NSWITCH). */
 #define EMA_MP_NSWITCH 4
-int ema_mp_model_switches(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
-			  mpfr_ptr g);
+EMAREF_API int ema_mp_model_switches(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
+				     mpfr_ptr g);
 
 /* Ball force totals (F_nx, F_ny, F_nz) at (t, q) for the current
  * segment, spall release and impact included (§5, §6). */
-int ema_mp_model_forces(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr q,
-			mpfr_ptr F3);
+EMAREF_API int ema_mp_model_forces(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr q,
+				   mpfr_ptr F3);
 
 /* Initial state of §9 (y0, 16 values): the static equilibrium by Newton
  * in MPFR with the ball set of the first segment after t = 0 (set here),
  * or rest, per p->initial.  Returns 0 or EMA_ENOCONV. */
-int ema_mp_model_initial(ema_mp_model *m, mpfr_ptr y0);
+EMAREF_API int ema_mp_model_initial(ema_mp_model *m, mpfr_ptr y0);
 /* Equilibrium residual of the last ema_mp_model_initial(): max norms of
  * the force rows (N) and the torque row (N m), and Newton iterations. */
-void ema_mp_model_residual(const ema_mp_model *m, double *force,
-			   double *torque, int *iters);
+EMAREF_API void ema_mp_model_residual(const ema_mp_model *m, double *force,
+				      double *torque, int *iters);
 
 /* Physical range of §12: EMA_EDIVERGE naming the quantity, else 0. */
-int ema_mp_model_check(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y);
+EMAREF_API int ema_mp_model_check(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y);
 
 /* Tolerance scales per state component, the rule of the double model
  * (ema_tol_scales of ema_scales.h): after a successful
  * ema_mp_model_initial() from this model's equilibrium, before it (or
  * with an initial state at rest) the uniform delta_p scales. */
-void ema_mp_model_scales(const ema_mp_model *m, double *scale);
+EMAREF_API void ema_mp_model_scales(const ema_mp_model *m, double *scale);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -20,11 +20,16 @@
 #ifndef EMA_MP_ODE_H
 #define EMA_MP_ODE_H
 
+#include "ema_export.h"
 #include <stddef.h>
 #include <mpfr.h>
 
 #include "ema_mp_system.h"
 #include "ema_ode.h"		/* ema_tol, ema_stats, ema_quad_nodes */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct ema_mp_stepper_type {
 	const char *name;
@@ -68,7 +73,7 @@ typedef struct ema_mp_step_view {
 } ema_mp_step_view;
 
 /* y(t) at t in [v->t0, v->t1] from the step's dense output. */
-int ema_mp_step_eval(const ema_mp_step_view *v, mpfr_srcptr t, mpfr_ptr y);
+EMAREF_API int ema_mp_step_eval(const ema_mp_step_view *v, mpfr_srcptr t, mpfr_ptr y);
 
 typedef struct ema_mp_drive_opts {
 	mpfr_srcptr t0, t1;	/* integrate over [t0, t1] (t1 > t0) */
@@ -123,13 +128,17 @@ typedef struct ema_mp_drive_opts {
  * Returns 0, EMA_ECONFIG (bad interval or options), EMA_ESTEP (step
  * underflow), EMA_EMAXSTEP, EMA_EDIVERGE (a non-finite value), or a
  * callback's status.  st is zeroed first. */
-int ema_mp_drive(const ema_mp_stepper_type *type, const ema_mp_system *sys,
-		 const ema_tol *tol, const ema_mp_drive_opts *o, mpfr_ptr y,
-		 ema_stats *st);
+EMAREF_API int ema_mp_drive(const ema_mp_stepper_type *type, const ema_mp_system *sys,
+			    const ema_tol *tol, const ema_mp_drive_opts *o, mpfr_ptr y,
+			    ema_stats *st);
 
 /* Look up an MPFR stepper by name ("mpfr-gbs"); NULL if unknown. */
-const ema_mp_stepper_type *ema_mp_stepper_lookup(const char *name);
+EMAREF_API const ema_mp_stepper_type *ema_mp_stepper_lookup(const char *name);
 /* NULL-terminated list of the registered MPFR steppers. */
-extern const ema_mp_stepper_type *const ema_mp_steppers[];
+EMAREF_API extern const ema_mp_stepper_type *const ema_mp_steppers[];
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

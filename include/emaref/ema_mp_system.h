@@ -15,10 +15,15 @@
 #ifndef EMA_MP_SYSTEM_H
 #define EMA_MP_SYSTEM_H
 
+#include "ema_export.h"
 #include <stddef.h>
 #include <mpfr.h>
 
 #include "ema_system.h"		/* EMA_MAX_SWITCHES */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* A system y' = f(t, y) in MPFR.  All callbacks return 0 or a negative
  * ema_status (the error recorded). */
@@ -46,7 +51,11 @@ typedef struct ema_mp_system {
 
 /* n values at prec bits, all +0 (NULL on failure); free them (NULL
  * accepted). */
-mpfr_ptr ema_mp_vec_new(size_t n, mpfr_prec_t prec);
-void ema_mp_vec_free(mpfr_ptr v, size_t n);
+EMAREF_API mpfr_ptr ema_mp_vec_new(size_t n, mpfr_prec_t prec);
+EMAREF_API void ema_mp_vec_free(mpfr_ptr v, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

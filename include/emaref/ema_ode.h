@@ -25,9 +25,14 @@
 #ifndef EMA_ODE_H
 #define EMA_ODE_H
 
+#include "ema_export.h"
 #include <stddef.h>
 
 #include "ema_system.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Work counters, one record for every integrator, double and MPFR
  * (ema_mp_ode.h).  Every stepper and driver fills those that apply to it
@@ -56,7 +61,7 @@ typedef struct ema_stats {
 
 /* s += p for the statistics of two pieces of one run (counts summed,
  * extremes and the mean column combined). */
-void ema_stats_add(ema_stats *s, const ema_stats *p);
+EMAREF_API void ema_stats_add(ema_stats *s, const ema_stats *p);
 
 /* Tolerances: error_i is scaled by atol[i] + rtol * max(|y_i|, |ynew_i|).
  * The same record serves the MPFR integrators. */
@@ -80,8 +85,8 @@ typedef struct ema_quad_nodes {
 } ema_quad_nodes;
 
 /* Weighted RMS norm of err against the scale built from y0 and y1. */
-double ema_err_norm(size_t n, const double *err, const double *y0,
-		    const double *y1, const ema_tol *tol);
+EMAREF_API double ema_err_norm(size_t n, const double *err, const double *y0,
+			       const double *y1, const ema_tol *tol);
 
 typedef struct ema_stepper_type {
 	const char *name;
@@ -127,11 +132,11 @@ typedef struct ema_step_view {
 /* Accept the attempt just made: T->complete (when the type has one), then
  * T->accept.  Every caller of step() that accepts an attempt goes through
  * this.  Returns complete()'s result; the attempt is accepted only on 0. */
-int ema_step_accept(const ema_stepper_type *T, void *state,
-		    const ema_system *sys, ema_stats *st);
+EMAREF_API int ema_step_accept(const ema_stepper_type *T, void *state,
+			       const ema_system *sys, ema_stats *st);
 
 /* y(t) at t in [v->t0, v->t1] from the step's dense output. */
-void ema_step_eval(const ema_step_view *v, double t, double *y);
+EMAREF_API void ema_step_eval(const ema_step_view *v, double t, double *y);
 
 typedef struct ema_drive_opts {
 	double t0, t1;
@@ -165,13 +170,17 @@ typedef struct ema_drive_opts {
  * system's check failed), EMA_ESTEP (step-size underflow), EMA_EMAXSTEP,
  * or an error from a callback; the message names time and quantity.
  * st is zeroed first. */
-int ema_drive(const ema_stepper_type *type, const ema_system *sys,
-	      const ema_tol *tol, const ema_drive_opts *o, double *y,
-	      ema_stats *st);
+EMAREF_API int ema_drive(const ema_stepper_type *type, const ema_system *sys,
+			 const ema_tol *tol, const ema_drive_opts *o, double *y,
+			 ema_stats *st);
 
 /* Look up a stepper by name ("rk45", "radau5", ...); NULL if unknown. */
-const ema_stepper_type *ema_stepper_lookup(const char *name);
+EMAREF_API const ema_stepper_type *ema_stepper_lookup(const char *name);
 /* NULL-terminated list of the registered steppers. */
-extern const ema_stepper_type *const ema_steppers[];
+EMAREF_API extern const ema_stepper_type *const ema_steppers[];
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -19,7 +19,12 @@
 #ifndef EMA_PARAMS_H
 #define EMA_PARAMS_H
 
+#include "ema_export.h"
 #include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Capacity of the per-entry arrays of ema_params (the table has fewer). */
 #define EMA_PARAM_MAX 64
@@ -39,7 +44,7 @@ enum ema_provenance {
 	EMA_PROV_DERIVED,	/* computed by a formula of §3 */
 	EMA_PROV_USER		/* set by the user (file or --set) */
 };
-const char *ema_provenance_name(enum ema_provenance p);	/* "paper", ... */
+EMAREF_API const char *ema_provenance_name(enum ema_provenance p);	/* "paper", ... */
 
 enum ema_profile { EMA_PROFILE_LITERAL, EMA_PROFILE_PAPER, EMA_PROFILE_CONSISTENT };
 enum ema_fault { EMA_FAULT_NONE, EMA_FAULT_SPALL };
@@ -149,83 +154,88 @@ enum ema_param_kind {
 
 /* Number of entries and entry i of the parameter table (INI order);
  * NULL when i is out of range. */
-size_t ema_param_count(void);
-const ema_param_desc *ema_param_get(size_t i);
+EMAREF_API size_t ema_param_count(void);
+EMAREF_API const ema_param_desc *ema_param_get(size_t i);
 /* Index of "section.key", or -1. */
-int ema_param_index(const char *name);
+EMAREF_API int ema_param_index(const char *name);
 /* Kind, and the allowed range as text ("(0, inf) m", "one of none, spall")
  * of entry i. */
-enum ema_param_kind ema_param_kind(size_t i);
-int ema_param_range(size_t i, char *buf, size_t n);
+EMAREF_API enum ema_param_kind ema_param_kind(size_t i);
+EMAREF_API int ema_param_range(size_t i, char *buf, size_t n);
 /* "file:line: " (or "--set: ") where entry i was last set, "" for a
  * default; returns the length as snprintf. */
-int ema_param_where(const ema_params *p, size_t i, char *buf, size_t n);
+EMAREF_API int ema_param_where(const ema_params *p, size_t i, char *buf, size_t n);
 /* Provenance of entry i in p. */
-enum ema_provenance ema_param_provenance(const ema_params *p, size_t i);
+EMAREF_API enum ema_provenance ema_param_provenance(const ema_params *p, size_t i);
 /* Value of entry i of p as text ("paper", "0.003175", "auto", ...; numbers
  * in the shortest form that reads back exactly).  0, or EMA_ECONFIG if i is
  * out of range or buf too small. */
-int ema_param_format(const ema_params *p, size_t i, char *buf, size_t n);
+EMAREF_API int ema_param_format(const ema_params *p, size_t i, char *buf, size_t n);
 /* v in the shortest form that reads back exactly, without an exponent
  * for up to 6 integer digits ("180", "0.003175", "1e+08", "inf"). */
-void ema_fmt_number(char *buf, size_t n, double v);
+EMAREF_API void ema_fmt_number(char *buf, size_t n, double v);
 /* Numeric value of entry i (NAN for text values; for an auto entry the
  * value resolved by the last ema_params_derive(), NAN before). */
-double ema_param_value(const ema_params *p, size_t i);
+EMAREF_API double ema_param_value(const ema_params *p, size_t i);
 
 /* The defaults of MODEL_SPEC §2: profile paper, fault none. */
-void ema_params_default(ema_params *p);
+EMAREF_API void ema_params_default(ema_params *p);
+/* The same on the heap, for callers that cannot hold the struct (language
+ * bindings such as Python's ctypes): NULL when out of memory (EMA_ENOMEM
+ * recorded).  ema_params_free() releases it; NULL is a no-op. */
+EMAREF_API ema_params *ema_params_new(void);
+EMAREF_API void ema_params_free(ema_params *p);
 
 /* Read an INI file over p.  Unknown sections/keys and bad values are
  * errors naming file, line, key, value and range (EMA_ECONFIG); EMA_EIO if
  * the file cannot be read. */
-int ema_params_load(ema_params *p, const char *path);
+EMAREF_API int ema_params_load(ema_params *p, const char *path);
 /* Apply one "section.key=value" override (origin names it in messages,
  * e.g. "--set"). */
-int ema_params_set(ema_params *p, const char *assignment, const char *origin);
+EMAREF_API int ema_params_set(ema_params *p, const char *assignment, const char *origin);
 
 /* Set the entry named "section.key" (e.g. "solver.rtol") from its value
  * text, as a --set or INI line would; origin (e.g. "--rtol") names it in
  * messages and in ema_param_where().  p is unchanged on error. */
-int ema_params_set_key(ema_params *p, const char *name, const char *value,
-		       const char *origin);
+EMAREF_API int ema_params_set_key(ema_params *p, const char *name, const char *value,
+				  const char *origin);
 /* Set the numeric entry named "section.key" to v directly, with the range
  * check of the INI path (the message names origin, key, value and range);
  * provenance user (default provenance when v is the default).  p is
  * unchanged on error. */
-int ema_params_set_number(ema_params *p, const char *name, double v,
-			  const char *origin);
+EMAREF_API int ema_params_set_number(ema_params *p, const char *name, double v,
+				     const char *origin);
 
 /* Cross-checks (geometry consistency, spall inside the loaded arc,
  * t_f < T_b, ...) and the derived quantities.  Returns EMA_ECONFIG with a
  * message naming the keys involved. */
-int ema_params_derive(ema_params *p, ema_derived *d);
+EMAREF_API int ema_params_derive(ema_params *p, ema_derived *d);
 
 /* Hertz constant of §3.1 (both contacts in series), N/m^1.5, from the
  * geometry and material of p (ignores p->k_n).  0, or EMA_ECONFIG /
  * EMA_ENOCONV if the contact is degenerate or the root finder fails. */
-int ema_hertz_constant(const ema_params *p, double *k_n);
+EMAREF_API int ema_hertz_constant(const ema_params *p, double *k_n);
 
 /* Errata switches of a profile (§12 table, E2..E4). */
-ema_errata ema_profile_errata(enum ema_profile prof);
+EMAREF_API ema_errata ema_profile_errata(enum ema_profile prof);
 
 /* Name tables */
-const char *ema_profile_name(enum ema_profile p);
-const char *ema_fault_name(enum ema_fault f);
-const char *ema_initial_name(enum ema_initial i);
-const char *ema_erratum_name(int fixed);		/* "fixed", "printed" */
+EMAREF_API const char *ema_profile_name(enum ema_profile p);
+EMAREF_API const char *ema_fault_name(enum ema_fault f);
+EMAREF_API const char *ema_initial_name(enum ema_initial i);
+EMAREF_API const char *ema_erratum_name(int fixed);		/* "fixed", "printed" */
 
 /* Keys of ema_derived as in MODEL_SPEC §3 ("omega_s", ...), with units;
  * value of entry i of d. */
-size_t ema_derived_count(void);
-const char *ema_derived_key(size_t i);
-const char *ema_derived_unit(size_t i);
-double ema_derived_value(const ema_derived *d, size_t i);
+EMAREF_API size_t ema_derived_count(void);
+EMAREF_API const char *ema_derived_key(size_t i);
+EMAREF_API const char *ema_derived_unit(size_t i);
+EMAREF_API double ema_derived_value(const ema_derived *d, size_t i);
 /* Number of entries that are rows of the §3 table (the first ones); the
  * others are the extra fields (phi_en ... ph_spall_out). */
-size_t ema_derived_spec_count(void);
+EMAREF_API size_t ema_derived_spec_count(void);
 /* "derived", or "user" for theta, k_n, J_s, T_m0 when overridden. */
-enum ema_provenance ema_derived_provenance(const ema_params *p, size_t i);
+EMAREF_API enum ema_provenance ema_derived_provenance(const ema_params *p, size_t i);
 
 /* The whole parameter set as JSON (jansson):
  * {"parameters": {"section.key": {"value", "unit", "provenance",
@@ -235,6 +245,10 @@ enum ema_provenance ema_derived_provenance(const ema_params *p, size_t i);
  * resolved number; an infinite depth is the string "inf".  Returns a new
  * reference (json_decref it) or NULL when out of memory. */
 struct json_t;
-struct json_t *ema_params_json(const ema_params *p, const ema_derived *d);
+EMAREF_API struct json_t *ema_params_json(const ema_params *p, const ema_derived *d);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

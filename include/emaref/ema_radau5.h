@@ -36,17 +36,22 @@
 #ifndef EMA_RADAU5_H
 #define EMA_RADAU5_H
 
+#include "ema_export.h"
 #include "ema_ode.h"
 
-extern const ema_stepper_type ema_radau5_type;
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+EMAREF_API extern const ema_stepper_type ema_radau5_type;
 
 /* The tolerance the error estimate is held to: rtol itself (RADAU5's
  * 0.1 rtol^(2/3) dropped, see above), for rtol > 10 DBL_EPSILON (the step
  * rejects smaller rtol with EMA_ECONFIG). */
-double ema_radau_internal_rtol(double rtol);
+EMAREF_API double ema_radau_internal_rtol(double rtol);
 /* atol * ema_radau_internal_rtol(rtol) / rtol: the internal absolute
  * tolerance, keeping the user's ratio atol/rtol. */
-double ema_radau_internal_atol(double atol, double rtol);
+EMAREF_API double ema_radau_internal_atol(double atol, double rtol);
 
 /* The method's coefficients as computed at allocation from sqrt(6) and
  * the cube roots of 9 and 81 (exposed for the unit tests).  T^-1 A^-1 T =
@@ -62,6 +67,10 @@ typedef struct ema_radau_coef {
 	double dd[3];		/* error-estimate weights, HW II (8.19) / gamma0 */
 } ema_radau_coef;
 
-void ema_radau_coefficients(ema_radau_coef *k);
+EMAREF_API void ema_radau_coefficients(ema_radau_coef *k);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

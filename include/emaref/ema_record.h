@@ -71,7 +71,12 @@
 #ifndef EMA_RECORD_H
 #define EMA_RECORD_H
 
+#include "ema_export.h"
 #include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define EMA_RECORD_MAX_ABS 1e6			/* default max_abs */
 #define EMA_RECORD_MAX_ABS_LIMIT 1e100		/* largest max_abs accepted */
@@ -119,20 +124,24 @@ typedef struct ema_record {
 
 /* Read path with options o (NULL = defaults).  Returns 0 and *r, or
  * EMA_EIO / EMA_EINPUT / EMA_ECONFIG / EMA_ENOMEM with *r = NULL. */
-int ema_record_read(const char *path, const ema_record_opts *o,
-		    ema_record **r);
+EMAREF_API int ema_record_read(const char *path, const ema_record_opts *o,
+			       ema_record **r);
 /* The same for len bytes at buf (not necessarily NUL-terminated; may hold
  * NUL bytes, which are an error); name stands for the file in messages. */
-int ema_record_read_buffer(const char *buf, size_t len, const char *name,
-			   const ema_record_opts *o, ema_record **r);
-void ema_record_free(ema_record *r);
+EMAREF_API int ema_record_read_buffer(const char *buf, size_t len, const char *name,
+				      const ema_record_opts *o, ema_record **r);
+EMAREF_API void ema_record_free(ema_record *r);
 
 /* Samples of channel c (c < r->nchan). */
-const double *ema_record_channel(const ema_record *r, size_t c);
+EMAREF_API const double *ema_record_channel(const ema_record *r, size_t c);
 /* Index of the channel called name, or -1. */
-int ema_record_find(const ema_record *r, const char *name);
+EMAREF_API int ema_record_find(const ema_record *r, const char *name);
 /* Value of the metadata comment "# key: value" (key case-insensitive), or
  * NULL. */
-const char *ema_record_meta(const ema_record *r, const char *key);
+EMAREF_API const char *ema_record_meta(const ema_record *r, const char *key);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

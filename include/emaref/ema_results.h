@@ -7,32 +7,41 @@
 #ifndef EMA_RESULTS_H
 #define EMA_RESULTS_H
 
+#include "ema_export.h"
 #include "ema_case_results.h"
 #include "ema_run.h"
 
 #include <jansson.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define EMA_RUN_SCHEMA "emaref-run/1"
 
 /* Array of three numbers. */
-json_t *ema_json_triple(const double v[EMA_NHARM]);
+EMAREF_API json_t *ema_json_triple(const double v[EMA_NHARM]);
 
 /* The run.json document of case c with its results r (parameters with
  * provenance, profile and errata, solver and tolerances, statistics, wall
  * time, the event phases of §7, the initial state, the acceleration RMS,
  * and the exact and FFT harmonics when the run covers t_settle plus a
  * whole period). */
-json_t *ema_case_json(const ema_case *c, const ema_case_results *r);
+EMAREF_API json_t *ema_case_json(const ema_case *c, const ema_case_results *r);
 
 /* Write DIR/samples.csv (t, positions, velocities, accelerations, %.17g)
  * and DIR/run.json atomically. */
-int ema_case_write_results(const ema_case *c, const ema_case_results *r,
-			   const char *dir);
+EMAREF_API int ema_case_write_results(const ema_case *c, const ema_case_results *r,
+				      const char *dir);
 /* ema_case_results_compute() with the settings o, then
  * ema_case_write_results() (defined in run/ema_case_results.c). */
-int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir);
+EMAREF_API int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir);
 
 /* json_dump_file with 17 significant digits, atomically. */
-int ema_json_write(json_t *j, const char *path);
+EMAREF_API int ema_json_write(json_t *j, const char *path);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -9,8 +9,17 @@
 #ifndef EMA_RK45_H
 #define EMA_RK45_H
 
+#include "ema_export.h"
 #include "ema_ode.h"
 
-extern const ema_stepper_type ema_rk45_type;
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+EMAREF_API extern const ema_stepper_type ema_rk45_type;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,9 +12,14 @@
 #ifndef EMA_RUN_H
 #define EMA_RUN_H
 
+#include "ema_export.h"
 #include "ema_model.h"
 #include "ema_ode.h"
 #include "ema_params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define EMA_NHARM 3
 
@@ -29,9 +34,9 @@ typedef enum ema_harm_method {
 
 /* "dense" / "quadrature"; "none" for AUTO (a case without harmonics) or
  * an unknown value. */
-const char *ema_harm_method_name(int method);
+EMAREF_API const char *ema_harm_method_name(int method);
 /* One sentence describing the method, for run.json and reports. */
-const char *ema_harm_method_text(int method);
+EMAREF_API const char *ema_harm_method_text(int method);
 
 typedef struct ema_case_opts {
 	double t_end;		/* <= 0: params' simulation.t_end */
@@ -101,12 +106,12 @@ typedef struct ema_case {
 /* Run the case described by p (fault, method, tolerances from p).
  * Returns 0 or the failure status (also in c->status, with c->message);
  * c is usable (and must be freed) in both cases. */
-int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c);
+EMAREF_API int ema_case_run(const ema_params *p, const ema_case_opts *o, ema_case *c);
 /* The same for a parameter set already derived (p and d from
  * ema_params_derive(p, d)): the derivation is not repeated. */
-int ema_case_run_derived(const ema_params *p, const ema_derived *d,
-			 const ema_case_opts *o, ema_case *c);
-void ema_case_free(ema_case *c);
+EMAREF_API int ema_case_run_derived(const ema_params *p, const ema_derived *d,
+				    const ema_case_opts *o, ema_case *c);
+EMAREF_API void ema_case_free(ema_case *c);
 
 /* The integrator for sweeps and uncertainty studies, chosen by
  * measurement (`make bench`, scripts/bench_accuracy.c): the fastest
@@ -118,10 +123,14 @@ void ema_case_free(ema_case *c);
 /* A sweep's or a study's integrator: solver.method when a file or a
  * --set gave it, else EMA_SWEEP_METHOD (written into p->method).
  * Returns 1 when the measured default was applied, else 0. */
-int ema_sweep_method_default(ema_params *p);
+EMAREF_API int ema_sweep_method_default(ema_params *p);
 
 /* The stepper type of a method name, with fixed-step flag; NULL if the
  * method has no double-precision stepper. */
-const ema_stepper_type *ema_case_stepper(const char *method, int *fixed);
+EMAREF_API const ema_stepper_type *ema_case_stepper(const char *method, int *fixed);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -63,7 +63,12 @@
 #ifndef EMA_SPEC_H
 #define EMA_SPEC_H
 
+#include "ema_export.h"
 #include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Largest prime factor handled by GSL's mixed-radix passes; above it the
  * Bluestein path is used (GSL's own optimised radices are 2 .. 7; a generic
@@ -83,17 +88,17 @@ typedef enum ema_spec_fft {
 } ema_spec_fft;
 
 /* "rect", "hann", "flattop"; never NULL. */
-const char *ema_spec_window_name(ema_spec_window w);
+EMAREF_API const char *ema_spec_window_name(ema_spec_window w);
 /* Parse a window name ("rect"/"rectangular", "hann", "flattop"/"flat-top");
  * EMA_ECONFIG naming the accepted values otherwise. */
-int ema_spec_window_parse(const char *name, ema_spec_window *w);
+EMAREF_API int ema_spec_window_parse(const char *name, ema_spec_window *w);
 
 typedef struct ema_spec ema_spec;
 
 /* A workspace for records of length n >= 2 with window w.
  * Returns 0, EMA_ECONFIG (n < 2, unknown window) or EMA_ENOMEM. */
-int ema_spec_alloc(ema_spec **s, size_t n, ema_spec_window w,
-		   ema_spec_fft fft);
+EMAREF_API int ema_spec_alloc(ema_spec **s, size_t n, ema_spec_window w,
+			      ema_spec_fft fft);
 /* A zero-padded workspace: records of nd >= 2 samples, mean removed and
  * windowed over those nd samples (S = sum of the nd window values), then
  * padded with zeros to the transform length n >= nd; bin k is at
@@ -102,41 +107,41 @@ int ema_spec_alloc(ema_spec **s, size_t n, ema_spec_window w,
  * the unpadded spectrum is read closer to its height.  ema_spec_alloc(s, n,
  * ...) is ema_spec_alloc_padded(s, n, n, ...).  ema_spec_envelope needs
  * nd = n.  Returns as ema_spec_alloc, EMA_ECONFIG also for n < nd. */
-int ema_spec_alloc_padded(ema_spec **s, size_t nd, size_t n,
-			  ema_spec_window w, ema_spec_fft fft);
-void ema_spec_free(ema_spec *s);
+EMAREF_API int ema_spec_alloc_padded(ema_spec **s, size_t nd, size_t n,
+				     ema_spec_window w, ema_spec_fft fft);
+EMAREF_API void ema_spec_free(ema_spec *s);
 
-size_t ema_spec_length(const ema_spec *s);	/* transform length */
-size_t ema_spec_data_length(const ema_spec *s);	/* record length */
+EMAREF_API size_t ema_spec_length(const ema_spec *s);	/* transform length */
+EMAREF_API size_t ema_spec_data_length(const ema_spec *s);	/* record length */
 /* floor(n/2) + 1 amplitude bins. */
-size_t ema_spec_nbins(const ema_spec *s);
-ema_spec_window ema_spec_get_window(const ema_spec *s);
+EMAREF_API size_t ema_spec_nbins(const ema_spec *s);
+EMAREF_API ema_spec_window ema_spec_get_window(const ema_spec *s);
 /* The sum S of the window's samples. */
-double ema_spec_window_sum(const ema_spec *s);
+EMAREF_API double ema_spec_window_sum(const ema_spec *s);
 /* 1 when the Bluestein path is in use. */
-int ema_spec_uses_bluestein(const ema_spec *s);
+EMAREF_API int ema_spec_uses_bluestein(const ema_spec *s);
 
 /* One-sided amplitude spectrum of x[j * stride], j < n, into
  * amp[0 .. nbins-1] (same units as x), bin k at k f_s / n.  x is not
  * modified.  Returns 0 or EMA_EINPUT if x holds a non-finite value. */
-int ema_spec_amplitude(ema_spec *s, const double *x, size_t stride,
-		       double *amp);
+EMAREF_API int ema_spec_amplitude(ema_spec *s, const double *x, size_t stride,
+				  double *amp);
 
 /* Envelope |z_j| of x[j * stride] band-passed to lo <= f <= hi (Hz) at
  * sample rate fs, into env[0 .. n-1] (may not alias x).  lo = 0 and
  * hi >= fs/2 keep the full band.  Returns 0, EMA_ECONFIG (fs <= 0,
  * lo < 0, hi <= lo, or no bin in the band) or EMA_EINPUT (non-finite x). */
-int ema_spec_envelope(ema_spec *s, const double *x, size_t stride,
-		      double fs, double lo, double hi, double *env);
+EMAREF_API int ema_spec_envelope(ema_spec *s, const double *x, size_t stride,
+				 double fs, double lo, double hi, double *env);
 
 /* Harmonic peak (spec §10): the largest amp[k] with |k df - f| <= delta
  * (the comparison carries a slack of 4 DBL_EPSILON f_k so that a bin on
  * the boundary counts); *peak and *f_peak receive the amplitude and its
  * bin frequency.  Returns 0, or EMA_ECONFIG when no bin lies in the band
  * (delta < df/2, f beyond the last bin) or df, delta are not positive. */
-int ema_spec_harmonic_peak(const double *amp, size_t nbins, double df,
-			   double f, double delta, double *peak,
-			   double *f_peak);
+EMAREF_API int ema_spec_harmonic_peak(const double *amp, size_t nbins, double df,
+				      double f, double delta, double *peak,
+				      double *f_peak);
 
 /* Strongest bin with lo <= f_k <= hi (DC excluded).  With refine != 0 the
  * frequency is refined by fitting a parabola through the logarithms of the
@@ -145,33 +150,33 @@ int ema_spec_harmonic_peak(const double *amp, size_t nbins, double df,
  * and not applied at the spectrum's ends or to a zero neighbour).
  * *f gets the frequency, *peak (may be NULL) the bin's amplitude.
  * Returns 0 or EMA_ECONFIG (empty band, lo >= hi). */
-int ema_spec_find_peak(const double *amp, size_t nbins, double df,
-		       double lo, double hi, int refine, double *f,
-		       double *peak);
+EMAREF_API int ema_spec_find_peak(const double *amp, size_t nbins, double df,
+				  double lo, double hi, int refine, double *f,
+				  double *peak);
 
 /* Median of amp[k] over |k df - f| <= halfwidth, into *median: the
  * "background" a line is judged against (peak / median is the background
  * ratio; CWRU README uses +-25 Hz).  Returns 0, EMA_ECONFIG (no bin) or
  * EMA_ENOMEM (a scratch copy is made). */
-int ema_spec_background(const double *amp, size_t nbins, double df,
-			double f, double halfwidth, double *median);
+EMAREF_API int ema_spec_background(const double *amp, size_t nbins, double df,
+				   double f, double halfwidth, double *median);
 
 /* Convenience for simulations: amplitude spectrum of x (stride) at rate fs
  * into the workspace's own buffer, then the peaks P[h-1], f_peak[h-1]
  * (f_peak may be NULL) for h = 1 .. nharm around h f_b with half-width
  * delta.  Returns as ema_spec_amplitude / ema_spec_harmonic_peak. */
-int ema_spec_harmonics(ema_spec *s, const double *x, size_t stride,
-		       double fs, double f_b, double delta, int nharm,
-		       double *P, double *f_peak);
+EMAREF_API int ema_spec_harmonics(ema_spec *s, const double *x, size_t stride,
+				  double fs, double f_b, double delta, int nharm,
+				  double *P, double *f_peak);
 /* The amplitude buffer filled by the last ema_spec_harmonics (nbins). */
-const double *ema_spec_last_amplitude(const ema_spec *s);
+EMAREF_API const double *ema_spec_last_amplitude(const ema_spec *s);
 
 /* Fault characteristic, Eq. (34), from the normal (pn) and faulty (pf)
  * peaks at f_b, 2 f_b, 3 f_b:
  *   FC = (Pn1 - Pf1)/Pn1 + (Pn2 - Pf2)/Pn2 + (Pf3 - Pn3)/Pn3.
  * Returns 0 or EMA_EINPUT when a normal peak is zero or a value is not
  * finite (the message names which). */
-int ema_spec_fc(const double pn[3], const double pf[3], double *fc);
+EMAREF_API int ema_spec_fc(const double pn[3], const double pf[3], double *fc);
 
 /* Wavelet denoising workspace for records of length n >= 2. */
 typedef struct ema_spec_wavelet_opts {
@@ -184,19 +189,23 @@ typedef struct ema_spec_wavelet ema_spec_wavelet;
 /* o may be NULL (defaults).  Returns 0, EMA_ECONFIG (n < 2, member not
  * an even number in 4..20, levels < 0 or more than log2 N) or
  * EMA_ENOMEM. */
-int ema_spec_wavelet_alloc(ema_spec_wavelet **w, size_t n,
-			   const ema_spec_wavelet_opts *o);
-void ema_spec_wavelet_free(ema_spec_wavelet *w);
+EMAREF_API int ema_spec_wavelet_alloc(ema_spec_wavelet **w, size_t n,
+				      const ema_spec_wavelet_opts *o);
+EMAREF_API void ema_spec_wavelet_free(ema_spec_wavelet *w);
 /* The padded power-of-two length N, the member and levels in force
  * (levels resolved: 0 becomes log2 N). */
-size_t ema_spec_wavelet_padded(const ema_spec_wavelet *w);
-int ema_spec_wavelet_member(const ema_spec_wavelet *w);
-int ema_spec_wavelet_levels(const ema_spec_wavelet *w);
+EMAREF_API size_t ema_spec_wavelet_padded(const ema_spec_wavelet *w);
+EMAREF_API int ema_spec_wavelet_member(const ema_spec_wavelet *w);
+EMAREF_API int ema_spec_wavelet_levels(const ema_spec_wavelet *w);
 
 /* Denoise x[0 .. n-1] in place.  sigma and lambda (either may be NULL)
  * receive the noise scale and the threshold used.  Returns 0 or
  * EMA_EINPUT (non-finite x). */
-int ema_spec_wavelet_denoise(ema_spec_wavelet *w, double *x, double *sigma,
-			     double *lambda);
+EMAREF_API int ema_spec_wavelet_denoise(ema_spec_wavelet *w, double *x, double *sigma,
+					double *lambda);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -8,7 +8,12 @@
 #ifndef EMA_SYSTEM_H
 #define EMA_SYSTEM_H
 
+#include "ema_export.h"
 #include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 typedef struct ema_system {
 	size_t dim;
@@ -43,5 +48,9 @@ typedef struct ema_system {
 } ema_system;
 
 #define EMA_MAX_SWITCHES 8
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

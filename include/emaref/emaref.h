@@ -31,6 +31,7 @@
 #ifndef EMAREF_H
 #define EMAREF_H
 
+#include "ema_export.h"
 #include "ema_error.h"
 #include "ema_params.h"
 #include "ema_system.h"
@@ -38,6 +39,7 @@
 #include "ema_ode.h"
 #include "ema_rk45.h"
 #include "ema_radau5.h"
+#include "ema_dop853.h"
 #include "ema_mp_system.h"
 #include "ema_mp_ode.h"
 #include "ema_mp_model.h"

@@ -10,8 +10,17 @@
 #ifndef EMA_DOP853_H
 #define EMA_DOP853_H
 
+#include "ema_export.h"
 #include "ema_ode.h"
 
-extern const ema_stepper_type ema_dop853_type;
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+EMAREF_API extern const ema_stepper_type ema_dop853_type;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
