@@ -15,6 +15,7 @@ trap 'rm -rf "$stage"' EXIT
 make -s install DESTDIR="$stage" PREFIX=/usr >/dev/null
 export PKG_CONFIG_PATH="$stage/usr/lib/pkgconfig" PKG_CONFIG_SYSROOT_DIR="$stage"
 fail() { echo "installcheck: $*" >&2; exit 1; }
+bash tests/install/api.sh "$stage"	# the API: headers, exported symbols, no MPI, C++, ctypes
 
 cd "$stage"
 cp "$OLDPWD/tests/install/prog.c" .
