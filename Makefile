@@ -9,8 +9,10 @@
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
 #   make layers     each folder compiled with only the include paths it may use
-#   make installcheck  install into a temporary DESTDIR, build a C program
-#                   against it with the documented pkg-config line, run it
+#   make installcheck  install into a temporary DESTDIR, build a C, a C++
+#                   and a Python ctypes program against it with the
+#                   documented pkg-config line, run them; check the
+#                   exported symbols against include/emaref/API.txt
 #   make reports    the reports of record in reports/ (full settings, PDFs)
 #   make operating-map  the FC maps over speed, spall width, preload (MPI)
 #   make install    PREFIX (/usr/local) and DESTDIR honoured
@@ -129,7 +131,8 @@ vectorcheck:
 
 # The dependency arrows of the layout (scripts/check-layers.sh states them).
 layers:
-	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL)) $(MPI_CFLAGS)
+	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL)) \
+		$(MPI_CFLAGS)
 
 # A C user's view: install into a temporary DESTDIR and build a program with
 # exactly the line include/emaref/emaref.h documents.

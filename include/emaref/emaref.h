@@ -2,18 +2,22 @@
  *
  *   #include <emaref.h>
  *   cc prog.c $(pkg-config --cflags --libs emaref)
+ *   g++ prog.cpp $(pkg-config --cflags --libs emaref)
  *
  * links against the shared library (libemaref.so, with its soname); add
- * --static to pkg-config to link libemaref.a.  The library is the reference
- * model of the EMA ball screw with a nut spall (MODEL_SPEC.md), its
- * integrators and the validation tools a C user needs:
+ * --static to pkg-config to link libemaref.a.  From other languages, load
+ * libemaref.so from `pkg-config --variable=libdir emaref` (Python's
+ * ctypes: tests/install/prog.py).  The library is the reference model of
+ * the EMA ball screw with a nut spall (MODEL_SPEC.md), its integrators and
+ * the validation tools a C or C++ user needs:
  *   ema_error.h    the error record (every call returns 0 or a negative
  *                  ema_status, with a message in ema_error_message())
  *   ema_params.h   parameters, derived quantities, configuration files
  *   ema_system.h   the system interface a model hands to an integrator
  *   ema_model.h    the double-precision model as such a system
  *   ema_ode.h      the stepper type object and the driver
- *   ema_rk45.h     Dormand-Prince 5(4);  ema_radau5.h  Radau IIA (5)
+ *   ema_rk45.h     Dormand-Prince 5(4);  ema_radau5.h  Radau IIA (5);
+ *   ema_dop853.h   Dormand-Prince 8(5,3)
  *   ema_mp_system.h, ema_mp_ode.h, ema_mp_model.h, ema_mp_gbs.h  the MPFR
  *                  system and stepper interfaces, the MPFR model and its
  *                  extrapolation integrator
@@ -24,9 +28,16 @@
  *   ema_harm.h     exact steady-state harmonics
  *   ema_record.h   measured records (CSV)
  *   ema_compare.h  another implementation's results against a reference
- * These and only these headers are installed (the Makefile reads the list
- * below); the report, verification, plot and document writers are the
- * program's, not the library's interface.
+ *   ema_export.h   EMAREF_API, the export macro
+ * These and only these headers are installed (every .h of
+ * include/emaref/); each wraps its declarations in extern "C".  The
+ * shared library exports exactly the functions and objects these headers
+ * declare with EMAREF_API, listed in include/emaref/API.txt (the library
+ * is built with -fvisibility=hidden; make installcheck compares the list
+ * with nm -D).  The report, verification, sweep, uncertainty-study, plot
+ * and document writers are the program's, not the library's interface.
+ * The library links no MPI: sweep and uq distribute their points through
+ * an engine that the program fills with MPI.
  */
 #ifndef EMAREF_H
 #define EMAREF_H

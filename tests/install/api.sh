@@ -69,14 +69,16 @@ for h in "$incdir"/*.h; do echo "#include <${h##*/}>"; done > all.c
 gcc -std=c11 $deps -fsyntax-only -aux-info aux.txt all.c
 { grep -F "/* $incdir/" aux.txt | grep -v '\*/ static ' |
 	sed 's/^[^*]*\*\/ //; s/ (.*//; s/.*[ *]//'
-  cat "$incdir"/*.h | sed -n 's/^EMAREF_API extern [^;]*[ *]\([a-z_0-9]*\)\(\[[^]]*\]\)\{0,1\};.*/\1/p'
+  cat "$incdir"/*.h |
+	sed -n 's/^EMAREF_API extern [^;]*[ *]\([a-z_0-9]*\)\(\[[^]]*\]\)\{0,1\};.*/\1/p'
 } | sort -u > decl.txt
-d1=$(comm -3 api.txt nm.txt | tr -s '\t\n' '  ')
-[ -z "$d1" ] || fail "nm -D of libemaref.so and include/emaref/API.txt differ (API.txt only,"\
-" then nm only): $(comm -23 api.txt nm.txt | tr '\n' ' ') | $(comm -13 api.txt nm.txt | tr '\n' ' ')"
-d2=$(comm -3 api.txt decl.txt | tr -s '\t\n' '  ')
-[ -z "$d2" ] || fail "the installed headers and include/emaref/API.txt differ (API.txt only,"\
-" then declared only): $(comm -23 api.txt decl.txt | tr '\n' ' ') | $(comm -13 api.txt decl.txt | tr '\n' ' ')"
+same_set() {	# same_set A B WHAT: fail unless the sorted lists A and B are equal
+	[ -z "$(comm -3 "$1" "$2")" ] ||
+		fail "$3 differ: only in API.txt: $(comm -23 "$1" "$2" | tr '\n' ' ')|" \
+			"only in the other: $(comm -13 "$1" "$2" | tr '\n' ' ')"
+}
+same_set api.txt nm.txt "include/emaref/API.txt and nm -D of libemaref.so"
+same_set api.txt decl.txt "include/emaref/API.txt and the declarations of the installed headers"
 napi=$(wc -l < api.txt)
 
 # -- no MPI ---------------------------------------------------------------
@@ -92,7 +94,10 @@ ldd "$libdir/$soname" | grep -qi mpi && fail "ldd libemaref.so shows MPI"
 # -- what the program says ------------------------------------------------
 emaref=$(find "$stage" -path '*/bin/emaref' | head -1)
 "$emaref" params --json > params.json
-want() { python3 -c "import json,sys; print(repr(json.load(open('params.json'))['derived'][sys.argv[1]]['value']))" "$1"; }
+want() {	# want KEY: the derived quantity KEY as emaref params gives it
+	python3 -c "import json, sys
+print(repr(json.load(open('params.json'))['derived'][sys.argv[1]]['value']))" "$1"
+}
 same_num() {	# same_num NAME FILE
 	local got w
 	got=$(awk -v k="$1" '$1==k{print $2}' "$2")
@@ -112,7 +117,7 @@ grep -qx 'harm ok' cpp.txt || fail "prog-cpp: exact harmonics: $(cat cpp.txt)"
 "$emaref" simulate --set simulation.t_end=$tend --out sim --quiet
 cmp -s cpp/samples.csv sim/samples.csv ||
 	fail "prog-cpp's samples.csv differs from emaref simulate's"
-python3 - cpp/run.json sim/run.json <<'PY' || fail "prog-cpp's run.json differs from emaref simulate's"
+python3 - cpp/run.json sim/run.json <<'PY' ||
 import json, sys
 def strip(o):
     if isinstance(o, dict):
@@ -121,6 +126,7 @@ def strip(o):
 a, b = (strip(json.load(open(f))) for f in sys.argv[1:])
 sys.exit(a != b)
 PY
+	fail "prog-cpp's run.json differs from emaref simulate's (wall time aside)"
 ns=$(awk '$1=="samples"{print $2}' cpp.txt)
 
 # -- Python ctypes ----------------------------------------------------------
