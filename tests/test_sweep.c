@@ -4,10 +4,13 @@
  * and resumed gives the same sweep.csv and runs no finished point again; a
  * diverging point is recorded while the others finish; every class of bad
  * design exits 2 before anything runs; in-process: the design, the
- * journal's exact round trip and its torn-line handling. */
+ * journal's exact round trip and its torn-line handling, and the
+ * work-distribution engine switch (serial by default, an installed engine
+ * receives every call, NULL restores the serial one). */
 #include "ema_test.h"
 #include "ema_error.h"
 #include "ema_sweep.h"
+#include "ema_sweep_exec.h"
 
 #include <string.h>
 #include <sys/stat.h>
@@ -335,6 +338,104 @@ START_TEST(design_and_journal)
 }
 END_TEST
 
+/* ---- the engine switch (ema_sweep_exec.h) ------------------------------ */
+
+typedef struct exec_log {
+	long ran[8], recorded[8];
+	int nran, nrec, rank[8];
+} exec_log;
+
+static void log_run(void *ctx, long point, ema_sweep_result *r)
+{
+	exec_log *l = ctx;
+	memset(r, 0, sizeof *r);
+	r->point = point;
+	r->rank = -1;			/* the engine must set it */
+	l->ran[l->nran++] = point;
+}
+
+static void log_record(void *ctx, const ema_sweep_result *r)
+{
+	exec_log *l = ctx;
+	l->rank[l->nrec] = r->rank;
+	l->recorded[l->nrec++] = r->point;
+}
+
+/* a test engine: the list backwards, as "rank 3 of 4"; counts its calls */
+static int fake_calls[5];
+static int fake_rank(void) { fake_calls[0]++; return 3; }
+static int fake_size(void) { fake_calls[1]++; return 4; }
+static int fake_exec(const long *todo, long ntodo, ema_exec_run_fn run, void *run_ctx,
+		     ema_exec_record_fn record, void *rec_ctx)
+{
+	fake_calls[2]++;
+	for (long k = ntodo - 1; k >= 0; k--) {
+		ema_sweep_result r;
+		run(run_ctx, todo[k], &r);
+		r.rank = 3;
+		record(rec_ctx, &r);
+	}
+	return 0;
+}
+static void fake_poll(void) { fake_calls[3]++; }
+static int fake_bcast(void *buf, size_t bytes)
+{
+	fake_calls[4]++;
+	memset(buf, 0x5a, bytes);
+	return EMA_EIO;
+}
+static const ema_exec_engine fake = {
+	"fake", fake_rank, fake_size, fake_exec, fake_poll, fake_bcast
+};
+
+START_TEST(exec_engine)
+{
+	const long todo[3] = { 4, 1, 6 };
+	exec_log l;
+	double buf = 1.5;
+
+	memset(&l, 0, sizeof l);
+	/* the default: serial, in list order, every result recorded once */
+	ck_assert_str_eq(ema_exec_get_engine()->name, "serial");
+	ck_assert_int_eq(ema_exec_rank(), 0);
+	ck_assert_int_eq(ema_exec_size(), 1);
+	ck_assert_int_eq(ema_sweep_exec(todo, 3, log_run, &l, log_record, &l), 0);
+	ck_assert_int_eq(l.nran, 3);
+	ck_assert_int_eq(l.nrec, 3);
+	for (int i = 0; i < 3; i++) {
+		ck_assert_int_eq(l.ran[i], todo[i]);
+		ck_assert_int_eq(l.recorded[i], todo[i]);
+		ck_assert_int_eq(l.rank[i], 0);
+	}
+	ema_sweep_exec_poll();
+	ck_assert_int_eq(ema_exec_bcast(&buf, sizeof buf), 0);
+	ck_assert_msg(buf == 1.5, "the serial bcast changed the buffer: %.17g", buf);
+
+	/* an installed engine receives every call */
+	memset(&l, 0, sizeof l);
+	ema_exec_set_engine(&fake);
+	ck_assert_ptr_eq(ema_exec_get_engine(), &fake);
+	ck_assert_int_eq(ema_exec_rank(), 3);
+	ck_assert_int_eq(ema_exec_size(), 4);
+	ck_assert_int_eq(ema_sweep_exec(todo, 3, log_run, &l, log_record, &l), 0);
+	ema_sweep_exec_poll();
+	ck_assert_int_eq(ema_exec_bcast(&buf, sizeof buf), EMA_EIO);
+	for (int i = 0; i < 5; i++)
+		ck_assert_int_eq(fake_calls[i], 1);
+	ck_assert_int_eq(l.nrec, 3);
+	for (int i = 0; i < 3; i++) {
+		ck_assert_int_eq(l.recorded[i], todo[2 - i]);
+		ck_assert_int_eq(l.rank[i], 3);
+	}
+	ck_assert_msg(buf != 1.5, "the installed bcast was not called");
+
+	/* NULL restores the serial engine */
+	ema_exec_set_engine(NULL);
+	ck_assert_str_eq(ema_exec_get_engine()->name, "serial");
+	ck_assert_int_eq(ema_exec_size(), 1);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("sweep");
@@ -348,6 +449,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, diverging_point);
 	tcase_add_test(tc, bad_designs);
 	tcase_add_test(tm, design_and_journal);
+	tcase_add_test(tm, exec_engine);
 	return s;
 }
 

@@ -90,7 +90,7 @@ typedef struct ema_sweep_case_result {
 typedef struct ema_sweep_result {
 	long point;
 	int status;			/* 0 ok, else the first failure */
-	int rank;			/* the MPI rank that ran it */
+	int rank;			/* the rank that ran it (ema_sweep_exec.h) */
 	double f_b;
 	ema_sweep_case_result cs[EMA_SWEEP_NCASE];
 	double fc[EMA_NDOF];		/* NaN where undefined */
