@@ -126,7 +126,7 @@ TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR) \
 # the ball loop must stay vectorised (production flags, whatever BUILD)
 vectorcheck:
 	bash scripts/check-vectorized.sh $(CC) -std=c11 -D_POSIX_C_SOURCE=200809L -O2 \
-		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
+		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers -Iinclude/emaref \
 		$(shell pkg-config --cflags gsl)
 
 # The dependency arrows of the layout (scripts/check-layers.sh states them).
