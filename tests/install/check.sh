@@ -33,6 +33,7 @@ make -s install DESTDIR="$stage/dest" PREFIX=/opt/emaref >/dev/null
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 unset EMAREF_DATADIR EMAREF_EXPDATA EMAREF_SRC EMAREF_BIN PKG_CONFIG_SYSROOT_DIR
 emaref="$prefix/bin/emaref"
+bash "$src/tests/install/api.sh" "$stage/dest"	# the API: headers, exported symbols, no MPI, C++, ctypes
 
 # ---- 1-2: the installed program's jobs, outside the tree ----
 mkdir "$stage/run"
