@@ -29,7 +29,7 @@ json_t *ema_case_json(const ema_case *c, const ema_case_results *r);
 int ema_case_write_results(const ema_case *c, const ema_case_results *r,
 			   const char *dir);
 /* ema_case_results_compute() with the settings o, then
- * ema_case_write_results() (defined in run/ema_case_results.c). */
+ * ema_case_write_results(). */
 int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir);
 
 /* json_dump_file with 17 significant digits, atomically. */

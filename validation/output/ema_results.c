@@ -229,3 +229,11 @@ fail:
 	ema_out_group_abort(&g);
 	return rc;
 }
+
+int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir)
+{
+	ema_case_results r;
+
+	ema_case_results_compute(c, o, &r);
+	return ema_case_write_results(c, &r, dir);
+}

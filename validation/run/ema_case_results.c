@@ -1,9 +1,7 @@
 /* ema_case_results.c - FFT-peak harmonics and RMS of a finished case
- * (ema_case_results.h), and ema_case_write() of output/ema_results.h:
- * these results computed, then written. */
+ * (ema_case_results.h). */
 #include "ema_case_results.h"
 #include "ema_error.h"
-#include "ema_results.h"
 
 #include <math.h>
 #include <string.h>
@@ -78,12 +76,4 @@ void ema_case_results_compute(const ema_case *c, const ema_fft_opts *o,
 		else
 			ema_error_clear();
 	}
-}
-
-int ema_case_write(const ema_case *c, const ema_fft_opts *o, const char *dir)
-{
-	ema_case_results r;
-
-	ema_case_results_compute(c, o, &r);
-	return ema_case_write_results(c, &r, dir);
 }
