@@ -3,6 +3,7 @@
  */
 #include "ema_harm.h"
 #include "ema_error.h"
+#include "ema_sum.h"
 
 #include <float.h>
 #include <limits.h>
@@ -133,18 +134,6 @@ void ema_harm_get_window(const ema_harm *h, double *t_a, double *t_e)
 	*t_e = h->t_e;
 }
 
-/* Neumaier's compensated s += v. */
-static void neumaier(double *s, double *c, double v)
-{
-	double t = *s + v;
-
-	if (fabs(*s) >= fabs(v))
-		*c += (*s - t) + v;
-	else
-		*c += (v - t) + *s;
-	*s = t;
-}
-
 int ema_harm_add(ema_harm *h, double t0, double t1,
 		 int (*eval)(void *ctx, double t, double *out), void *ctx)
 {
@@ -186,8 +175,8 @@ int ema_harm_add(ema_harm *h, double t0, double t1,
 		}
 	}
 	for (c = 0; c < sz; c++)
-		neumaier(&h->sum[c], &h->comp[c], h->part[c]);
-	neumaier(&h->covered, &h->covered_c, b - a);
+		ema_neumaier(&h->sum[c], &h->comp[c], h->part[c]);
+	ema_neumaier(&h->covered, &h->covered_c, b - a);
 	return EMA_OK;
 }
 

@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "ema_error.h"
+#include "ema_sum.h"
 
 #define EMA_TWO_PI 6.283185307179586476925286766559005768
 
@@ -166,18 +167,6 @@ static ema_system quad_system(const ema_system *in, ema_quad *q)
 	s.check = in->check ? quad_check : NULL;
 	s.switches = in->switches ? quad_switches : NULL;
 	return s;
-}
-
-/* Neumaier's compensated s += v. */
-void ema_neumaier(double *s, double *c, double v)
-{
-	double t = *s + v;
-
-	if (fabs(*s) >= fabs(v))
-		*c += (*s - t) + v;
-	else
-		*c += (v - t) + *s;
-	*s = t;
 }
 
 

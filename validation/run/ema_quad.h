@@ -105,7 +105,4 @@ int ema_mp_quad_init(ema_mp_quad *q, const ema_mp_stepper_type *type,
 		     mpfr_srcptr Tb, int K);
 void ema_mp_quad_clear(ema_mp_quad *q);
 
-/* Neumaier's compensated *s += v (*c the compensation). */
-void ema_neumaier(double *s, double *c, double v);
-
 #endif

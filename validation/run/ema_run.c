@@ -93,6 +93,7 @@
 #include "ema_tolerance.h"
 #include "ema_jitter.h"
 #include "ema_quad.h"
+#include "ema_sum.h"
 #include "ema_limits.h"
 
 #include <float.h>
