@@ -4,6 +4,7 @@
  * results.json. */
 #include "ema_report_priv.h"
 #include "ema_error.h"
+#include "ema_json.h"
 #include "ema_results.h"
 
 #include <math.h>
@@ -314,8 +315,7 @@ void ema_report_section_fc(report *r, ema_doc *doc, json_t *res)
 	{
 		json_t *u = json_object();
 		for (int ch = 0; ch < EMA_NDOF; ch++)
-			json_object_set_new(u, ema_channel_names[ch], isfinite(r->u_fc[ch]) ?
-					    json_real(r->u_fc[ch]) : json_null());
+			json_object_set_new(u, ema_channel_names[ch], ema_json_finite(r->u_fc[ch]));
 		json_object_set_new(fc, "u_num_exact", u);
 		json_object_set_new(fc, "u_num_rule", json_pack("{s:s,s:f,s:f}", "text",
 			"|value(rtol) - value(rtol_fine)|", "rtol", r->run[0].c.rtol,

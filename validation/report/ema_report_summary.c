@@ -16,6 +16,7 @@
  */
 #include "ema_report_priv.h"
 #include "ema_error.h"
+#include "ema_json.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -62,7 +63,7 @@ static void row(ema_table *t, json_t *rows, const char *quantity, double model, 
 	ema_table_end_row(t);
 	json_array_append_new(rows, json_pack("{s:s,s:f,s:o,s:s,s:f,s:s,s:f,s:s}",
 		"quantity", quantity, "model", model,
-		"u_num", isfinite(u) ? json_real(u) : json_null(), "u_num_source", how,
+		"u_num", ema_json_finite(u), "u_num_source", how,
 		"published", ref, "source", source, "difference", model - ref,
 		"verdict", verdict(model, ref)));
 }

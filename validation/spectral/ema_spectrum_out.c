@@ -6,6 +6,7 @@
 #include "ema_spectrum.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_json.h"
 #include "ema_plot.h"
 
 #include <math.h>
@@ -152,17 +153,12 @@ void ema_spectrum_print(FILE *f, const ema_spectrum_opts *o,
 
 /* ---- JSON ---- */
 
-static json_t *jreal(double v)
-{
-	return isfinite(v) ? json_real(v) : json_null();
-}
-
 static json_t *jband(double lo, double hi)
 {
 	json_t *a = json_array();
 
-	json_array_append_new(a, jreal(lo));
-	json_array_append_new(a, jreal(hi));
+	json_array_append_new(a, ema_json_finite(lo));
+	json_array_append_new(a, ema_json_finite(hi));
 	return a;
 }
 
@@ -209,7 +205,7 @@ static json_t *json_options(const ema_spectrum_opts *o,
 	json_object_set_new(j, "envelope_band_hz", o->envelope ?
 			    jband(o->env_lo, o->env_hi) : json_null());
 	json_object_set_new(j, "t_start_s", json_real(o->t_start));
-	json_object_set_new(j, "t_end_s", jreal(o->t_end));
+	json_object_set_new(j, "t_end_s", ema_json_finite(o->t_end));
 	json_object_set_new(j, "rate_hz", o->rate > 0 ? json_real(o->rate) : json_null());
 	json_object_set_new(j, "max_abs", json_real(o->max_abs > 0 ? o->max_abs :
 						    EMA_RECORD_MAX_ABS));
@@ -263,8 +259,8 @@ static json_t *json_rec(const ema_spectrum_opts *o,
 	json_object_set_new(j, "f_b_source", json_string(res->fb_source));
 	if (strcmp(res->fb_source, "given")) {
 		json_object_set_new(j, "f_b_channel", json_string(rec->names[r->fb_chan]));
-		json_object_set_new(j, "f_b_bin_hz", jreal(r->fb_bin));
-		json_object_set_new(j, "f_b_bin_amplitude", jreal(r->fb_bin_amp));
+		json_object_set_new(j, "f_b_bin_hz", ema_json_finite(r->fb_bin));
+		json_object_set_new(j, "f_b_bin_amplitude", ema_json_finite(r->fb_bin_amp));
 		json_object_set_new(j, "f_b_at_band_edge", r->fb_edge ?
 			json_string(r->fb_edge < 0 ? "lower" : "upper") : json_null());
 	}
@@ -281,17 +277,17 @@ static json_t *json_rec(const ema_spectrum_opts *o,
 			const ema_spectrum_harm *ph = &r->harm[c * (size_t)o->nharm + (size_t)h];
 			json_t *hj = json_object();
 			json_object_set_new(hj, "h", json_integer(h + 1));
-			json_object_set_new(hj, "target_hz", jreal(ph->target));
-			json_object_set_new(hj, "peak_bin_hz", jreal(ph->peak_bin));
-			json_object_set_new(hj, "amplitude", jreal(ph->amp));
-			json_object_set_new(hj, "background_median", jreal(ph->bgmed));
-			json_object_set_new(hj, "background_ratio", jreal(ph->ratio));
+			json_object_set_new(hj, "target_hz", ema_json_finite(ph->target));
+			json_object_set_new(hj, "peak_bin_hz", ema_json_finite(ph->peak_bin));
+			json_object_set_new(hj, "amplitude", ema_json_finite(ph->amp));
+			json_object_set_new(hj, "background_median", ema_json_finite(ph->bgmed));
+			json_object_set_new(hj, "background_ratio", ema_json_finite(ph->ratio));
 			json_array_append_new(ha, hj);
 		}
 		json_object_set_new(cj, "harmonics", ha);
 		if (o->denoise) {
-			json_object_set_new(cj, "denoise_sigma", jreal(r->sigma[c]));
-			json_object_set_new(cj, "denoise_threshold", jreal(r->lambda[c]));
+			json_object_set_new(cj, "denoise_sigma", ema_json_finite(r->sigma[c]));
+			json_object_set_new(cj, "denoise_threshold", ema_json_finite(r->lambda[c]));
 		}
 		json_object_set_new(ch, rec->names[c], cj);
 	}
@@ -329,7 +325,7 @@ static int write_json(const char *path, const ema_spectrum_opts *o,
 			"normal = input, faulty = faulty, one f_b for both"));
 		json_object_set_new(fc, "f_b_hz", json_real(r->rec[1].fb));
 		for (c = 0; c < r->rec[0].rec->nchan; c++)
-			json_object_set_new(vals, r->rec[0].rec->names[c], jreal(r->fc[c]));
+			json_object_set_new(vals, r->rec[0].rec->names[c], ema_json_finite(r->fc[c]));
 		json_object_set_new(fc, "values", vals);
 		json_object_set_new(root, "fc", fc);
 	} else {

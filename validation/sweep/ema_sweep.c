@@ -9,6 +9,7 @@
 #include "ema_sweep.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_json.h"
 #include "ema_spec.h"
 
 #include <errno.h>
@@ -167,11 +168,6 @@ void ema_sweep_signature(const ema_sweep_design *d, const ema_params *base,
 
 /* ---- journal -------------------------------------------------------- */
 
-static json_t *num(double v)
-{
-	return isfinite(v) ? json_real(v) : json_null();
-}
-
 static double unnum(json_t *v)
 {
 	return json_is_number(v) ? json_number_value(v) : NAN;
@@ -185,28 +181,28 @@ static json_t *result_json(const ema_sweep_result *r)
 	json_object_set_new(o, "status", json_integer(r->status));
 	json_object_set_new(o, "message", json_string(r->message));
 	json_object_set_new(o, "rank", json_integer(r->rank));
-	json_object_set_new(o, "f_b", num(r->f_b));
-	json_object_set_new(o, "wall_s", num(r->wall_s));
+	json_object_set_new(o, "f_b", ema_json_finite(r->f_b));
+	json_object_set_new(o, "wall_s", ema_json_finite(r->wall_s));
 	for (int c = 0; c < EMA_SWEEP_NCASE; c++) {
 		const ema_sweep_case_result *cr = &r->cs[c];
 		json_t *x = json_object(), *P = json_array();
 		for (int ch = 0; ch < EMA_NDOF; ch++)
 			for (int h = 0; h < EMA_NHARM; h++)
-				json_array_append_new(P, num(cr->P[ch][h]));
+				json_array_append_new(P, ema_json_finite(cr->P[ch][h]));
 		json_object_set_new(x, "status", json_integer(cr->status));
 		json_object_set_new(x, "P", P);
-		json_object_set_new(x, "t_settle", num(cr->t_settle));
-		json_object_set_new(x, "change", num(cr->change));
+		json_object_set_new(x, "t_settle", ema_json_finite(cr->t_settle));
+		json_object_set_new(x, "change", ema_json_finite(cr->change));
 		json_object_set_new(x, "periods", json_integer(cr->periods));
 		json_object_set_new(x, "steps", json_integer((json_int_t)cr->steps));
 		json_object_set_new(x, "rejected", json_integer((json_int_t)cr->rejected));
 		json_object_set_new(x, "rhs_evals", json_integer((json_int_t)cr->rhs_evals));
-		json_object_set_new(x, "wall_s", num(cr->wall_s));
+		json_object_set_new(x, "wall_s", ema_json_finite(cr->wall_s));
 		json_object_set_new(cs, ema_sweep_case_names[c], x);
 	}
 	json_object_set_new(o, "cases", cs);
 	for (int ch = 0; ch < EMA_NDOF; ch++)
-		json_array_append_new(fc, num(r->fc[ch]));
+		json_array_append_new(fc, ema_json_finite(r->fc[ch]));
 	json_object_set_new(o, "fc", fc);
 	return o;
 }

@@ -3,6 +3,7 @@
 #include "ema_sweep.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_json.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -108,11 +109,6 @@ static int write_csv(const char *dir, const ema_sweep_design *d,
 	return rc;
 }
 
-static json_t *jnum(double v)
-{
-	return isfinite(v) ? json_real(v) : json_null();
-}
-
 static json_t *point_value(const ema_sweep_design *d, size_t i, int k)
 {
 	double v = d->num[i * (size_t)d->nkeys + (size_t)k];
@@ -166,7 +162,7 @@ static int write_json(const char *dir, const ema_sweep_design *d,
 	json_object_set_new(root, "schema", json_string("emaref-sweep/1"));
 	json_object_set_new(root, "command", json_string(info->command ? info->command : ""));
 	json_object_set_new(root, "ranks", json_integer(info->ranks));
-	json_object_set_new(root, "wall_time_s", jnum(info->wall_s));
+	json_object_set_new(root, "wall_time_s", ema_json_finite(info->wall_s));
 	json_object_set_new(root, "signature", json_string(sig));
 	/* the design */
 	json_object_set_new(des, "source", json_string(d->file[0] ? d->file : "grid"));
@@ -253,7 +249,7 @@ static int write_json(const char *dir, const ema_sweep_design *d,
 			for (int ch = 0; ch < EMA_NDOF; ch++) {
 				json_t *a = json_array();
 				for (int h = 0; h < EMA_NHARM; h++)
-					json_array_append_new(a, jnum(res[i].cs[c].P[ch][h]));
+					json_array_append_new(a, ema_json_finite(res[i].cs[c].P[ch][h]));
 				json_object_set_new(P, ema_channel_names[ch], a);
 			}
 			json_object_set_new(x, "P", P);
@@ -261,7 +257,7 @@ static int write_json(const char *dir, const ema_sweep_design *d,
 		{
 			json_t *fc = json_object();
 			for (int ch = 0; ch < EMA_NDOF; ch++)
-				json_object_set_new(fc, ema_channel_names[ch], jnum(res[i].fc[ch]));
+				json_object_set_new(fc, ema_channel_names[ch], ema_json_finite(res[i].fc[ch]));
 			json_object_set_new(o, "fc", fc);
 		}
 		json_array_append_new(pts, o);

@@ -5,6 +5,7 @@
 
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_json.h"
 #include "ema_results.h"
 #include "ema_sweep_exec.h"
 
@@ -16,10 +17,9 @@
 #include <time.h>
 #include <unistd.h>
 
-static json_t *num(double v)
-{
-	return isfinite(v) ? json_real(v) : json_null();
-}
+/* the one NaN-safe JSON number (common/ema_json.c), under the short name
+ * the dense tables below use */
+#define num(v) ema_json_finite(v)
 
 const char *ema_uq_pkey(const uq_study *s, int ri)
 {

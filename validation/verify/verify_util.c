@@ -44,16 +44,11 @@ void ema_vf_check(vctx *v, const char *name, int pass, const char *fmt, ...)
 						   "detail", buf));
 }
 
-json_t *ema_vf_jnum(double x)
-{
-	return isfinite(x) ? json_real(x) : json_null();
-}
-
 json_t *ema_vf_jarr(const double *x, int n)
 {
 	json_t *a = json_array();
 	for (int i = 0; i < n; i++)
-		json_array_append_new(a, ema_vf_jnum(x[i]));
+		json_array_append_new(a, ema_json_finite(x[i]));
 	return a;
 }
 
