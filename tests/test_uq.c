@@ -8,7 +8,10 @@
  *     conformity) from FC targets the model itself produced there, within
  *     1 %;
  *   - `uq --quick` runs every method and its uq.json has the schema of the
- *     README (every section, the vv20 objects with all their fields).
+ *     README (every section, the vv20 objects with all their fields);
+ *   - the study's messages, which the library hands to the command line's
+ *     callback, reach stderr as before: one "emaref uq: " line per step,
+ *     no progress when stderr is not a terminal, nothing with --quiet.
  */
 #include "ema_calib.h"
 #include "ema_error.h"
@@ -332,6 +335,52 @@ START_TEST(mpi_identical)
 }
 END_TEST
 
+/* `emaref uq ARGS` on a one-parameter ranges file, stdout and stderr apart */
+static int run_apart(const char *dir, const char *args, char **out, char **err)
+{
+	char cmd[8192];
+	snprintf(cmd, sizeof cmd, "printf '[spall.angle]\\nlow = -0.1\\nhigh = 0.1\\n' >%s/r.ini && "
+		 "cd %s && %s uq --quick --method local --ranges %s/r.ini --out %s/out %s "
+		 ">%s/stdout 2>%s/stderr", dir, ema_test_src(), ema_test_bin(), dir, dir, args,
+		 dir, dir);
+	int st = ema_test_run(cmd, NULL, 0);
+	*out = ema_test_slurp(ema_test_path(dir, "stdout"));
+	*err = ema_test_slurp(ema_test_path(dir, "stderr"));
+	ck_assert(*out && *err);
+	return st;
+}
+
+START_TEST(messages_on_stderr)
+{
+	char *dir = ema_test_tmpdir(), *out, *err, want[8192];
+	int st = run_apart(dir, "", &out, &err);
+	ck_assert_msg(st == 0, "uq exit %d: %s", st, err);
+	/* the notes of the nominal points, u_num and the local step, in order;
+	 * the rig's speed and rtol as the study computes them */
+	const char *rig = strstr(err, "emaref uq: nominal point at the rig's speed ");
+	ck_assert_msg(rig != NULL, "stderr:\n%s", err);
+	const char *rig_end = strchr(rig, '\n');
+	ck_assert_ptr_nonnull(rig_end);
+	snprintf(want, sizeof want,
+		 "emaref uq: nominal point (normal and faulty, each to its detected steady state, "
+		 "dop853 at rtol 1e-08)\n%.*s\n"
+		 "emaref uq: u_num: the nominal point at rtol 1e-10\n"
+		 "emaref uq: local sensitivities of 1 parameters (4 points)\n",
+		 (int)(rig_end - rig), rig);
+	ck_assert_msg(!strcmp(err, want), "stderr:\n%s\nwant:\n%s", err, want);
+	snprintf(want, sizeof want, "uncertainty report written: %1$s/out/uq.html, %1$s/out/uq.md, "
+		 "%1$s/out/uq.json, %1$s/out/figures/\n", dir);
+	ck_assert_msg(!strcmp(out, want), "stdout:\n%s", out);
+	free(out);
+	free(err);
+	st = run_apart(dir, "--quiet", &out, &err);
+	ck_assert_msg(st == 0 && !*err, "uq --quiet exit %d, stderr:\n%s", st, err);
+	free(out);
+	free(err);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("uq");
@@ -341,6 +390,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);
 	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
 	tcase_add_test(ema_tcase(s, "mpi_identical", 0, 300), mpi_identical);
+	tcase_add_test(ema_tcase(s, "messages_on_stderr", 0, 60), messages_on_stderr);
 	return s;
 }
 

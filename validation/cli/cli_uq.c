@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static const char usage_text[] =
 	"usage: emaref uq [--config F] [--set section.key=value]... [--ranges FILE]\n"
@@ -58,6 +59,22 @@ typedef struct uq_args {
 	size_t samples, traj, seed;
 	const char *ranges, *verification;
 } uq_args;
+
+/* The study's messages: "emaref uq: ..." lines on stderr; a batch's
+ * progress only on a terminal, rewritten in place. */
+static void uq_message(void *ctx, ema_uq_msg_kind kind, const char *text)
+{
+	(void)ctx;
+	if (kind == EMA_UQ_MSG_NOTE) {
+		fprintf(stderr, "emaref uq: %s\n", text);
+		return;
+	}
+	if (!isatty(STDERR_FILENO))
+		return;
+	fprintf(stderr, "\remaref uq: %s   ", text);
+	if (kind == EMA_UQ_MSG_PROGRESS_END)
+		fputc('\n', stderr);
+}
 
 static int count(const char *opt, const char *v, size_t lo, size_t hi, size_t *out)
 {
@@ -109,6 +126,7 @@ int cli_uq(int argc, char **argv)
 	o->command = command;
 	o->out_dir = ca.out ? ca.out : "reports/uncertainty";
 	o->quiet = ca.quiet;
+	o->message = uq_message;
 	o->samples = a.samples ? a.samples : o->quick ? 8 : 256;
 	o->morris_r = a.traj ? a.traj : o->quick ? 4 : 20;
 	o->calib_starts = o->quick ? 6 : 64;

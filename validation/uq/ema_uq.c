@@ -24,15 +24,34 @@ static double now(void)
 	return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-void ema_uq_say(const uq_study *s, const char *fmt, ...)
+/* a message of kind k to the caller's callback (rank 0, unless quiet) */
+static void say(const uq_study *s, ema_uq_msg_kind k, const char *fmt, va_list ap)
 {
+	char text[1024];
+
+	if (!s->o->message)
+		return;
 	if (s->o->quiet || ema_exec_rank() != 0)
 		return;
+	vsnprintf(text, sizeof text, fmt, ap);
+	s->o->message(s->o->message_ctx, k, text);
+}
+
+void ema_uq_say(const uq_study *s, const char *fmt, ...)
+{
 	va_list ap;
 	va_start(ap, fmt);
-	fprintf(stderr, "emaref uq: ");
-	vfprintf(stderr, fmt, ap);
-	fputc('\n', stderr);
+	say(s, EMA_UQ_MSG_NOTE, fmt, ap);
+	va_end(ap);
+}
+
+static void progress(const uq_study *s, ema_uq_msg_kind k, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static void progress(const uq_study *s, ema_uq_msg_kind k, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	say(s, k, fmt, ap);
 	va_end(ap);
 }
 
@@ -108,12 +127,11 @@ static void batch_record(void *ctx, const ema_sweep_result *r)
 		s->failed++;
 	}
 	b->done++;
-	if (b->what && !s->o->quiet && isatty(2) && (b->done % 8 == 0 || b->done == b->n)) {
+	if (b->what && (b->done % 8 == 0 || b->done == b->n)) {
 		double el = now() - b->t0;
-		fprintf(stderr, "\remaref uq: %s %zu/%zu points, %.1f s, about %.0f s left   ",
-			b->what, b->done, b->n, el, el / b->done * (b->n - b->done));
-		if (b->done == b->n)
-			fputc('\n', stderr);
+		progress(s, b->done == b->n ? EMA_UQ_MSG_PROGRESS_END : EMA_UQ_MSG_PROGRESS,
+			 "%s %zu/%zu points, %.1f s, about %.0f s left",
+			 b->what, b->done, b->n, el, el / b->done * (b->n - b->done));
 	}
 }
 

@@ -59,6 +59,20 @@ enum {
 	EMA_UQ_ALL = 0x1f
 };
 
+/* What the study tells its caller while it runs: library code prints
+ * nothing, it hands each message to the caller's callback (the command
+ * line prints it on stderr). */
+typedef enum ema_uq_msg_kind {
+	EMA_UQ_MSG_NOTE,	/* a step begins, e.g. "Sobol: N = 8, 128 points" */
+	EMA_UQ_MSG_PROGRESS,	/* a batch of points under way, e.g. "Sobol 16/128
+				 * points, 2.1 s, about 15 s left" (every 8th) */
+	EMA_UQ_MSG_PROGRESS_END	/* the same for the batch's last point */
+} ema_uq_msg_kind;
+
+/* The callback: text is one line without its newline, valid only during
+ * the call; ctx is ema_uq_opts.message_ctx. */
+typedef void ema_uq_msg_fn(void *ctx, ema_uq_msg_kind kind, const char *text);
+
 typedef struct ema_uq_opts {
 	const char *ranges;		/* the ranges file */
 	const char *out_dir;
@@ -72,7 +86,9 @@ typedef struct ema_uq_opts {
 	unsigned long seed;
 	int quick;
 	const char *command;		/* recorded in the outputs */
-	int quiet;
+	int quiet;			/* no messages */
+	ema_uq_msg_fn *message;		/* the messages (rank 0); NULL: none */
+	void *message_ctx;
 } ema_uq_opts;
 
 /* Run the study on base (the configuration); writes the outputs (rank 0).
