@@ -8,7 +8,9 @@
 #   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
 #   make bench      the speed benchmark (scripts/bench.sh)
 #   make report     the paper-case validation report
-#   make layers     each folder compiled with only the include paths it may use
+#   make layers     each folder compiled with only the include paths it may use;
+#                   no library object writes to stdout/stderr
+#   make layers-test   these checks fail on injected wrong arrows
 #   make installcheck  install into a temporary DESTDIR, build a C program
 #                   against it with the documented pkg-config line, run it
 #   make reports    the reports of record in reports/ (full settings, PDFs)
@@ -104,16 +106,23 @@ vectorcheck:
 		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
 		$(shell pkg-config --cflags gsl)
 
-# The dependency arrows of the layout (scripts/check-layers.sh states them).
-layers:
-	@bash scripts/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL))
+# The dependency arrows of the layout (scripts/check-layers.sh states them),
+# library code that prints nothing (scripts/check-quiet.sh), and the proof
+# that both checks fail on a wrong arrow (tests/layers/).
+LAYERS_FLAGS = $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL))
+layers: $(LIB)
+	@bash scripts/check-layers.sh $(CC) $(LAYERS_FLAGS)
+	@bash scripts/check-quiet.sh $(LIB)
+.PHONY: layers-test
+layers-test:
+	@bash tests/layers/check.sh $(CC) $(LAYERS_FLAGS)
 
 # A C user's view: install into a temporary DESTDIR and build a program with
 # exactly the line include/emaref/emaref.h documents.
 installcheck: all
 	bash tests/install/check.sh
 
-check: $(PROG) $(TEST_BIN) vectorcheck layers installcheck
+check: $(PROG) $(TEST_BIN) vectorcheck layers layers-test installcheck
 	@fail=0; for t in $(TEST_BIN); do \
 		echo "== $$t"; $(TEST_ENV) $$t || fail=1; \
 	done; test $$fail = 0
