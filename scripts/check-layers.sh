@@ -57,7 +57,8 @@ fail=0 n=0
 err=$(mktemp); pub=$(mktemp -d); trap 'rm -rf "$err" "$pub"' EXIT
 for d in validation/*/; do
 	d=${d%/}
-	[ -n "${layer[$d]:-}" ] || { echo "layers: $d has no line in order[] of scripts/check-layers.sh"; fail=1; }
+	[ -n "${layer[$d]:-}" ] ||
+		{ echo "layers: $d has no line in order[] of scripts/check-layers.sh"; fail=1; }
 done
 for h in include/emaref/*.h; do
 	b=${h##*/}

@@ -339,8 +339,9 @@ END_TEST
 static int run_apart(const char *dir, const char *args, char **out, char **err)
 {
 	char cmd[8192];
-	snprintf(cmd, sizeof cmd, "printf '[spall.angle]\\nlow = -0.1\\nhigh = 0.1\\n' >%s/r.ini && "
-		 "cd %s && %s uq --quick --method local --ranges %s/r.ini --out %s/out %s "
+	snprintf(cmd, sizeof cmd,
+		 "printf '[spall.angle]\\nlow = -0.1\\nhigh = 0.1\\n' >%s/r.ini && cd %s && "
+		 "%s uq --quick --method local --ranges %s/r.ini --out %s/out %s "
 		 ">%s/stdout 2>%s/stderr", dir, ema_test_src(), ema_test_bin(), dir, dir, args,
 		 dir, dir);
 	int st = ema_test_run(cmd, NULL, 0);

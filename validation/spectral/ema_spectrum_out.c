@@ -325,7 +325,8 @@ static int write_json(const char *path, const ema_spectrum_opts *o,
 			"normal = input, faulty = faulty, one f_b for both"));
 		json_object_set_new(fc, "f_b_hz", json_real(r->rec[1].fb));
 		for (c = 0; c < r->rec[0].rec->nchan; c++)
-			json_object_set_new(vals, r->rec[0].rec->names[c], ema_json_finite(r->fc[c]));
+			json_object_set_new(vals, r->rec[0].rec->names[c],
+					    ema_json_finite(r->fc[c]));
 		json_object_set_new(fc, "values", vals);
 		json_object_set_new(root, "fc", fc);
 	} else {

@@ -249,7 +249,8 @@ static int write_json(const char *dir, const ema_sweep_design *d,
 			for (int ch = 0; ch < EMA_NDOF; ch++) {
 				json_t *a = json_array();
 				for (int h = 0; h < EMA_NHARM; h++)
-					json_array_append_new(a, ema_json_finite(res[i].cs[c].P[ch][h]));
+					json_array_append_new(a,
+						ema_json_finite(res[i].cs[c].P[ch][h]));
 				json_object_set_new(P, ema_channel_names[ch], a);
 			}
 			json_object_set_new(x, "P", P);
@@ -257,7 +258,8 @@ static int write_json(const char *dir, const ema_sweep_design *d,
 		{
 			json_t *fc = json_object();
 			for (int ch = 0; ch < EMA_NDOF; ch++)
-				json_object_set_new(fc, ema_channel_names[ch], ema_json_finite(res[i].fc[ch]));
+				json_object_set_new(fc, ema_channel_names[ch],
+						    ema_json_finite(res[i].fc[ch]));
 			json_object_set_new(o, "fc", fc);
 		}
 		json_array_append_new(pts, o);

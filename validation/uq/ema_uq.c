@@ -15,7 +15,6 @@
 #include <string.h>
 #include <time.h>
 #include <stdarg.h>
-#include <unistd.h>
 
 static double now(void)
 {

@@ -137,8 +137,8 @@ int ema_vf_section_agreement(vctx *v, const qset *MP, const double *ump, int hav
 		ema_vf_check(v, cn, pass, "%d of %d within u_num (%.1f %%, >= %.0f %% asserted); largest |Q - Q_MPFR| / u_num %.3g (%s; <= %.0f asserted)",
 			     in, n, 100 * frac, 100 * COVER_FRACTION, worst, nm, COVER_MAX);
 		json_array_append_new(jcov, json_pack("{s:s,s:i,s:i,s:o,s:o,s:s,s:b}", "run", names[a],
-			"quantities", n, "covered", in, "fraction", ema_json_finite(frac),
-			"worst_ratio", ema_json_finite(worst), "worst", nm, "pass", pass));
+			"quantities", n, "covered", in, "fraction", ema_vf_jnum(frac),
+			"worst_ratio", ema_vf_jnum(worst), "worst", nm, "pass", pass));
 	}
 	if (!have_mp)
 		ema_vf_check(v, "coverage of u_num", 0, "the MPFR harmonics beside %s are missing",
@@ -177,7 +177,7 @@ int ema_vf_section_agreement(vctx *v, const qset *MP, const double *ump, int hav
 			ema_table_cell(tb, "%.3g %s (%s)", w, w <= 1 ? "pass" : "FAIL", nm);
 			if (a < b) {
 				json_array_append_new(jagree, json_pack("{s:s,s:s,s:o,s:b,s:s,s:b}", "a", names[a],
-					"b", names[b], "ratio", ema_json_finite(w), "pass", w <= 1, "worst", nm,
+					"b", names[b], "ratio", ema_vf_jnum(w), "pass", w <= 1, "worst", nm,
 					"ground_truth", have_mp && a == 0));
 				allpass &= w <= 1;
 				nfail += w > 1;

@@ -26,7 +26,7 @@
 #include "ema_verify.h"
 
 #include "ema_doc.h"
-#include "ema_json.h"	/* ema_json_finite: NaN/inf -> null */
+#include "ema_json.h"
 #include "ema_model.h"
 #include "ema_run.h"
 
@@ -61,6 +61,9 @@ void ema_vf_say(vctx *v, const char *what);
 /* One asserted check: counted in v->s, listed in v->checks. */
 void ema_vf_check(vctx *v, const char *name, int pass, const char *fmt, ...)
 	__attribute__((format(printf, 4, 5)));
+/* NaN/inf -> null: the one NaN-safe JSON number (common/ema_json.c) under
+ * the short name the long json_pack calls of verify use */
+#define ema_vf_jnum(x) ema_json_finite(x)
 json_t *ema_vf_jarr(const double *x, int n);
 /* least-squares slope of log10 y against log10 x over the points with
  * x > 0 and y > EFLOOR; NaN with fewer than two */

@@ -337,7 +337,7 @@ int ema_vf_section_order(vctx *v, json_t *out)
 				ema_vf_check(v, nm, pass, "observed %.3f, formal %d (tolerance %.1f)", r->slope, r->formal, ORDER_TOL);
 			o = json_pack("{s:s,s:s,s:i,s:o,s:o,s:o,s:b,s:s}", "problem", r->problem,
 				      "integrator", r->method, "formal_order", r->formal,
-				      "observed_order", ema_json_finite(r->slope), "h", ema_vf_jarr(r->h, r->n),
+				      "observed_order", ema_vf_jnum(r->slope), "h", ema_vf_jarr(r->h, r->n),
 				      "error", ema_vf_jarr(r->e, r->n), "asserted", r->asserted, "note", r->note);
 			json_array_append_new(out, o);
 			labels[i] = r->method;

@@ -94,10 +94,10 @@ int ema_vf_section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		ema_table_cell(tb, "%.8g", sqf[nl - 1]); ema_table_cell(tb, "%.2e + %.2e", uf[q], ufs[q]);
 		ema_table_end_row(tb);
 		json_array_append_new(jsv, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:b,s:s,s:o,s:o,s:o,s:o,s:o}", "quantity", nm,
-			"gci", ema_json_finite(ug[q]), "rounding_floor", ema_json_finite(R[q]),
-			"rtol", ema_vf_jarr(rt, nl), "exact", ema_vf_jarr(seq, nl), "p_observed", ema_json_finite(pobs[q]),
-			"p_is_observed", obs[q] == GCI_OBSERVED, "gci_rule", ema_vf_gci_how[obs[q]], "richardson", ema_json_finite(fext[q]), "u_num", ema_json_finite(u[q]),
-			"fft", ema_vf_jarr(sqf, nl), "fft_u_num", ema_json_finite(uf[q]), "fft_spectral_bias", ema_json_finite(ufs[q])));
+			"gci", ema_vf_jnum(ug[q]), "rounding_floor", ema_vf_jnum(R[q]),
+			"rtol", ema_vf_jarr(rt, nl), "exact", ema_vf_jarr(seq, nl), "p_observed", ema_vf_jnum(pobs[q]),
+			"p_is_observed", obs[q] == GCI_OBSERVED, "gci_rule", ema_vf_gci_how[obs[q]], "richardson", ema_vf_jnum(fext[q]), "u_num", ema_vf_jnum(u[q]),
+			"fft", ema_vf_jarr(sqf, nl), "fft_u_num", ema_vf_jnum(uf[q]), "fft_spectral_bias", ema_vf_jnum(ufs[q])));
 	}
 
 	{
@@ -143,9 +143,9 @@ int ema_vf_section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		ema_table_cell(tb, "%.3e", rf);
 		ema_table_end_row(tb);
 		json_array_append_new(jpaper, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:o}", "quantity", nm,
-			"converged", ema_json_finite(a), "rk45_fixed", ema_json_finite(b), "abs_error", ema_json_finite(fabs(b - a)),
-			"rel_error", ema_json_finite(fabs(b - a) / fabs(a)), "fft_converged", ema_json_finite(L[nl - 1].fft[q]),
-			"fft_rel_error", ema_json_finite(rf)));
+			"converged", ema_vf_jnum(a), "rk45_fixed", ema_vf_jnum(b), "abs_error", ema_vf_jnum(fabs(b - a)),
+			"rel_error", ema_vf_jnum(fabs(b - a) / fabs(a)), "fft_converged", ema_vf_jnum(L[nl - 1].fft[q]),
+			"fft_rel_error", ema_vf_jnum(rf)));
 	}
 	ema_table_note(tb, "largest relative error of the exact quantities: %.3e", worst);
 
@@ -180,9 +180,9 @@ int ema_vf_section_published(vctx *v, json_t *jsv, json_t *jpaper, json_t *jagre
 		ema_table_cell(tb, isfinite(rm) ? "%.2g" : "-", rm);
 		ema_table_end_row(tb);
 		json_array_append_new(jsum, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:o}", "quantity", nm,
-			"mpfr_error_over_u_num", ema_json_finite(rm),
-			"value", ema_json_finite(x), "u_num", ema_json_finite(u[q]), "fft_value", ema_json_finite(y),
-			"fft_u_num", ema_json_finite(uf[q]), "fft_spectral_bias", ema_json_finite(ufs[q])));
+			"mpfr_error_over_u_num", ema_vf_jnum(rm),
+			"value", ema_vf_jnum(x), "u_num", ema_vf_jnum(u[q]), "fft_value", ema_vf_jnum(y),
+			"fft_u_num", ema_vf_jnum(uf[q]), "fft_spectral_bias", ema_vf_jnum(ufs[q])));
 	}
 	return 0;
 }

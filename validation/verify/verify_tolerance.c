@@ -161,7 +161,7 @@ int ema_vf_section_tolerance(vctx *v, json_t *out, json_t *jwp)
 		}
 		json_array_append_new(out, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:b,s:i}", "integrator", methods[s],
 			"rtol", ema_vf_jarr(X[s], ns), "error", ema_vf_jarr(E[s], ns), "rhs_evals", ema_vf_jarr(R[s], ns),
-			"wall_time_s_median", ema_vf_jarr(Wt[s], ns), "slope", ema_json_finite(slope), "monotone", mono,
+			"wall_time_s_median", ema_vf_jarr(Wt[s], ns), "slope", ema_vf_jnum(slope), "monotone", mono,
 			"repeats", reps));
 		ema_table_note(tb, "%s: slope of log error against log rtol %.3f (%s)", methods[s], slope,
 			       "1 = proportional");
