@@ -104,7 +104,7 @@ TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR) \
 vectorcheck:
 	bash scripts/check-vectorized.sh $(CC) -std=c11 -D_POSIX_C_SOURCE=200809L -O2 \
 		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
-		$(shell pkg-config --cflags gsl)
+		-Iinclude/emaref $(shell pkg-config --cflags gsl)
 
 # The dependency arrows of the layout (scripts/check-layers.sh states them),
 # library code that prints nothing (scripts/check-quiet.sh), and the proof
