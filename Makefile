@@ -8,7 +8,9 @@
 #   make fuzz       every libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS
 #   make bench      the speed benchmark (scripts/bench/bench.sh)
 #   make report     the paper-case validation report, in build/report/
-#   make layers     each folder compiled with only the include paths it may use
+#   make layers     each folder compiled with only the include paths it may use;
+#                   no library object writes to stdout/stderr
+#   make layers-test   these checks fail on injected wrong arrows
 #   make installcheck  install into a temporary prefix, run the installed
 #                   program's jobs from outside the tree, build a C, a C++
 #                   and a Python ctypes program against it with the
@@ -136,10 +138,16 @@ vectorcheck:
 		-fno-math-errno -ffp-contract=off -fopenmp-simd -Icommon -Ireference -Isolvers \
 		-Iinclude/emaref $(shell pkg-config --cflags gsl)
 
-# The dependency arrows of the layout (scripts/check/check-layers.sh states them).
-layers:
-	@bash scripts/check/check-layers.sh $(CC) $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL)) \
-		$(MPI_CFLAGS)
+# The dependency arrows of the layout (scripts/check/check-layers.sh states
+# them), library code that prints nothing (scripts/check/check-quiet.sh), and
+# the proof that both checks fail on a wrong arrow (tests/layers/).
+LAYERS_FLAGS = $(filter-out $(addprefix -I,$(SRC_DIRS)) -Iinclude/emaref,$(CFLAGS_ALL)) $(MPI_CFLAGS)
+layers: $(LIB)
+	@bash scripts/check/check-layers.sh $(CC) $(LAYERS_FLAGS)
+	@bash scripts/check/check-quiet.sh $(LIB)
+.PHONY: layers-test
+layers-test:
+	@bash tests/layers/check.sh $(CC) $(LAYERS_FLAGS)
 
 # A user's view (tests/install/check.sh): install into a temporary prefix,
 # run report, verify, uq and spectrum from outside the tree, build a C
@@ -152,7 +160,7 @@ installcheck: all
 readmecheck: $(PROG)
 	bash tests/readme/check.sh $(PROG)
 
-check: $(PROG) $(TEST_BIN) vectorcheck layers installcheck readmecheck
+check: $(PROG) $(TEST_BIN) vectorcheck layers layers-test installcheck readmecheck
 	@fail=0; for t in $(TEST_BIN); do \
 		echo "== $$t"; $(TEST_ENV) $$t || fail=1; \
 	done; test $$fail = 0
