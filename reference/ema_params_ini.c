@@ -11,6 +11,8 @@
  */
 #include "ema_params_table.h"
 #include "ema_error.h"
+#include "ema_number.h"
+#include "ema_suggest.h"
 
 #include <errno.h>
 #include <float.h>
@@ -51,18 +53,6 @@ static void lead_in(char *buf, size_t n, const char *origin, int line,
 	else
 		snprintf(buf, n, "%s: [%s] %s = %s%s%s: ", origin, section, key,
 			 value, *unit ? " " : "", unit);
-}
-
-/* A decimal number as written in a configuration ("-1.5e-3", "inf",
- * "nan"), not the hexadecimal floats strtod() also reads ("0x1p3"). */
-static int decimal_text(const char *s)
-{
-	if (*s == '+' || *s == '-')
-		s++;
-	if (strcasecmp(s, "inf") == 0 || strcasecmp(s, "infinity") == 0 ||
-	    strcasecmp(s, "nan") == 0)
-		return 1;
-	return s[strspn(s, "0123456789.eE+-")] == '\0';
 }
 
 static int in_range(const param_row *r, double v)
@@ -128,30 +118,28 @@ static int set_value(ema_params *p, size_t i, const char *value,
 		if (v == (long)r->def)
 			prov = r->pub.prov;
 	} else {
-		char *end;
 		double v;
 		if (r->kind == EMA_KIND_AUTO && strcmp(value, "auto") == 0) {
 			*dbl_at(p, r) = NAN;
 			is_auto = 1;
 			prov = EMA_PROV_DERIVED;
 		} else {
-			errno = 0;
-			v = strtod(value, &end);
-			if (end == value || *end != '\0' || !decimal_text(value))
+			enum ema_number_class nc = ema_number_parse(value, &v);
+			if (nc == EMA_NUMBER_SYNTAX)
 				return EMA_ERROR(EMA_ECONFIG,
 						 "%snot a number (a decimal one); must be in %s",
 						 lead, range);
-			if (errno == ERANGE && isfinite(v))
+			if (nc == EMA_NUMBER_UNDERFLOW)
 				return EMA_ERROR(EMA_ECONFIG,
 						 "%sbelow the smallest normal double "
 						 "(%.3g); must be in %s", lead, DBL_MIN,
 						 range);
-			if (errno == ERANGE)
+			if (nc == EMA_NUMBER_OVERFLOW)
 				return EMA_ERROR(EMA_ECONFIG,
 						 "%soverflows a double (largest %.17g); "
 						 "must be finite and in %s", lead,
 						 DBL_MAX, range);
-			if (isnan(v))
+			if (nc == EMA_NUMBER_NAN)
 				return EMA_ERROR(EMA_ECONFIG,
 						 "%sNaN is not allowed; must be in %s",
 						 lead, range);
@@ -176,7 +164,21 @@ record:
 	return EMA_OK;
 }
 
-/* Find "section"/"key"; errors name the unknown part. */
+/* "; did you mean 'PRE best POST'?" into buf when sg has a close
+ * candidate, else "". */
+static void suggestion(char *buf, size_t n, const ema_suggest *sg,
+		       const char *pre, const char *post)
+{
+	const char *b = ema_suggest_best(sg);
+
+	if (b)
+		snprintf(buf, n, "; did you mean '%s%s%s'?", pre, b, post);
+	else if (n)
+		buf[0] = '\0';
+}
+
+/* Find "section"/"key"; errors name the unknown part and the nearest
+ * known name. */
 static int lookup(const char *section, const char *key, const char *value,
 		  const char *origin, int line, size_t *out)
 {
@@ -201,24 +203,43 @@ static int lookup(const char *section, const char *key, const char *value,
 		return EMA_ERROR(EMA_ECONFIG,
 				 "%s: %s = %s: key outside any [section]",
 				 at, key, value);
-	if (!section_known)
+	if (!section_known) {
+		char hint[EMA_SUGGEST_LEN + 40];
+		ema_suggest sg;
+		ema_suggest_init(&sg, section);
+		for (i = 0; i < NROWS; i++)
+			ema_suggest_add(&sg, ema_param_rows[i].pub.section);
+		suggestion(hint, sizeof hint, &sg, "[", "]");
 		return EMA_ERROR(EMA_ECONFIG,
 				 "%s: [%s] %s = %s: unknown section [%s] (known: "
 				 "model, geometry, inertia, stiffness, material, "
-				 "operation, spall, errata, simulation, solver)",
-				 at, section, key, value, section);
+				 "operation, spall, errata, simulation, solver)%s",
+				 at, section, key, value, section, hint);
+	}
 	{
-		char known[512];
+		char known[512], hint[EMA_SUGGEST_LEN + 40];
 		size_t len = 0;
+		ema_suggest sg;
 		known[0] = '\0';
+		ema_suggest_init(&sg, key);
 		for (i = 0; i < NROWS && len < sizeof known; i++)
-			if (strcmp(ema_param_rows[i].pub.section, section) == 0)
+			if (strcmp(ema_param_rows[i].pub.section, section) == 0) {
 				len += (size_t)snprintf(known + len, sizeof known - len,
 							"%s%s", len ? ", " : "",
 							ema_param_rows[i].pub.key);
+				ema_suggest_add(&sg, ema_param_rows[i].pub.key);
+			}
+		suggestion(hint, sizeof hint, &sg, "", "");
+		if (!*hint)	/* the key of another section, written in this one */
+			for (i = 0; i < NROWS; i++)
+				if (strcmp(ema_param_rows[i].pub.key, key) == 0) {
+					snprintf(hint, sizeof hint, "; did you mean '[%s] %s'?",
+						 ema_param_rows[i].pub.section, key);
+					break;
+				}
 		return EMA_ERROR(EMA_ECONFIG,
-				 "%s: [%s] %s = %s: unknown key %s in [%s] (known: %s)",
-				 at, section, key, value, key, section, known);
+				 "%s: [%s] %s = %s: unknown key %s in [%s] (known: %s)%s",
+				 at, section, key, value, key, section, known, hint);
 	}
 }
 
@@ -370,9 +391,19 @@ static int named_entry(const char *name, const char *origin, size_t *i)
 {
 	int k = ema_param_index(name);
 
-	if (k < 0)
+	if (k < 0) {
+		char full[EMA_SUGGEST_LEN], hint[EMA_SUGGEST_LEN + 40];
+		ema_suggest sg;
+		ema_suggest_init(&sg, name);
+		for (size_t j = 0; j < NROWS; j++) {
+			snprintf(full, sizeof full, "%s.%s", ema_param_rows[j].pub.section,
+				 ema_param_rows[j].pub.key);
+			ema_suggest_add(&sg, full);
+		}
+		suggestion(hint, sizeof hint, &sg, "", "");
 		return EMA_ERROR(EMA_ECONFIG, "%s: '%s': unknown parameter "
-				 "(expected section.key)", origin, name);
+				 "(expected section.key)%s", origin, name, hint);
+	}
 	*i = (size_t)k;
 	return EMA_OK;
 }
