@@ -1,5 +1,6 @@
 /* cli_common.c - what every subcommand shares: error reporting, usage
- * errors, and the --config/--set parameter options (cli.h). */
+ * errors, the --config/--set parameter set and the recorded command line
+ * (cli.h). */
 #include "cli.h"
 
 #include "ema_error.h"
@@ -9,11 +10,24 @@
 #include <stdio.h>
 #include <string.h>
 
+static int silent;
+
+void cli_set_silent(int on)
+{
+	silent = on;
+}
+
+int cli_is_silent(void)
+{
+	return silent;
+}
+
 int cli_fail(const char *cmd, int status)
 {
 	const char *msg = ema_error_message();
 
-	fprintf(stderr, "emaref %s: %s\n", cmd, *msg ? msg : ema_strerror(status));
+	if (!silent)
+		fprintf(stderr, "emaref %s: %s\n", cmd, *msg ? msg : ema_strerror(status));
 	return ema_exit_code(status);
 }
 
@@ -21,6 +35,8 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 {
 	va_list ap;
 
+	if (silent)
+		return 2;
 	fprintf(stderr, "emaref %s: ", cmd);
 	va_start(ap, fmt);
 	vfprintf(stderr, fmt, ap);
@@ -29,52 +45,15 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 	return 2;
 }
 
-/* If arg is --name or --name=value, return the value (the next argument for
- * the first form, NULL if there is none) through *val and 1; else 0. */
-static int match_opt(const char *name, int argc, char **argv, int *i,
-		     const char **val)
+void cli_command_line(char *buf, size_t n, const char *prefix, int argc,
+		      char **argv, int quote)
 {
-	const char *a = argv[*i];
-	size_t n = strlen(name);
-
-	if (strncmp(a, name, n) != 0)
-		return 0;
-	if (a[n] == '=') {
-		*val = a + n + 1;
-		return 1;
+	snprintf(buf, n, "%s", prefix);
+	for (int i = 0; i < argc; i++) {
+		size_t len = strlen(buf);
+		snprintf(buf + len, n - len, quote && strpbrk(argv[i], " \t'\"") ?
+			 " '%s'" : " %s", argv[i]);
 	}
-	if (a[n] != '\0')
-		return 0;
-	*val = *i + 1 < argc ? argv[++*i] : NULL;
-	return 1;
-}
-
-int cli_config_option(cli_config *c, int argc, char **argv, int *i)
-{
-	const char *val;
-
-	if (match_opt("--config", argc, argv, i, &val)) {
-		if (!val || !*val) {
-			cli_usage_error(argv[0], "--config needs a file name");
-			return -1;
-		}
-		c->config = val;
-		return 1;
-	}
-	if (match_opt("--set", argc, argv, i, &val)) {
-		if (!val || !*val) {
-			cli_usage_error(argv[0], "--set needs section.key=value");
-			return -1;
-		}
-		if (c->nsets >= CLI_MAX_SETS) {
-			cli_usage_error(argv[0], "more than %d --set options",
-					CLI_MAX_SETS);
-			return -1;
-		}
-		c->sets[c->nsets++] = val;
-		return 1;
-	}
-	return 0;
 }
 
 int cli_config_add(cli_config *c, const char *cmd, const char *key,

@@ -7,45 +7,8 @@
 #include "ema_error.h"
 #include "ema_results.h"
 
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-
-static const char usage_text[] =
-	"usage: emaref compare --reference REF --candidate FILE\n"
-	"                      [--quantity samples|harmonics|fc|auto] [--case normal|faulty]\n"
-	"                      [--tol X] [--tol-rel X] [--tol-abs X] [--tol-rms X]\n"
-	"                      [--digits-ratio X] [--json OUT] [--quiet]\n\n"
-	"Compares a candidate (another implementation of the model, or another\n"
-	"emaref run) with a reference:\n"
-	"  REF   a shipped reference solution (reference/solutions/reference-*.json,\n"
-	"        its samples CSV beside it), an emaref run (directory with run.json\n"
-	"        and samples.csv, or the run.json), or a report's results.json\n"
-	"        (--case picks its case for harmonics; default normal).\n"
-	"  FILE  samples: CSV with t and any columns of `emaref simulate` (absolute\n"
-	"        positions) at the reference's sample times; harmonics: JSON\n"
-	"        (harmonics.exact.<channel> = [P1,P2,P3], or a bare {channel: [..]})\n"
-	"        or CSV channel,P1,P2,P3; fc: JSON (fc.exact.<channel>, or a bare\n"
-	"        {channel: x}) or CSV channel,fc; or a run directory.\n"
-	"--quantity auto (default) infers it from FILE.\n"
-	"Per quantity: max |d|, relative error (samples: to the column's peak),\n"
-	"error / RMS, and significant correct digits -log10 max|d|/(atol/rtol+|ref|)\n"
-	"(IVP Test Set) with atol/rtol = the quantity's RMS (1 for fc) unless\n"
-	"--digits-ratio is given.  Pass when every |d| <= max(tol-abs, tol-rel |ref|,\n"
-	"tol-rms RMS); defaults tol-rel 1e-6, tol-abs 0, tol-rms 1e-5 (not for fc);\n"
-	"--tol X sets tol-rel and tol-rms.\n"
-	"Exit: 0 all within tolerance, 1 one is not, 2 usage or input error.\n";
-
-static int num_arg(const char *opt, const char *s, double *v)
-{
-	char *e;
-
-	*v = strtod(s, &e);
-	if (e == s || *e || !isfinite(*v) || *v < 0)
-		return cli_usage_error("compare", "%s %s: must be a finite number >= 0", opt, s);
-	return 0;
-}
 
 static void print_table(const ema_cmp_result *r)
 {
@@ -75,62 +38,41 @@ static void print_table(const ema_cmp_result *r)
 		printf("  (reference and candidate columns are at the sample of the largest |d|)\n");
 }
 
-enum { OPT_REFERENCE = CLI_OPT_OWN, OPT_CANDIDATE, OPT_JSON, OPT_QUANTITY, OPT_CASE,
-       OPT_TOL, OPT_TOL_REL, OPT_TOL_ABS, OPT_TOL_RMS, OPT_DIGITS_RATIO };
-
-static const cli_option options[] = {
-	{ "reference", OPT_REFERENCE, "a value" },
-	{ "candidate", OPT_CANDIDATE, "a value" },
-	{ "json", OPT_JSON, "a value" },
-	{ "quantity", OPT_QUANTITY, "a value" },
-	{ "case", OPT_CASE, "a value" },
-	{ "tol", OPT_TOL, "a value" },
-	{ "tol-rel", OPT_TOL_REL, "a value" },
-	{ "tol-abs", OPT_TOL_ABS, "a value" },
-	{ "tol-rms", OPT_TOL_RMS, "a value" },
-	{ "digits-ratio", OPT_DIGITS_RATIO, "a value" },
-	{ NULL, 0, NULL }
-};
-
 typedef struct cmp_args {
 	const char *ref, *cand, *json_out;
 	ema_cmp_opts o;
 } cmp_args;
 
-static int option(void *ctx, int id, const char *v)
+static int option(void *ctx, int id, const cli_value *v)
 {
 	cmp_args *c = ctx;
-	double x = 0;
+	double x = v->num;
 
 	switch (id) {
-	case OPT_REFERENCE: c->ref = v; return 0;
-	case OPT_CANDIDATE: c->cand = v; return 0;
-	case OPT_JSON: c->json_out = v; return 0;
-	case OPT_CASE:
-		if (strcmp(v, "normal") && strcmp(v, "faulty"))
-			return cli_usage_error("compare", "--case %s: must be normal or faulty", v);
-		c->o.ref_case = v;
+	case CMP_REFERENCE: c->ref = v->text; return 0;
+	case CMP_CANDIDATE: c->cand = v->text; return 0;
+	case CMP_JSON: c->json_out = v->text; return 0;
+	case CMP_CASE:
+		if (strcmp(v->text, "normal") && strcmp(v->text, "faulty"))
+			return cli_bad_value(v, "normal or faulty");
+		c->o.ref_case = v->text;
 		return 0;
-	case OPT_QUANTITY:
-		if (ema_cmp_quantity_parse(v, &c->o.quantity))
+	case CMP_QUANTITY:
+		if (ema_cmp_quantity_parse(v->text, &c->o.quantity))
 			return cli_usage_error("compare", "%s", ema_error_message());
 		return 0;
 	}
-	{	/* the tolerances */
-		char opt[32];
-		snprintf(opt, sizeof opt, "--%s", options[id - OPT_REFERENCE].name);
-		if (num_arg(opt, v, &x))
-			return 2;
-	}
-	if (id == OPT_TOL)
+	if (!(x >= 0))	/* the tolerances */
+		return cli_bad_value(v, "a number >= 0");
+	if (id == CMP_TOL)
 		c->o.tol_rel = c->o.tol_rms = x;
-	else if (id == OPT_TOL_REL)
+	else if (id == CMP_TOL_REL)
 		c->o.tol_rel = x;
-	else if (id == OPT_TOL_ABS)
+	else if (id == CMP_TOL_ABS)
 		c->o.tol_abs = x;
-	else if (id == OPT_TOL_RMS)
+	else if (id == CMP_TOL_RMS)
 		c->o.tol_rms = x;
-	else
+	else	/* CMP_DIGITS */
 		c->o.scd_ratio = x;
 	return 0;
 }
@@ -144,9 +86,8 @@ int cli_compare(int argc, char **argv)
 	int quiet, rc;
 
 	ema_cmp_opts_default(&c.o);
-	if ((rc = cli_parse("compare", usage_text, CLI_USE_QUIET, options, option, &c,
-			    argc, argv, &a)))
-		return rc == 1 ? 0 : 2;
+	if ((rc = cli_parse("compare", option, &c, argc, argv, &a)))
+		return rc == CLI_HELP ? 0 : rc;
 	ref = c.ref;
 	cand = c.cand;
 	json_out = c.json_out;

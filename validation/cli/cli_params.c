@@ -10,19 +10,6 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char usage_text[] =
-	"Usage: emaref params [--config FILE] [--set section.key=value]... [--json]\n"
-	"\n"
-	"Print every parameter (MODEL_SPEC.md §2) and every derived quantity (§3)\n"
-	"with its unit and provenance (paper, assumed, derived, user).\n"
-	"\n"
-	"  --config FILE   read an INI file over the defaults (reference/paper.ini)\n"
-	"  --set S.K=V     override one key (repeatable, applied after the file)\n"
-	"  --json          print JSON (numbers with 17 significant digits)\n"
-	"  --help          print this help\n"
-	"\n"
-	"Exit status: 0 success, 2 usage or configuration error.\n";
-
 /* Display width of a UTF-8 string (code points; the symbols are Greek). */
 static int width(const char *s)
 {
@@ -79,17 +66,10 @@ static void print_table(const ema_params *p, const ema_derived *d)
 	}
 }
 
-enum { OPT_JSON = CLI_OPT_OWN };
-
-static const cli_option options[] = {
-	{ "json", OPT_JSON, NULL },
-	{ NULL, 0, NULL }
-};
-
-static int option(void *ctx, int id, const char *val)
+static int option(void *ctx, int id, const cli_value *v)
 {
-	(void)id;	/* OPT_JSON */
-	(void)val;
+	(void)id;	/* PAR_JSON */
+	(void)v;
 	*(int *)ctx = 1;
 	return 0;
 }
@@ -102,9 +82,8 @@ int cli_params(int argc, char **argv)
 	ema_derived d;
 	int json = 0, rc;
 
-	rc = cli_parse("params", usage_text, CLI_USE_CONFIG, options, option, &json, argc, argv, &a);
-	if (rc)
-		return rc == 1 ? 0 : 2;
+	if ((rc = cli_parse("params", option, &json, argc, argv, &a)))
+		return rc == CLI_HELP ? 0 : rc;
 	rc = cli_config_load(c, &p, &d);
 	if (rc != EMA_OK)
 		return cli_fail("params", rc);

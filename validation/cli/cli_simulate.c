@@ -19,23 +19,6 @@
 #include <time.h>
 #include <unistd.h>
 
-static const char usage_text[] =
-	"usage: emaref simulate [--config F] [--set section.key=value]...\n"
-	"                       [--fault none|spall] [--solver rk45|rk45-fixed|radau5|dop853|mpfr]\n"
-	"                       [--t-end S] [--rtol X] [--bits B] [--out DIR] [--quiet]\n\n"
-	"Solves the EMA ball-screw model of MODEL_SPEC.md from its initial state\n"
-	"(static equilibrium by default) and writes\n"
-	"  DIR/samples.csv  t, x_s..theta_m (absolute), v_<name>, a_<name> at t = n/f_s\n"
-	"  DIR/run.json     parameters with provenance, solver, statistics, events,\n"
-	"                   and the exact and FFT harmonics when the run covers\n"
-	"                   simulation.t_settle plus a whole ball-passage period.\n"
-	"Default DIR: reports/simulate.  --fault, --solver, --t-end and --rtol are\n"
-	"short for --set model.fault=..., solver.method=..., simulation.t_end=...,\n"
-	"solver.rtol=....  --solver mpfr: the MPFR model and extrapolation\n"
-	"integrator at --bits B (default 128; give a small --t-end and a tight\n"
-	"--rtol, e.g. 1e-25); samples are its nearest doubles; no exact harmonics.\n"
-	"Exit: 0 success, 1 the computation failed, 2 usage or configuration error.\n";
-
 static void progress(void *ctx, double t, double t_end)
 {
 	(void)ctx;
@@ -44,39 +27,27 @@ static void progress(void *ctx, double t, double t_end)
 		fputc('\n', stderr);
 }
 
-enum { OPT_FAULT = CLI_OPT_OWN, OPT_SOLVER, OPT_T_END, OPT_RTOL, OPT_BITS };
-
-/* The shorthands name the parameter they set (cli_config_add); --bits is
- * the MPFR path's own. */
-static const cli_option options[] = {
-	{ "fault", OPT_FAULT, "a value" },
-	{ "solver", OPT_SOLVER, "a value" },
-	{ "t-end", OPT_T_END, "a value" },
-	{ "rtol", OPT_RTOL, "a value" },
-	{ "bits", OPT_BITS, "a value" },
-	{ NULL, 0, NULL }
-};
-
 typedef struct sim_args {
 	cli_args a;
 	long bits;
 } sim_args;
 
-static int option(void *ctx, int id, const char *val)
+/* The shorthands name the parameter they set (cli_config_add); --bits is
+ * the MPFR path's own. */
+static int option(void *ctx, int id, const cli_value *v)
 {
 	static const char *const key[][2] = {
 		{ "model.fault", "--fault" }, { "solver.method", "--solver" },
 		{ "simulation.t_end", "--t-end" }, { "solver.rtol", "--rtol" },
 	};
 	sim_args *s = ctx;
-	char *end;
 
-	if (id != OPT_BITS)
-		return cli_config_add(&s->a.cfg, "simulate", key[id - OPT_FAULT][0], val,
-				      key[id - OPT_FAULT][1]);
-	s->bits = strtol(val, &end, 10);
-	if (end == val || *end || s->bits < 64 || s->bits > 4096)
-		return cli_usage_error("simulate", "--bits must be a whole number in [64, 4096]");
+	if (id != SIM_BITS)
+		return cli_config_add(&s->a.cfg, "simulate", key[id - SIM_FAULT][0], v->text,
+				      key[id - SIM_FAULT][1]);
+	if (v->i < 64 || v->i > 4096)
+		return cli_bad_value(v, "an integer in [64, 4096]");
+	s->bits = (long)v->i;
 	return 0;
 }
 
@@ -93,10 +64,9 @@ int cli_simulate(int argc, char **argv)
 	ema_case_results res;
 
 	/* the table fills s.a; the own options' callback sees s */
-	if ((rc = cli_parse("simulate", usage_text, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET,
-			    options, option, &s, argc, argv, &s.a)))
-		return rc == 1 ? 0 : 2;
-	out = s.a.out ? s.a.out : "reports/simulate";
+	if ((rc = cli_parse("simulate", option, &s, argc, argv, &s.a)))
+		return rc == CLI_HELP ? 0 : rc;
+	out = s.a.out;
 	quiet = s.a.quiet;
 	if ((rc = cli_config_load(&s.a.cfg, &p, &d)))
 		return cli_fail("simulate", rc);

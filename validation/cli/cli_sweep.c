@@ -31,29 +31,6 @@
 #include <time.h>
 #include <unistd.h>
 
-static const char usage_text[] =
-	"usage: emaref sweep [--config F] [--set section.key=value]...\n"
-	"                    (--grid KEY=V1,V2,... | --grid KEY=LO:HI:N[:log])... | --design FILE.csv)\n"
-	"                    [--cases normal,faulty] [--solver S] [--rtol X]\n"
-	"                    [--steady-tol X] [--max-periods N] [--out DIR] [--resume] [--quiet]\n\n"
-	"Runs every point of a design: the normal (model.fault=none) and faulty\n"
-	"(model.fault=spall) cases to their periodic steady state, detected (whole\n"
-	"periods T_b until the period-to-period state change is below --steady-tol,\n"
-	"default atol_scale * rtol, at most --max-periods, default 200), their exact\n"
-	"harmonics P1..P3 of every channel and the FC (Eq. 34) of every channel.\n"
-	"--grid: full factorial of the keys given (first key slowest); values in\n"
-	"the key's unit (emaref params); LO:HI:N evenly spaced, :log geometrically.\n"
-	"--design: a CSV file, a header of keys and one row of values per point.\n"
-	"--solver: the integrator; default dop853 (the fastest at equal accuracy,\n"
-	"`make bench`) unless solver.method is given by --config or --set.\n"
-	"Writes in DIR (default reports/sweep): sweep.csv, sweep.json, summary.md,\n"
-	"figures/ (one or two varied keys) and sweep.journal, the append-only\n"
-	"journal from which --resume skips the finished points.  A failing point\n"
-	"is recorded (status failed, message) and the sweep goes on.\n"
-	"Parallel: mpirun -np N emaref sweep ... (every rank computes; dynamic).\n"
-	"Exit: 0 the sweep completed (failed points included), 1 it could not\n"
-	"complete, 2 usage, configuration or design error.\n";
-
 /* rank 0's bookkeeping */
 typedef struct sweep_state {
 	int rank, nranks, quiet, tty;
@@ -149,118 +126,81 @@ static void record_cb(void *ctx, const ema_sweep_result *r)
 	record(ctx, r);
 }
 
-static int parse_cases(const char *s, int *cases)
-{
-	char buf[256], *save = NULL, *tok;
+/* what the options set besides the common ones */
+typedef struct sweep_args {
+	cli_args *a;
+	ema_sweep_design *d;
+	ema_sweep_settings *set;
+	int resume;
+} sweep_args;
 
-	*cases = 0;
-	if (strlen(s) >= sizeof buf)
-		return -1;
-	strcpy(buf, s);
-	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-		if (!strcmp(tok, "normal"))
-			*cases |= 1;
-		else if (!strcmp(tok, "faulty"))
-			*cases |= 2;
-		else
-			return -1;
+static int option(void *ctx, int id, const cli_value *v)
+{
+	sweep_args *s = ctx;
+	int rc;
+
+	switch (id) {
+	case SW_GRID:
+	case SW_DESIGN:
+		rc = id == SW_GRID ? ema_sweep_design_add_grid(s->d, v->text) :
+		     ema_sweep_design_load(s->d, v->text);
+		return rc ? cli_fail("sweep", rc) : 0;
+	case SW_CASES:
+		if (ema_sweep_cases_parse(v->text, &s->set->cases))
+			return cli_bad_value(v, "normal, faulty or normal,faulty");
+		return 0;
+	case SW_SOLVER:
+		return cli_config_add(&s->a->cfg, "sweep", "solver.method", v->text, "--solver");
+	case SW_RTOL:
+		return cli_config_add(&s->a->cfg, "sweep", "solver.rtol", v->text, "--rtol");
+	case SW_STEADY_TOL:
+		if (!(v->num > 0))
+			return cli_bad_value(v, "a number in (0, inf)");
+		s->set->steady.tol = v->num;
+		return 0;
+	case SW_MAX_PERIODS:
+		if (v->i < 2 || v->i > 1000000)
+			return cli_bad_value(v, "an integer in [2, 1000000]");
+		s->set->steady.max_periods = (int)v->i;
+		return 0;
+	default:	/* SW_RESUME */
+		s->resume = 1;
+		return 0;
 	}
-	return *cases ? 0 : -1;
 }
 
 /* the whole sweep once MPI is up; returns the exit code of this rank */
 static int run(int argc, char **argv)
 {
 	int rank = env_rank(), nranks = 1;
-	cli_config cfg = { 0 };
 	ema_sweep_design d;
 	ema_sweep_settings set = { .cases = 3 };
 	ema_params base;
 	ema_derived dd;
 	sweep_state st;
-	const char *out = "reports/sweep";
-	static char solver_set[64], rtol_set[64];
-	char sig[17], command[8192];
-	int resume = 0, rc = EMA_OK, cmdlen, err = 0;
+	cli_args a;
+	sweep_args sa = { &a, &d, &set, 0 };
+	const char *out;
+	char sig[17], command[8192], prefix[64];
+	int resume, rc = EMA_OK;
 	long *todo = NULL, ntodo = 0;
 	double t_start = 0;
 
 	memset(&d, 0, sizeof d);
 	memset(&st, 0, sizeof st);
 	/* every rank parses and checks the same arguments; rank 0 speaks */
-	for (int i = 1; i < argc && !err; i++) {
-		int k = cli_config_option(&cfg, argc, argv, &i);
-		const char *a = argv[i];
-		if (k < 0)
-			return 2;
-		if (k > 0)
-			continue;
-		if (!strcmp(a, "--resume")) {
-			resume = 1;
-		} else if (!strcmp(a, "--quiet")) {
-			st.quiet = 1;
-		} else if (!strcmp(a, "--grid") || !strcmp(a, "--design") ||
-			   !strcmp(a, "--cases") || !strcmp(a, "--solver") ||
-			   !strcmp(a, "--rtol") || !strcmp(a, "--out") ||
-			   !strcmp(a, "--steady-tol") || !strcmp(a, "--max-periods")) {
-			const char *v;
-			char *end;
-			if (i + 1 >= argc)
-				return rank ? 2 : cli_usage_error("sweep", "%s needs a value", a);
-			v = argv[++i];
-			if (!strcmp(a, "--grid")) {
-				if ((rc = ema_sweep_design_add_grid(&d, v)))
-					err = 1;
-			} else if (!strcmp(a, "--design")) {
-				if ((rc = ema_sweep_design_load(&d, v)))
-					err = 1;
-			} else if (!strcmp(a, "--cases")) {
-				if (parse_cases(v, &set.cases))
-					return rank ? 2 : cli_usage_error("sweep", "--cases %s: "
-						"give normal, faulty or normal,faulty", v);
-			} else if (!strcmp(a, "--solver") || !strcmp(a, "--rtol")) {
-				char *buf = a[2] == 's' ? solver_set : rtol_set;
-				snprintf(buf, 64, "solver.%s=%s", a[2] == 's' ? "method" : "rtol", v);
-				if (cfg.nsets >= CLI_MAX_SETS)
-					return rank ? 2 : cli_usage_error("sweep", "too many --set");
-				cfg.sets[cfg.nsets++] = buf;
-			} else if (!strcmp(a, "--out")) {
-				out = v;
-			} else if (!strcmp(a, "--steady-tol")) {
-				set.steady.tol = strtod(v, &end);
-				if (*end || !(set.steady.tol > 0) || !isfinite(set.steady.tol))
-					return rank ? 2 : cli_usage_error("sweep", "--steady-tol %s: "
-						"must be a number in (0, inf)", v);
-			} else {
-				long n = strtol(v, &end, 10);
-				if (*end || n < 2 || n > 1000000)
-					return rank ? 2 : cli_usage_error("sweep", "--max-periods %s: "
-						"must be an integer in [2, 1000000]", v);
-				set.steady.max_periods = (int)n;
-			}
-		} else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-			if (!rank)
-				fputs(usage_text, stdout);
-			return 0;
-		} else {
-			return rank ? 2 : cli_usage_error("sweep", "unknown option '%s'", a);
-		}
-	}
-	if (!err && (rc = cli_config_load(&cfg, &base, &dd)))
-		err = 1;
-	if (!err) {
-		int fixed;
-		ema_sweep_method_default(&base);	/* dop853 unless given */
-		if (!ema_case_stepper(base.method, &fixed) || fixed)
-			rc = EMA_ERROR(EMA_ECONFIG, "solver.method = %s: the sweep needs an "
-				       "adaptive double-precision integrator (dop853, rk45, radau5)",
-				       base.method), err = 1;
-	}
-	if (!err && (rc = ema_sweep_design_finish(&d, &base)))
-		err = 1;
-	if (err) {
+	cli_set_silent(rank != 0);
+	if ((rc = cli_parse("sweep", option, &sa, argc, argv, &a))) {
 		ema_sweep_design_free(&d);
-		return rank ? ema_exit_code(rc) : cli_fail("sweep", rc);
+		return rc == CLI_HELP ? 0 : rc;
+	}
+	out = a.out;
+	st.quiet = a.quiet;
+	resume = sa.resume;
+	if ((rc = cli_config_load(&a.cfg, &base, &dd)) || (rc = ema_sweep_base_method(&base)) ||
+	    (rc = ema_sweep_design_finish(&d, &base))) {
+		ema_sweep_design_free(&d);
+		return cli_fail("sweep", rc);
 	}
 	/* the design is good: now MPI (a singleton when started alone) */
 	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
@@ -273,12 +213,11 @@ static int run(int argc, char **argv)
 	t_start = now_s();	/* the sweep's wall time: MPI is up */
 	st.rank = rank;
 	st.nranks = nranks;
-	cmdlen = nranks > 1 ?
-		 snprintf(command, sizeof command, "mpirun -np %d emaref", nranks) :
-		 snprintf(command, sizeof command, "emaref");
-	for (int i = 0; i < argc && cmdlen > 0 && (size_t)cmdlen < sizeof command; i++)
-		cmdlen += snprintf(command + cmdlen, sizeof command - (size_t)cmdlen,
-				   strpbrk(argv[i], " \t'\"") ? " '%s'" : " %s", argv[i]);
+	if (nranks > 1)
+		snprintf(prefix, sizeof prefix, "mpirun -np %d emaref", nranks);
+	else
+		snprintf(prefix, sizeof prefix, "emaref");
+	cli_command_line(command, sizeof command, prefix, argc, argv, 1);
 	set.steady.progress = on_period;
 	st.npoints = d.npoints;
 	/* rank 0: the journal and the to-do list */
@@ -297,12 +236,7 @@ static int run(int argc, char **argv)
 						    st.done, st.res, &st.ndone);
 		}
 		if (!rc) {
-			for (size_t i = 0; i < d.npoints; i++) {
-				if (!st.done[i])
-					todo[ntodo++] = (long)i;
-				else
-					st.nfailed += st.res[i].status != 0;
-			}
+			ntodo = ema_sweep_todo(st.done, st.res, d.npoints, todo, &st.nfailed);
 			if (resume && !st.quiet)
 				fprintf(stderr, "emaref sweep: resuming: %zu of %zu points are "
 					"in the journal, %ld to run\n", st.ndone, d.npoints, ntodo);

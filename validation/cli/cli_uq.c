@@ -8,50 +8,11 @@
 #include "ema_run.h"
 #include "ema_uq.h"
 
-#include <errno.h>
 #include <mpi.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static const char usage_text[] =
-	"usage: emaref uq [--config F] [--set section.key=value]... [--ranges FILE]\n"
-	"                 [--method local|morris|sobol|mc|calibrate|all[,...]]\n"
-	"                 [--samples N] [--trajectories R] [--seed S] [--quick]\n"
-	"                 [--verification FILE] [--expdata DIR] [--out DIR] [--quiet]\n\n"
-	"The uncertainty study of the assumed parameters (experimental_data/\n"
-	"assumed-ranges.ini by default): local sensitivities of every published\n"
-	"quantity (f_b, P1..P3 of the eight channels normal and faulty, FC),\n"
-	"Morris screening, Sobol indices with bootstrap intervals, quasi-Monte-\n"
-	"Carlo propagation, identifiability, calibration to the paper's and the\n"
-	"rig's FC, and the ASME V&V 20 table E = S - D against u_val.  Writes\n"
-	"DIR/uq.html, uq.md, uq.json, sobol-design.csv and figures/ (default DIR\n"
-	"reports/uncertainty).  Every point runs dop853 (the fastest integrator at\n"
-	"equal accuracy, `make bench`) unless solver.method is given by --config\n"
-	"or --set.\n"
-	"  --samples N        Sobol base rows (default 256; quick 8), or QMC points\n"
-	"                     when only mc runs\n"
-	"  --trajectories R   Morris trajectories (default 20; quick 4)\n"
-	"  --seed S           Morris and bootstrap seed (default 1)\n"
-	"  --verification F   take u_num from a verification report's summary\n"
-	"                     (default: reports/verification/verification.json if\n"
-	"                     present, else tolerance refinement)\n"
-	"  --quick            a reduced study for CI (minutes)\n"
-	"Parallel: mpirun -np N emaref uq ... (every rank computes the study's\n"
-	"points through the sweep engine; rank 0 writes).\n"
-	"Exit: 0 success, 1 the nominal point failed, 2 usage or configuration\n"
-	"error (the ranges file's errors name file:line).\n";
-
-enum { O_RANGES = CLI_OPT_OWN, O_METHOD, O_SAMPLES, O_TRAJ, O_SEED, O_QUICK, O_VERIF, O_EXPDATA };
-
-static const cli_option own[] = {
-	{ "ranges", O_RANGES, "a file" }, { "method", O_METHOD, "a method list" },
-	{ "samples", O_SAMPLES, "a count" }, { "trajectories", O_TRAJ, "a count" },
-	{ "seed", O_SEED, "an integer" }, { "quick", O_QUICK, NULL },
-	{ "verification", O_VERIF, "a file" }, { "expdata", O_EXPDATA, "a directory" },
-	{ NULL, 0, NULL },
-};
 
 typedef struct uq_args {
 	ema_uq_opts o;
@@ -59,33 +20,35 @@ typedef struct uq_args {
 	const char *ranges, *verification;
 } uq_args;
 
-static int count(const char *opt, const char *v, size_t lo, size_t hi, size_t *out)
+/* An INT option's value in [lo, hi] into *out. */
+static int count(const cli_value *v, size_t lo, size_t hi, size_t *out)
 {
-	char *end;
-	errno = 0;
-	unsigned long long n = strtoull(v, &end, 10);
-	if (end == v || *end || errno || v[0] == '-' || n < lo || n > hi)
-		return cli_usage_error("uq", "--%s %s: expected an integer in [%zu, %zu]", opt, v, lo, hi);
-	*out = (size_t)n;
+	char what[96];
+
+	if (v->neg || v->u < lo || v->u > hi) {
+		snprintf(what, sizeof what, "an integer in [%zu, %zu]", lo, hi);
+		return cli_bad_value(v, what);
+	}
+	*out = (size_t)v->u;
 	return 0;
 }
 
-static int on_option(void *ctx, int id, const char *val)
+static int on_option(void *ctx, int id, const cli_value *v)
 {
 	uq_args *a = ctx;
 	int rc;
 	switch (id) {
-	case O_RANGES: a->ranges = val; return 0;
-	case O_METHOD:
-		if ((rc = ema_uq_methods(val, &a->o.methods)))
+	case UQ_RANGES: a->ranges = v->text; return 0;
+	case UQ_METHOD:
+		if ((rc = ema_uq_methods(v->text, &a->o.methods)))
 			return cli_fail("uq", rc);
 		return 0;
-	case O_SAMPLES: return count("samples", val, 2, 1u << 20, &a->samples);
-	case O_TRAJ: return count("trajectories", val, 2, 10000, &a->traj);
-	case O_SEED: return count("seed", val, 0, ULONG_MAX, &a->seed);
-	case O_QUICK: a->o.quick = 1; return 0;
-	case O_VERIF: a->verification = val; return 0;
-	case O_EXPDATA: a->o.expdata_dir = val; return 0;
+	case UQ_SAMPLES: return count(v, 2, 1u << 20, &a->samples);
+	case UQ_TRAJ: return count(v, 2, 10000, &a->traj);
+	case UQ_SEED: return count(v, 0, ULONG_MAX, &a->seed);
+	case UQ_QUICK: a->o.quick = 1; return 0;
+	case UQ_VERIF: a->verification = v->text; return 0;
+	case UQ_EXPDATA: a->o.expdata_dir = v->text; return 0;
 	}
 	return cli_usage_error("uq", "unhandled option");
 }
@@ -94,20 +57,16 @@ int cli_uq(int argc, char **argv)
 {
 	uq_args a = { .o = { .methods = EMA_UQ_ALL }, .seed = 1 };
 	cli_args ca = { 0 };
-	char command[4096] = "emaref", rpath[4200];
+	char command[4096], rpath[4200];
 	static const char vdef[] = "reports/verification/verification.json";
 	int rc;
-	for (int i = 0; i < argc; i++) {
-		size_t len = strlen(command);
-		snprintf(command + len, sizeof command - len, " %s", argv[i]);
-	}
-	rc = cli_parse("uq", usage_text, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET, own,
-		       on_option, &a, argc, argv, &ca);
+	cli_command_line(command, sizeof command, "emaref", argc, argv, 0);
+	rc = cli_parse("uq", on_option, &a, argc, argv, &ca);
 	if (rc)
-		return rc == 1 ? 0 : rc;
+		return rc == CLI_HELP ? 0 : rc;
 	ema_uq_opts *o = &a.o;
 	o->command = command;
-	o->out_dir = ca.out ? ca.out : "reports/uncertainty";
+	o->out_dir = ca.out;
 	o->quiet = ca.quiet;
 	o->samples = a.samples ? a.samples : o->quick ? 8 : 256;
 	o->morris_r = a.traj ? a.traj : o->quick ? 4 : 20;

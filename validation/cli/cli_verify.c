@@ -10,45 +10,24 @@
 #include <string.h>
 #include <unistd.h>
 
-static const char usage_text[] =
-	"usage: emaref verify [--quick] [--out DIR] [--reference REF.json] [--repeats N]\n\n"
-	"Writes DIR/verification.{html,md,json} and DIR/figures/ (default DIR\n"
-	"reports/verification): order of accuracy of rk45, radau5 and the MPFR\n"
-	"integrator (toy problem and an event-free window of the paper case; the\n"
-	"paper's rk45-fixed across events), tolerance proportionality and\n"
-	"work-precision against the shipped MPFR reference (default\n"
-	"reference/solutions/reference-normal.json), solution verification of the\n"
-	"exact and FFT harmonics and FC (Richardson, GCI as u_num), the paper's\n"
-	"numerical setup, the cross-solver agreement matrix, and a summary of every\n"
-	"published quantity as value +- u_num.  --quick: the reduced set for CI\n"
-	"(seconds).  --repeats: timing repeats for work-precision (default 5, quick 1).\n"
-	"Exit: 0 every check passed, 1 a check or a run failed, 2 usage or input error.\n";
-
 static void progress(void *ctx, const char *what)
 {
 	(void)ctx;
 	fprintf(stderr, "  verify: %s\n", what);
 }
 
-enum { OPT_QUICK = CLI_OPT_OWN, OPT_REFERENCE, OPT_REPEATS };
-
-static const cli_option options[] = {
-	{ "quick", OPT_QUICK, NULL },
-	{ "reference", OPT_REFERENCE, "a value" },
-	{ "repeats", OPT_REPEATS, "a value" },
-	{ NULL, 0, NULL }
-};
-
-static int option(void *ctx, int id, const char *val)
+static int option(void *ctx, int id, const cli_value *v)
 {
 	ema_verify_opts *o = ctx;
 
-	if (id == OPT_QUICK)
+	if (id == VER_QUICK)
 		o->quick = 1;
-	else if (id == OPT_REFERENCE)
-		o->reference = val;
-	else if (sscanf(val, "%d", &o->repeats) != 1 || o->repeats < 1 || o->repeats > 15)
-		return cli_usage_error("verify", "--repeats %s: must be 1..15", val);
+	else if (id == VER_REFERENCE)
+		o->reference = v->text;
+	else if (v->i < 1 || v->i > 15)	/* VER_REPEATS */
+		return cli_bad_value(v, "an integer in [1, 15]");
+	else
+		o->repeats = (int)v->i;
 	return 0;
 }
 
@@ -62,10 +41,9 @@ int cli_verify(int argc, char **argv)
 	o.reference = "reference/solutions/reference-normal.json";
 	if (access(o.reference, R_OK) != 0)
 		o.reference = EMAREF_DATADIR "/reference-normal.json";
-	if ((rc = cli_parse("verify", usage_text, CLI_USE_OUT | CLI_USE_QUIET, options, option,
-			    &o, argc, argv, &a)))
-		return rc == 1 ? 0 : 2;
-	o.out = a.out ? a.out : "reports/verification";
+	if ((rc = cli_parse("verify", option, &o, argc, argv, &a)))
+		return rc == CLI_HELP ? 0 : rc;
+	o.out = a.out;
 	quiet = a.quiet;
 	if (!quiet && isatty(STDERR_FILENO))
 		o.progress = progress;

@@ -1,41 +1,38 @@
-/* main.c - the emaref program: one command, several subcommands. */
+/* main.c - the emaref program: one command, the subcommands of the
+ * command-line table (cli_table.h).  `emaref help CMD` is `emaref CMD
+ * --help`; `emaref help` and `emaref --help` list the subcommands. */
 #include "cli.h"
 #include "emaref.h"
 #include "ema_io.h"
+#include "ema_suggest.h"
 
 #include <stdio.h>
 #include <string.h>
 
-static const struct {
-	const char *name;
-	int (*fn)(int, char **);
-	const char *what;
-} commands[] = {
-	{ "params", cli_params, "every parameter and derived value with unit and provenance" },
-	{ "simulate", cli_simulate, "solve the model; write samples.csv and run.json" },
-	{ "spectrum", cli_spectrum, "spectra, harmonics and FC of a measured record" },
-	{ "report", cli_report, "the paper-case validation report (the main job)" },
-	{ "reference", cli_reference, "extended-precision (MPFR) reference solutions with agreeing digits" },
-	{ "verify", cli_verify, "the verification report: orders, tolerances, u_num of every published number" },
-	{ "compare", cli_compare, "compare another implementation's results with a reference" },
-	{ "sweep", cli_sweep, "many cases (serial or under mpirun): FC maps over operating conditions" },
-	{ "uq", cli_uq, "uncertainty, sensitivity, calibration and the V&V 20 validation table" },
-};
-
-static void usage(FILE *f)
+/* An unknown subcommand: the message, the nearest name, the list; 2. */
+static int unknown_command(const char *name)
 {
-	fprintf(f, "usage: emaref <command> [options]   (emaref <command> --help)\n\n"
-		"EMA ball-screw spall model (Yin et al., Actuators 2022, 11, 226):\n"
-		"a verified numerical reference.  emaref --version: the version.\n\n"
-		"commands:\n");
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-		fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].what);
+	const cli_command *c;
+	const char *best;
+	ema_suggest sg;
+
+	ema_suggest_init(&sg, name);
+	for (size_t i = 0; (c = cli_command_get(i)); i++)
+		ema_suggest_add(&sg, c->name);
+	if ((best = ema_suggest_best(&sg)))
+		fprintf(stderr, "emaref: unknown command '%s'; did you mean '%s'?\n", name, best);
+	else
+		fprintf(stderr, "emaref: unknown command '%s'\n", name);
+	cli_print_usage(stderr);
+	return 2;
 }
 
 int main(int argc, char **argv)
 {
+	const cli_command *c;
+
 	if (argc < 2) {
-		usage(stderr);
+		cli_print_usage(stderr);
 		return 2;
 	}
 	if (!strcmp(argv[1], "--version")) {
@@ -43,16 +40,24 @@ int main(int argc, char **argv)
 		return 0;
 	}
 	if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") ||
-	    !strcmp(argv[1], "help")) {
-		usage(stdout);
+	    (!strcmp(argv[1], "help") && argc == 2)) {
+		cli_print_usage(stdout);
+		return 0;
+	}
+	if (!strcmp(argv[1], "help")) {	/* help CMD: the same as CMD --help */
+		if (argc > 3) {
+			fprintf(stderr, "emaref help: unexpected argument '%s'\n"
+				"Try 'emaref help'.\n", argv[3]);
+			return 2;
+		}
+		if (!(c = cli_command_find(argv[2])))
+			return unknown_command(argv[2]);
+		cli_print_help(c, stdout);
 		return 0;
 	}
 	/* an interrupted run leaves no output temporaries (ema_io.h) */
 	ema_out_cleanup_on_signal();
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-		if (!strcmp(argv[1], commands[i].name))
-			return commands[i].fn(argc - 1, argv + 1);
-	fprintf(stderr, "emaref: unknown command '%s'\n", argv[1]);
-	usage(stderr);
-	return 2;
+	if (!(c = cli_command_find(argv[1])))
+		return unknown_command(argv[1]);
+	return c->run(argc - 1, argv + 1);
 }

@@ -31,6 +31,51 @@ static double now_s(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+int ema_sweep_cases_parse(const char *s, int *cases)
+{
+	char buf[256], *save = NULL, *tok;
+
+	*cases = 0;
+	if (strlen(s) >= sizeof buf)
+		return -1;
+	strcpy(buf, s);
+	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		if (!strcmp(tok, ema_sweep_case_names[0]))
+			*cases |= 1;
+		else if (!strcmp(tok, ema_sweep_case_names[1]))
+			*cases |= 2;
+		else
+			return -1;
+	}
+	return *cases ? 0 : -1;
+}
+
+int ema_sweep_base_method(ema_params *base)
+{
+	int fixed;
+
+	ema_sweep_method_default(base);	/* dop853 unless given */
+	if (!ema_case_stepper(base->method, &fixed) || fixed)
+		return EMA_ERROR(EMA_ECONFIG, "solver.method = %s: the sweep needs an "
+				 "adaptive double-precision integrator (dop853, rk45, radau5)",
+				 base->method);
+	return EMA_OK;
+}
+
+long ema_sweep_todo(const unsigned char *done, const ema_sweep_result *res, size_t n,
+		    long *todo, size_t *nfailed)
+{
+	long ntodo = 0;
+
+	for (size_t i = 0; i < n; i++) {
+		if (!done[i])
+			todo[ntodo++] = (long)i;
+		else
+			*nfailed += res[i].status != 0;
+	}
+	return ntodo;
+}
+
 /* ---- one point ------------------------------------------------------ */
 
 /* a point's fields before anything is known */

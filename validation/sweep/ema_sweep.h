@@ -100,6 +100,22 @@ typedef struct ema_sweep_result {
 
 extern const char *const ema_sweep_case_names[EMA_SWEEP_NCASE];
 
+/* The case list "normal", "faulty" or "normal,faulty" (names of
+ * ema_sweep_case_names, comma-separated) into *cases (bit k: case k);
+ * 0, or -1 for any other text (the caller names the option). */
+int ema_sweep_cases_parse(const char *s, int *cases);
+
+/* The integrator of a sweep's base parameters: dop853 unless
+ * solver.method is given (ema_sweep_method_default), and it must be an
+ * adaptive double-precision one; 0 or EMA_ECONFIG naming it. */
+int ema_sweep_base_method(ema_params *base);
+
+/* The to-do list of a sweep of n points of which done[] are finished
+ * (res[] their results): the unfinished indices into todo (ascending),
+ * their count returned; *nfailed = the finished points that failed. */
+long ema_sweep_todo(const unsigned char *done, const ema_sweep_result *res, size_t n,
+		    long *todo, size_t *nfailed);
+
 /* Run point i (never fails as a call: a failing computation is recorded
  * in r->status and r->message).  progress (may be NULL) is handed to the
  * steady-state runner. */
