@@ -92,7 +92,12 @@ $(PROG): $(CLI_OBJ) $(LIB)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) $(HEADERS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -Itests -o $@ $< $(TEST_AUX_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL)
+	$(CC) $(CFLAGS_ALL) -Itests -o $@ $< $(TEST_AUX_OBJ) $(TEST_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL)
+
+# test_cli reads the command-line table itself (cli_command_get): it links
+# the front end's objects but main.o
+$(BUILD)/tests/test_cli: TEST_OBJ = $(filter-out %/main.o,$(CLI_OBJ))
+$(BUILD)/tests/test_cli: $(filter-out %/main.o,$(CLI_OBJ))
 
 # Tests find the program and the shared data through these variables.
 TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR) \

@@ -191,7 +191,7 @@ START_TEST(malformed_inputs)
 	expect("compare --reference rk --candidate missing.csv", 2, "cannot open");
 	expect("compare --reference rk --candidate rk --quantity fc", 2, "has no FC");
 	expect("compare --reference rk", 2, "required");
-	expect("compare --reference rk --candidate rk --tol -1", 2, "must be a finite number");
+	expect("compare --reference rk --candidate rk --tol -1", 2, "option '--tol' needs a number >= 0, got '-1'");
 }
 END_TEST
 

@@ -135,7 +135,7 @@ START_TEST(test_help_and_usage)
 	ck_assert_ptr_nonnull(strstr(out, "exactly one of --fb HZ and --fb-search"));
 	ck_assert_int_eq(run("--input x.csv --fb 40 --fb-search 1:2"), 2);
 	ck_assert_int_eq(run("--input x.csv --fb 40 --window hamming"), 2);
-	ck_assert_ptr_nonnull(strstr(out, "not rect, hann or flattop"));
+	ck_assert_ptr_nonnull(strstr(out, "needs rect, hann or flattop, got 'hamming'"));
 	ck_assert_int_eq(run("--input x.csv --fb-search 50:40"), 2);
 	ck_assert_ptr_nonnull(strstr(out, "LO:HI with 0 <= LO < HI"));
 	ck_assert_int_eq(run("--input x.csv --fb 40 --envelope 3"), 2);

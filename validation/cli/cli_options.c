@@ -29,7 +29,7 @@ static const char *noun(const cli_opt *r, char *buf, size_t n)
 	switch (r->kind) {
 	case CLI_NUMBER: return "a number";
 	case CLI_INT: return "an integer";
-	case CLI_RANGE: return "LO:HI (two numbers, LO < HI)";
+	case CLI_RANGE: return "LO:HI (two finite numbers)";
 	case CLI_PATH: return r->metavar && !strcmp(r->metavar, "DIR") ? "a directory" :
 			      "a file name";
 	case CLI_KEYVAL:
@@ -87,8 +87,7 @@ static int parse_value(const cli_opt *r, const char *text, cli_value *v)
 			return cli_bad_value(v, noun(r, buf, sizeof buf));
 		memcpy(buf, text, n);
 		buf[n] = '\0';
-		if (ema_number_parse(buf, &v->num) || ema_number_parse(c + 1, &v->hi) ||
-		    !(v->num < v->hi))
+		if (ema_number_parse(buf, &v->num) || ema_number_parse(c + 1, &v->hi))
 			return cli_bad_value(v, noun(r, buf, sizeof buf));
 		return 0;
 	}

@@ -63,7 +63,7 @@ static int take(void *ctx, int id, const cli_value *v)
 		break;
 	case SP_SEARCH:
 	case SP_ENV:
-		if (!(v->num >= 0))
+		if (!(v->num >= 0 && v->hi > v->num))
 			return cli_bad_value(v, "LO:HI with 0 <= LO < HI (Hz)");
 		if (id == SP_SEARCH) {
 			o->lo = v->num;

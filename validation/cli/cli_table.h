@@ -15,7 +15,8 @@
  *        STRING  any text (the handler checks its choices)
  *        PATH    a non-empty file or directory name
  *        KEYVAL  KEY=VALUE with a non-empty KEY
- *        RANGE   LO:HI, two numbers with LO < HI, in v->num and v->hi
+ *        RANGE   LO:HI, two finite numbers, in v->num and v->hi (the
+ *                handler checks their order and range)
  *      FLAGS: 0, or CLI_REPEAT when the option may be given more than once
  *      (otherwise a second occurrence is a usage error); the help text may
  *      hold '\n' for a continuation line (printed indented);
