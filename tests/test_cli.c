@@ -44,7 +44,7 @@ START_TEST(usage_errors_name_the_option)
 	} bad[] = {
 		{ "params --bogus", "emaref params: unknown option '--bogus'" },
 		{ "params extra", "emaref params: unexpected argument 'extra'" },
-		{ "params --set", "option '--set' needs S.K=V" },
+		{ "params --set", "option '--set' needs section.key=value" },
 		{ "params --config=", "option '--config' needs a file name, got ''" },
 		{ "params --json=1", "option '--json' takes no value" },
 		{ "simulate --quiet=yes", "option '--quiet' takes no value" },
@@ -153,11 +153,9 @@ START_TEST(help_lists_every_table_option)
 			has_row(c->name, o);
 		for (size_t k = 0; k < ncommon; k++) {
 			const cli_opt *o = &common[k];
-			unsigned use = o->id == CLI_OPT_OUT ? CLI_USE_OUT :
-				       o->id == CLI_OPT_QUIET ? CLI_USE_QUIET : CLI_USE_CONFIG;
 			char want[64];
 			snprintf(want, sizeof want, "\n  --%s ", o->name);
-			if (use & c->mask)
+			if (cli_takes(c, o))
 				has_row(c->name, o);
 			else	/* an option it does not take is not listed */
 				ck_assert_msg(strstr(out, want) == NULL, "%s --help lists --%s",
@@ -248,8 +246,8 @@ START_TEST(bad_value_of_every_kind)
 		{ "simulate --out=", "option '--out' needs a directory, got ''" },
 		{ "compare --reference= --candidate b", "option '--reference' needs a file name, got ''" },
 		/* KEYVAL */
-		{ "params --set solver.rtol", "option '--set' needs S.K=V, got 'solver.rtol'" },
-		{ "params --set =1", "option '--set' needs S.K=V, got '=1'" },
+		{ "params --set solver.rtol", "option '--set' needs section.key=value, got 'solver.rtol'" },
+		{ "params --set =1", "option '--set' needs section.key=value, got '=1'" },
 		{ "sweep --grid operation.speed_rpm", "option '--grid' needs KEY=VALUES, "
 		  "got 'operation.speed_rpm'" },
 		/* RANGE */

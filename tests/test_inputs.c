@@ -226,7 +226,7 @@ START_TEST(test_cli_inputs)
 		return;		/* the program is not built */
 	snprintf(cmd, sizeof cmd, "%s params --set spall.width 2>&1", ema_test_bin());
 	ck_assert_int_eq(ema_test_run(cmd, out, sizeof out), 2);
-	ck_assert_has(out, "'spall.width': expected section.key=value (no '=')");
+	ck_assert_has(out, "option '--set' needs section.key=value, got 'spall.width'");
 	snprintf(cmd, sizeof cmd, "%s params --config '%s' 2>&1", ema_test_bin(), tmp);
 	ck_assert_int_eq(ema_test_run(cmd, out, sizeof out), 2);
 	ck_assert_has(out, "is a directory");

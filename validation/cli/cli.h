@@ -114,6 +114,8 @@ typedef struct cli_command {
 const cli_command *cli_command_get(size_t i);
 const cli_command *cli_command_find(const char *name);
 const cli_opt *cli_common_opts(size_t *n);
+/* Whether c takes the common option of row common (its CLI_USE_* mask). */
+int cli_takes(const cli_command *c, const cli_opt *common);
 /* The --help of cmd (synopsis, description, every option it takes with
  * its argument and meaning, exit codes), and the top-level usage listing
  * the subcommands. */

@@ -186,12 +186,9 @@ int cli_parse(const char *cmd, cli_handler fn, void *ctx, int argc, char **argv,
 	a->out = c->out_default;	/* the table's default; --out replaces it */
 	common = cli_common_opts(&ncommon);
 	rows[n++] = &help;
-	for (size_t k = 0; k < ncommon; k++) {
-		unsigned use = common[k].id == CLI_OPT_OUT ? CLI_USE_OUT :
-			       common[k].id == CLI_OPT_QUIET ? CLI_USE_QUIET : CLI_USE_CONFIG;
-		if (use & c->mask)
+	for (size_t k = 0; k < ncommon; k++)
+		if (cli_takes(c, &common[k]))
 			rows[n++] = &common[k];
-	}
 	for (const cli_opt *o = c->opts; o->name && n < MAX_OPTS; o++)
 		rows[n++] = o;
 	for (int k = 0; k < n; k++) {

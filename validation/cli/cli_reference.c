@@ -79,8 +79,8 @@ static int option(void *ctx, int id, const cli_value *v)
 
 int cli_reference(int argc, char **argv)
 {
-	ref_args ra = { "normal", NULL, -1, -1, 1e-30, 0, 192, 0, -1, 1,
-			EMA_MP_PARAMS_BINARY64 };
+	ref_args ra = { .case_name = "normal", .window = -1, .settle = -1, .rtol = 1e-30,
+			.bits = 192, .periods = -1, .check = 1, .pset = EMA_MP_PARAMS_BINARY64 };
 	cli_args a;
 	cli_config *cfg = &a.cfg;
 	ema_params p;

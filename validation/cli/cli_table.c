@@ -200,11 +200,12 @@ const cli_opt *cli_common_opts(size_t *n)
 	return common_opts;
 }
 
-/* the mask bit of common row k (the order of CLI_OPTS_common) */
-static unsigned common_use(int id)
+int cli_takes(const cli_command *c, const cli_opt *common)
 {
-	return id == CLI_OPT_OUT ? CLI_USE_OUT : id == CLI_OPT_QUIET ? CLI_USE_QUIET :
-	       CLI_USE_CONFIG;
+	unsigned use = common->id == CLI_OPT_OUT ? CLI_USE_OUT :
+		       common->id == CLI_OPT_QUIET ? CLI_USE_QUIET : CLI_USE_CONFIG;
+
+	return (use & c->mask) != 0;
 }
 
 #define HELP_COL 24	/* the column of the help texts */
@@ -215,7 +216,7 @@ static void print_row(FILE *f, const char *flag, const char *name, const char *m
 {
 	int w = fprintf(f, "  %s--%s%s%s", flag, name, meta ? " " : "", meta ? meta : "");
 
-	if (w >= HELP_COL) {
+	if (w > HELP_COL - 2) {	/* at least two blanks before the help */
 		fputc('\n', f);
 		w = 0;
 	}
@@ -236,7 +237,7 @@ void cli_print_help(const cli_command *cmd, FILE *f)
 	for (size_t k = 0; k < sizeof common_opts / sizeof common_opts[0]; k++) {
 		const cli_opt *o = &common_opts[k];
 		const char *help = o->help;
-		if (!(common_use(o->id) & cmd->mask))
+		if (!cli_takes(cmd, o))
 			continue;
 		if (o->id == CLI_OPT_OUT) {
 			if (cmd->out_default)

@@ -59,7 +59,7 @@
 #define CLI_OPTS_common(X) \
 	X(CLI_OPT_CONFIG, "config", PATH, 0, "FILE", \
 	  "read an INI file over the defaults (reference/paper.ini)") \
-	X(CLI_OPT_SET, "set", KEYVAL, CLI_REPEAT, "S.K=V", \
+	X(CLI_OPT_SET, "set", KEYVAL, CLI_REPEAT, "section.key=value", \
 	  "set parameter section.key (after the file, in order)") \
 	X(CLI_OPT_OUT, "out", PATH, 0, "DIR", "the output directory") \
 	X(CLI_OPT_QUIET, "quiet", FLAG, 0, NULL, "print no progress or summary")
