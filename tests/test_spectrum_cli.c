@@ -141,6 +141,17 @@ START_TEST(test_help_and_usage)
 	ck_assert_int_eq(run("--input x.csv --fb 40 --envelope 3"), 2);
 	ck_assert_int_eq(run("--input x.csv --fb 40 --bogus"), 2);
 	ck_assert_ptr_nonnull(strstr(out, "unknown option '--bogus'"));
+	/* the table's kinds and suggestions (validation/cli/cli_table.h) */
+	ck_assert_int_eq(run("--input x.csv --fb 0x28"), 2);
+	ck_assert_ptr_nonnull(strstr(out, "option '--fb' needs a number, got '0x28'"));
+	ck_assert_int_eq(run("--input x.csv --fb 40 --harmonics 2.5"), 2);
+	ck_assert_ptr_nonnull(strstr(out, "option '--harmonics' needs an integer, got '2.5'"));
+	ck_assert_int_eq(run("--input x.csv --fb-serch 1:2"), 2);
+	ck_assert_ptr_nonnull(strstr(out, "unknown option '--fb-serch'; did you mean "
+				     "'--fb-search'?"));
+	ck_assert_int_eq(run("--input x.csv --fb 40 --envelope 5"), 2);
+	ck_assert_ptr_nonnull(strstr(out, "option '--envelope' needs LO:HI (two finite numbers), "
+				     "got '5'"));
 	ck_assert_int_eq(run("--input x.csv --fb 40 --faulty y.csv --harmonics 2"), 2);
 	ck_assert_int_eq(run("--input x.csv --fb 40 --denoise median"), 2);
 	/* a missing file: exit 2, the path named */

@@ -210,6 +210,20 @@ START_TEST(bad_designs)
 		{ "--grid operation.speed_rpm=-5,180", "speed_rpm = -5 rpm: must be in (0, inf) rpm" },
 		{ "--design range.csv", "range.csv:3: [operation] speed_rpm = 0 rpm: must be in" },
 		{ "--grid spall.width=0.001,0.01", "spall.width=0.01" },
+		/* the options of the command-line table, in its one wording */
+		{ "--grid operation.sped_rpm=90", "did you mean 'speed_rpm'?" },
+		{ "--grid operation.speed_rpm=90 --resme", "emaref sweep: unknown option '--resme'; "
+		  "did you mean '--resume'?" },
+		{ "--grid operation.speed_rpm=90 --max-periods 1",
+		  "option '--max-periods' needs an integer in [2, 1000000], got '1'" },
+		{ "--grid operation.speed_rpm=90 --cases both",
+		  "option '--cases' needs normal, faulty or normal,faulty, got 'both'" },
+		{ "--grid operation.speed_rpm=90 --steady-tol 0x1p-20",
+		  "option '--steady-tol' needs a number, got '0x1p-20'" },
+		{ "--grid operation.speed_rpm=90 --rtol 1e-9x", "option '--rtol' needs a number" },
+		{ "--grid operation.speed_rpm=90 --solver rk45-fixed",
+		  "solver.method = rk45-fixed: the sweep needs an adaptive" },
+		{ "--grid operation.speed_rpm=90 --solver euler", "--solver: [solver] method = euler" },
 	};
 	FILE *f;
 	char path[4096];

@@ -1,7 +1,8 @@
 /* cli_reference.c - `emaref reference`: certified extended-precision
  * reference solutions (issue 5), the front end of ema_reference.h
- * (validation/run/): it parses the options, loads the parameter set of
- * the case, and hands the computation and the files to the library.
+ * (validation/run/): its options of the table (cli_table.h), the
+ * parameter set of the case, then the computation and the files by the
+ * library.
  */
 #include "cli.h"
 
@@ -82,82 +83,65 @@ int cli_reference(int argc, char **argv)
 	ref_args ra = { .case_name = "normal", .window = -1, .settle = -1, .rtol = 1e-30,
 			.bits = 192, .periods = -1, .check = 1, .pset = EMA_MP_PARAMS_BINARY64 };
 	cli_args a;
-	cli_config *cfg = &a.cfg;
 	ema_params p;
 	ema_derived d;
-	const char *case_name, *out_dir, *base;
-	char base_buf[80];
-	double window, settle, rtol, rtol2;
-	long bits, bits2, periods;
-	int check, rc;
-	enum ema_mp_paramset pset;
+	char base_buf[80], cmdline[4096], path[4200];
+	int rc;
 	ema_ref_spec rs = { 0 };
 	ema_reference r;
-	char cmdline[4096], path[4200];
 	double t_all = ema_reference_clock();
 
 	cli_command_line(cmdline, sizeof cmdline, "emaref", argc, argv, 0);
 	if ((rc = cli_parse(CMD, option, &ra, argc, argv, &a)))
 		return rc == CLI_HELP ? 0 : rc;
-	case_name = ra.case_name;
-	out_dir = a.out;
-	base = ra.base;
-	window = ra.window;
-	settle = ra.settle;
-	rtol = ra.rtol;
-	rtol2 = ra.rtol2;
-	bits = ra.bits;
-	bits2 = ra.bits2;
-	periods = ra.periods;
-	check = ra.check;
-	pset = ra.pset;
-	if (!base) {
-		snprintf(base_buf, sizeof base_buf, "reference-%s", case_name);
-		base = base_buf;
+	if (!ra.base) {
+		snprintf(base_buf, sizeof base_buf, "reference-%s", ra.case_name);
+		ra.base = base_buf;
 	}
-	if (!bits2)
-		bits2 = bits + 64;
-	if (!(rtol2 > 0))
-		rtol2 = rtol * 1e-4;
-	if (check && (bits2 <= bits || rtol2 >= rtol))
+	if (!ra.bits2)
+		ra.bits2 = ra.bits + 64;
+	if (!(ra.rtol2 > 0))
+		ra.rtol2 = ra.rtol * 1e-4;
+	if (ra.check && (ra.bits2 <= ra.bits || ra.rtol2 >= ra.rtol))
 		return cli_usage_error(CMD, "the check run must tighten both: --bits-check %ld > "
 				       "--bits %ld and --rtol-check %g < --rtol %g",
-				       bits2, bits, rtol2, rtol);
+				       ra.bits2, ra.bits, ra.rtol2, ra.rtol);
 	/* the case after every --set */
-	if (cli_config_add(cfg, CMD, NULL, strcmp(case_name, "faulty") ? "model.fault=none" :
-			   "model.fault=spall", "--set"))
+	if (cli_config_add(&a.cfg, CMD, NULL, strcmp(ra.case_name, "faulty") ?
+			   "model.fault=none" : "model.fault=spall", "--set"))
 		return 2;
-	rc = cli_config_load(cfg, &p, &d);
+	rc = cli_config_load(&a.cfg, &p, &d);
 	if (rc)
 		return cli_fail(CMD, rc);
-	if (window < 0)
-		window = 2 * d.T_b;
-	if (settle < 0)
-		settle = p.t_settle;
-	if (periods < 0)
-		periods = window > settle ? (long)floor((window - settle) / d.T_b) : 0;
-	rs.window = window;
-	rs.periods = (int)periods;
-	rs.t_settle = settle;
-	rs.set = pset;
-	rs.bits = bits;
-	rs.bits_check = bits2;
-	rs.rtol = rtol;
-	rs.rtol_check = rtol2;
-	rs.check = check;
-	if (window == 0 && periods == 0)
+	if (ra.window < 0)
+		ra.window = 2 * d.T_b;
+	if (ra.settle < 0)
+		ra.settle = p.t_settle;
+	if (ra.periods < 0)
+		ra.periods = ra.window > ra.settle ?
+			     (long)floor((ra.window - ra.settle) / d.T_b) : 0;
+	rs.window = ra.window;
+	rs.periods = (int)ra.periods;
+	rs.t_settle = ra.settle;
+	rs.set = ra.pset;
+	rs.bits = ra.bits;
+	rs.bits_check = ra.bits2;
+	rs.rtol = ra.rtol;
+	rs.rtol_check = ra.rtol2;
+	rs.check = ra.check;
+	if (ra.window == 0 && ra.periods == 0)
 		return cli_usage_error(CMD, "nothing to compute: --window 0 and no whole period "
 				       "after t_settle (give --periods K)");
 
-	if ((rc = ema_out_dir_check(out_dir)))	/* before the computation */
+	if ((rc = ema_out_dir_check(a.out)))	/* before the computation */
 		return cli_fail(CMD, rc);
 	rc = ema_reference_compute(&p, &d, &rs, &r);
 	if (!rc)
-		rc = ema_reference_write(&r, &p, &d, out_dir, base, case_name, cmdline,
+		rc = ema_reference_write(&r, &p, &d, a.out, ra.base, ra.case_name, cmdline,
 					 t_all, path, sizeof path);
 	if (!rc)
 		printf("emaref reference: wrote %s (%zu samples, %ld periods of harmonics, "
-		       "%.1f s)\n", path, r.best->ns, periods, ema_reference_clock() - t_all);
+		       "%.1f s)\n", path, r.best->ns, ra.periods, ema_reference_clock() - t_all);
 	ema_reference_free(&r);
 	return rc ? cli_fail(CMD, rc) : 0;
 }
