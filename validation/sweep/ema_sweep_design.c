@@ -9,6 +9,7 @@
  */
 #include "ema_sweep.h"
 #include "ema_error.h"
+#include "ema_number.h"
 #include "ema_io.h"
 
 #include <ctype.h>
@@ -34,16 +35,10 @@ static char *trim(char *s)
 	return s;
 }
 
-/* a whole number text, or 0 */
+/* a whole finite decimal number text (ema_number_parse), or 0 */
 static int parse_number(const char *s, double *v)
 {
-	char *end;
-
-	if (!*s)
-		return 0;
-	errno = 0;
-	*v = strtod(s, &end);
-	return *end == '\0' && errno == 0 && isfinite(*v);
+	return ema_number_parse(s, v) == EMA_NUMBER_OK;
 }
 
 /* v, or its 15-digit rounding when that is within 4 ulp (0.00225 rather
