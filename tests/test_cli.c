@@ -89,31 +89,35 @@ START_TEST(help_of_every_subcommand)
 	const cli_command *c;
 	size_t n = 0;
 
-	/* the table holds exactly the nine subcommands */
+	/* the nine subcommands are rows of the table (a new one is added by a
+	 * row: everything below loops over the table) */
+	for (size_t i = 0; i < NNAMES; i++)
+		ck_assert_msg(cli_command_find(names[i]) != NULL, "%s is not in the table", names[i]);
 	for (; (c = cli_command_get(n)); n++)
-		ck_assert_msg(n < NNAMES && !strcmp(c->name, names[n]), "row %zu: %s", n, c->name);
-	ck_assert_uint_eq(n, NNAMES);
+		ck_assert_ptr_eq(cli_command_find(c->name), c);
+	ck_assert_uint_ge(n, NNAMES);
 	/* emaref help = emaref --help: every subcommand with its summary */
 	ck_assert_int_eq(emaref("help"), 0);
 	memcpy(out2, out, sizeof out);
 	ck_assert_int_eq(emaref("--help"), 0);
 	ck_assert_str_eq(out, out2);
-	for (size_t i = 0; i < NNAMES; i++) {
+	for (size_t i = 0; (c = cli_command_get(i)); i++) {
 		char line[256];
-		c = cli_command_find(names[i]);
 		snprintf(line, sizeof line, "  %-10s %s\n", c->name, c->summary);
 		has(line);
 	}
-	for (size_t i = 0; i < NNAMES; i++) {
-		ck_assert_int_eq(emaref("%s --help", names[i]), 0);
-		ck_assert_msg(strncmp(out, "usage: emaref ", 14) == 0, "%s --help:\n%s", names[i], out);
+	for (size_t i = 0; (c = cli_command_get(i)); i++) {
+		char head[64];
+		ck_assert_int_eq(emaref("%s --help", c->name), 0);
+		snprintf(head, sizeof head, "usage: emaref %s ", c->name);
+		ck_assert_msg(strncmp(out, head, strlen(head)) == 0, "%s --help:\n%.3000s", c->name,
+			      out);
 		memcpy(out2, out, sizeof out);
 		/* emaref help CMD: the same output, exit 0 */
-		ck_assert_int_eq(emaref("help %s", names[i]), 0);
-		ck_assert_msg(!strcmp(out, out2), "help %s differs from %s --help", names[i],
-			      names[i]);
-		ck_assert_int_eq(emaref("%s -h", names[i]), 0);
-		ck_assert_msg(!strcmp(out, out2), "%s -h differs from %s --help", names[i], names[i]);
+		ck_assert_int_eq(emaref("help %s", c->name), 0);
+		ck_assert_msg(!strcmp(out, out2), "help %s differs from %s --help", c->name, c->name);
+		ck_assert_int_eq(emaref("%s -h", c->name), 0);
+		ck_assert_msg(!strcmp(out, out2), "%s -h differs from %s --help", c->name, c->name);
 	}
 	ck_assert_int_eq(emaref("help simulat"), 2);
 	has("emaref: unknown command 'simulat'; did you mean 'simulate'?");

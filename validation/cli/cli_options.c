@@ -189,8 +189,11 @@ int cli_parse(const char *cmd, cli_handler fn, void *ctx, int argc, char **argv,
 	for (size_t k = 0; k < ncommon; k++)
 		if (cli_takes(c, &common[k]))
 			rows[n++] = &common[k];
-	for (const cli_opt *o = c->opts; o->name && n < MAX_OPTS; o++)
+	for (const cli_opt *o = c->opts; o->name; o++) {
+		if (n == MAX_OPTS)
+			return cli_usage_error(cmd, "internal: more than %d options", MAX_OPTS);
 		rows[n++] = o;
+	}
 	for (int k = 0; k < n; k++) {
 		lo[k] = (struct option){ rows[k]->name,
 			rows[k]->kind == CLI_FLAG ? no_argument : required_argument, NULL,
@@ -225,11 +228,11 @@ int cli_parse(const char *cmd, cli_handler fn, void *ctx, int argc, char **argv,
 			return CLI_HELP;
 		}
 		v.opt = rows[k]->name;
+		if (seen[k] && !(rows[k]->flags & CLI_REPEAT) && !optarg)
+			return cli_usage_error(cmd, "option '--%s' given twice", v.opt);
 		if (seen[k] && !(rows[k]->flags & CLI_REPEAT))
-			return cli_usage_error(cmd, "option '--%s' given twice%s%s%s%s%s",
-					       rows[k]->name, optarg ? " ('" : "",
-					       optarg ? seen[k] : "", optarg ? "', then '" : "",
-					       optarg ? optarg : "", optarg ? "')" : "");
+			return cli_usage_error(cmd, "option '--%s' given twice ('%s', then '%s')",
+					       v.opt, seen[k], optarg);
 		seen[k] = optarg ? optarg : "";
 		if ((rc = parse_value(rows[k], optarg, &v)))
 			return rc;
