@@ -60,7 +60,7 @@
 	X(CLI_OPT_CONFIG, "config", PATH, 0, "FILE", \
 	  "read an INI file over the defaults (reference/paper.ini)") \
 	X(CLI_OPT_SET, "set", KEYVAL, CLI_REPEAT, "section.key=value", \
-	  "set parameter section.key (after the file, in order)") \
+	  "set one parameter, after the file, in command-line order") \
 	X(CLI_OPT_OUT, "out", PATH, 0, "DIR", "the output directory") \
 	X(CLI_OPT_QUIET, "quiet", FLAG, 0, NULL, "print no progress or summary")
 
