@@ -127,7 +127,13 @@ $(PROG): $(CLI_OBJ) $(LIB)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) Makefile
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(TEST_AUX_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(TEST_AUX_OBJ) $(TEST_OBJ) $(LIB) $(CHECK_LIBS) $(LIBS_ALL) $(TEST_LIBS)
+
+# test_cli reads the command-line table itself (cli_command_get): it links
+# the front end's objects but main.o
+$(BUILD)/tests/test_cli: TEST_OBJ = $(filter-out %/main.o,$(CLI_OBJ))
+$(BUILD)/tests/test_cli: TEST_LIBS = $(MPI_LIBS)
+$(BUILD)/tests/test_cli: $(filter-out %/main.o,$(CLI_OBJ))
 
 # Tests find the program and the source tree (its data) through these variables.
 TEST_ENV = EMAREF_BIN=$(abspath $(PROG)) EMAREF_SRC=$(CURDIR)
