@@ -14,6 +14,7 @@
  */
 #include "ema_params_table.h"
 #include "ema_error.h"
+#include "ema_ini.h"
 
 #include <errno.h>
 #include <ini.h>
@@ -228,7 +229,7 @@ int ema_ini_text_read(const char *path, char **text, size_t *len)
 	return EMA_OK;
 }
 
-/* ---- any INI file with the configuration's rules (ema_params.h) ------- */
+/* ---- any INI file with the configuration's rules (ema_ini.h) ---------- */
 
 typedef struct ini_walk {
 	const char *text, *end;

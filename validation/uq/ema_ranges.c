@@ -2,6 +2,7 @@
 #include "ema_ranges.h"
 
 #include "ema_error.h"
+#include "ema_ini.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -203,7 +204,7 @@ int ema_ranges_load(ema_ranges *R, const char *path, const ema_params *base)
 		return EMA_ERROR(EMA_ECONFIG, "ranges file path too long (%zu characters)", strlen(path));
 	snprintf(R->path, sizeof R->path, "%s", path);
 	rctx c = { .R = R, .base = base };
-	/* the configuration's reader and rules (ema_params.h) */
+	/* the configuration's reader and rules (ema_ini.h) */
 	int rc = ema_ini_read(path, handler, &c);
 	if (rc == EMA_EIO)
 		return EMA_ERROR(EMA_ECONFIG, "cannot read the ranges file: %s",
