@@ -76,6 +76,7 @@ static void setup(void)
 	simulate("rk", "");
 	simulate("ra", "--solver radau5");
 	simulate("pert", "--set geometry.ball_spacing_angle=0.254254");
+	simulate("flt", "--fault spall");
 }
 
 static void teardown(void)
@@ -128,34 +129,38 @@ START_TEST(perturbed_fails)
 {
 	char a[2048];
 
-	expect("compare --reference rk --candidate pert", 1, "FAIL");
-	expect("compare --reference rk --candidate pert/run.json", 1, "FAIL");
+	/* a run of other parameters is another problem: refused, naming it */
+	expect("compare --reference rk --candidate pert", 2,
+	       "geometry.ball_spacing_angle = 0.254254 in the candidate");
+	expect("compare --reference rk --candidate pert/run.json", 2, "different problems");
+	/* its samples carry no parameters: compared, and they fail */
+	expect("compare --reference rk --candidate pert/samples.csv", 1, "FAIL");
 	snprintf(a, sizeof a, "compare --reference '%s/reference/solutions/reference-normal.json' "
 		 "--candidate pert/samples.csv --quiet", ema_test_src());
 	expect(a, 1, "out of tolerance");
 	/* a generous tolerance lets it pass: the exit code follows --tol */
-	expect("compare --reference rk --candidate pert/run.json --tol 100", 0, "PASS");
+	expect("compare --reference rk --candidate pert/samples.csv --tol 100", 0, "PASS");
 }
 END_TEST
 
 START_TEST(subset_and_formats)
 {
-	head_cols("rk/samples.csv", "sub.csv", 40);
-	expect("compare --reference rk --candidate sub.csv", 0, "39 samples compared");
+	head_cols("rk/samples.csv", "sub.csv", 100000);
+	expect("compare --reference rk --candidate sub.csv --subset", 0, "1269 samples compared");
 	/* harmonics as a bare object, as CSV; FC against a results.json */
 	write_file("res.json", "{\"schema\": \"emaref-report/1\", \"fc\": {\"exact\": "
 		   "{\"y_n\": 1.25, \"y_s\": 0.5, \"theta_m\": -0.75}}}");
 	write_file("fc.json", "{\"y_n\": 1.25, \"theta_m\": -0.75000000001}");
 	write_file("fc.csv", "channel,fc\ny_n,1.25\ny_s,0.51\n");
-	expect("compare --reference res.json --candidate fc.json", 0, "PASS");
-	expect("compare --reference res.json --candidate fc.csv", 1, "FAIL");
-	expect("compare --reference res.json --candidate fc.csv --tol-rel 0.05", 0, "PASS");
+	expect("compare --reference res.json --candidate fc.json --subset", 0, "PASS");
+	expect("compare --reference res.json --candidate fc.csv --subset", 1, "FAIL");
+	expect("compare --reference res.json --candidate fc.csv --subset --tol-rel 0.05", 0, "PASS");
 }
 END_TEST
 
 START_TEST(malformed_inputs)
 {
-	head_cols("rk/samples.csv", "good.csv", 6);
+	head_cols("rk/samples.csv", "good.csv", 100000);
 	write_file("badcol.csv", "t,bogus\n0,1\n");
 	write_file("dupcol.csv", "t,a_y_n,a_y_n\n0,1,1\n");
 	write_file("notime.csv", "a_y_n\n1\n");
@@ -172,7 +177,7 @@ START_TEST(malformed_inputs)
 	write_file("h_trunc.json", "{\"y_n\": [1, 2,");
 	write_file("notref.json", "{\"schema\": \"other/1\"}");
 
-	expect("compare --reference rk --candidate good.csv", 0, NULL);
+	expect("compare --reference rk --candidate good.csv --subset", 0, NULL);
 	expect("compare --reference rk --candidate badcol.csv", 2, "badcol.csv:1: column 2: unknown column 'bogus'");
 	expect("compare --reference rk --candidate dupcol.csv", 2, "appears twice");
 	expect("compare --reference rk --candidate notime.csv", 2, "no time column");
@@ -255,6 +260,129 @@ START_TEST(reference_handle)
 }
 END_TEST
 
+
+/* ---- issue 23 item 6: compare's traps, each test failing before ---- */
+
+/* a truncated candidate, three rows, one column: never a pass */
+START_TEST(trap_every_sample_required)
+{
+	char cmd[4096], a[2048];
+
+	snprintf(cmd, sizeof cmd, "cd '%s' && head -101 rk/samples.csv > trunc.csv && "
+		 "head -4 rk/samples.csv > three.csv", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	expect("compare --reference rk --candidate trunc.csv", 2, "every reference sample is required");
+	expect("compare --reference rk --candidate three.csv", 2, "3 sample rows");
+	snprintf(a, sizeof a, "compare --reference '%s/reference/solutions/reference-normal.json' "
+		 "--candidate trunc.csv", ema_test_src());
+	expect(a, 2, "has 1269");
+	head_cols("rk/samples.csv", "one_col.csv", 100000);
+	expect("compare --reference rk --candidate one_col.csv", 2,
+	       "23 columns of the reference missing");
+	write_file("fc2.json", "{\"y_n\": 1.25}");
+	write_file("res2.json", "{\"schema\": \"emaref-report/1\", \"fc\": {\"exact\": "
+		   "{\"y_n\": 1.25, \"y_s\": 0.5}}}");
+	expect("compare --reference res2.json --candidate fc2.json", 2, "channel y_s of the reference is missing");
+	/* a results.json candidate without the case asked for */
+	write_file("nocase.json", "{\"schema\": \"emaref-report/1\", \"cases\": {\"normal\": "
+		   "{\"harmonics\": {\"exact\": {\"y_n\": [1, 2, 3]}}}}}");
+	expect("compare --reference rk --candidate nocase.json --case faulty --subset", 2, NULL);
+}
+END_TEST
+
+/* FC of a candidate against the shipped MPFR harmonics of both cases */
+START_TEST(trap_fc_against_shipped_harmonics)
+{
+	char a[2048];
+	json_t *j, *items, *cand;
+	json_error_t je;
+	size_t i;
+
+	snprintf(a, sizeof a, "compare --reference '%s/reference/solutions/harmonics-normal.json' "
+		 "--candidate zero.json --subset --json fc1.json", ema_test_src());
+	write_file("zero.json", "{\"y_n\": 0.5}");
+	expect(a, 1, "case: normal");
+	j = json_load_file(tpath("fc1.json"), 0, &je);
+	ck_assert_ptr_nonnull(j);
+	items = json_object_get(j, "items");
+	ck_assert_int_eq(json_array_size(items), 1);
+	cand = json_object();
+	/* the reference's own FC written back as the candidate passes */
+	for (i = 0; i < json_array_size(items); i++) {
+		json_t *it = json_array_get(items, i);
+		json_object_set(cand, json_string_value(json_object_get(it, "name")),
+				json_object_get(it, "reference"));
+	}
+	ck_assert_int_eq(json_dump_file(cand, tpath("fc_ok.json"), JSON_REAL_PRECISION(17)), 0);
+	json_decref(cand);
+	json_decref(j);
+	snprintf(a, sizeof a, "compare --reference '%s/reference/solutions/harmonics-faulty.json' "
+		 "--candidate fc_ok.json --subset --quantity fc", ema_test_src());
+	expect(a, 0, "PASS");
+	/* the reference solutions hold no harmonics: the hint names the file that does */
+	snprintf(a, sizeof a, "compare --reference '%s/reference/solutions/reference-normal.json' "
+		 "--candidate fc_ok.json --quantity fc", ema_test_src());
+	expect(a, 2, "harmonics-normal.json");
+}
+END_TEST
+
+/* the case is named; another case or other parameters are refused */
+START_TEST(trap_case_and_parameters)
+{
+	expect("compare --reference rk --candidate ra", 0, "case: normal; candidate: same case and "
+	       "parameters (checked)");
+	expect("compare --reference rk --candidate rk/samples.csv", 0, "carries no parameters");
+	expect("compare --reference rk --candidate flt", 2, "is the faulty case");
+	expect("compare --reference rk --candidate pert --quantity harmonics", 2,
+	       "different problems");
+}
+END_TEST
+
+/* the tolerance that decided each pass is printed; the README's trap:
+ * a y_n P2 2e-6 relative off passes --tol-rel 1e-7 because tol-rms does */
+START_TEST(trap_tolerance_named)
+{
+	json_t *j, *h;
+	json_error_t je;
+	double P[3];
+	char txt[512];
+
+	j = json_load_file(tpath("rk/run.json"), 0, &je);
+	ck_assert_ptr_nonnull(j);
+	h = json_object_get(json_object_get(json_object_get(j, "harmonics"), "exact"), "y_n");
+	for (int k = 0; k < 3; k++)
+		P[k] = json_number_value(json_array_get(h, (size_t)k));
+	json_decref(j);
+	snprintf(txt, sizeof txt, "{\"y_n\": [%.17g, %.17g, %.17g]}", P[0], P[1] * (1 + 2e-6), P[2]);
+	write_file("p2.json", txt);
+	expect("compare --reference rk --candidate p2.json --subset --tol-rel 1e-7", 0, "PASS");
+	ck_assert_msg(strstr(out, " rms ") != NULL, "no deciding tolerance: %s", out);
+	expect("compare --reference rk --candidate p2.json --subset --tol 1e-7", 1, "FAIL");
+	ck_assert_msg(strstr(out, "worst: y_n P2") != NULL, "worst harmonic not named: %s", out);
+}
+END_TEST
+
+/* numbers, headers and frames of other writers */
+START_TEST(trap_formats)
+{
+	char cmd[4096];
+
+	snprintf(cmd, sizeof cmd, "cd '%s' && sed '2s/^0,/0x0p+0,/' rk/samples.csv > hex.csv && "
+		 "(echo '# t,a_y_n'; tail -n +2 rk/samples.csv | cut -d, -f1,21) > np.csv && "
+		 "tail -n +2 np.csv > nohdr.csv && "
+		 "awk -F, 'NR==1{print \"t,z_n,theta_s\"; next}"
+		 "{printf \"%%.17g,%%.17g,%%.17g\\n\",$1,$7-0.0007957724352770347*18.84955592153876*$1,"
+		 "$8-18.84955592153876*$1}' rk/samples.csv > co.csv", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, out, sizeof out), 0);
+	expect("compare --reference rk --candidate hex.csv", 2, "hexadecimal floats are not accepted");
+	expect("compare --reference rk --candidate np.csv --subset", 0, "PASS");
+	expect("compare --reference rk --candidate nohdr.csv --subset", 2, "the header row");
+	expect("compare --reference rk --candidate co.csv --subset", 1, "look co-moving");
+	ck_assert_msg(strstr(out, "worst: z_n at t = ") || strstr(out, "worst: theta_s at t = "),
+		      "no time of the worst error: %s", out);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("compare");
@@ -270,6 +398,13 @@ Suite *make_suite(void)
 	tcase_add_test(tc, malformed_inputs);
 	tcase_add_test(tc, library_in_process);
 	tcase_add_test(tc, reference_handle);
+	tc = ema_tcase(s, "traps", 1, 120);
+	tcase_add_unchecked_fixture(tc, setup, teardown);
+	tcase_add_test(tc, trap_every_sample_required);
+	tcase_add_test(tc, trap_fc_against_shipped_harmonics);
+	tcase_add_test(tc, trap_case_and_parameters);
+	tcase_add_test(tc, trap_tolerance_named);
+	tcase_add_test(tc, trap_formats);
 	return s;
 }
 

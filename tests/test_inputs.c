@@ -275,7 +275,11 @@ START_TEST(test_compare_inputs)
 	rc = ema_cmp_run(tpath("res.json"), tpath("nul.csv"), &o, &r);
 	ck_assert_int_eq(rc, EMA_EINPUT);
 	ck_assert_has(ema_error_message(), "nul.csv:2: a NUL byte");
-	/* the well-formed ones still compare */
+	/* the well-formed ones still compare (fc.json gives y_n only) */
+	rc = ema_cmp_run(tpath("res.json"), tpath("fc.json"), &o, &r);
+	ck_assert_int_eq(rc, EMA_EINPUT);
+	ck_assert_has(ema_error_message(), "channel y_s of the reference is missing");
+	o.subset = 1;
 	rc = ema_cmp_run(tpath("res.json"), tpath("fc.json"), &o, &r);
 	ck_assert_int_eq(rc, EMA_OK);
 	ema_cmp_free(r);
@@ -292,10 +296,10 @@ START_TEST(test_compare_inputs)
 		rc = ema_cmp_run(tpath("run"), tpath("one.csv"), &o, &r);
 		ck_assert_int_eq(rc, EMA_EINPUT);
 		ck_assert_has(ema_error_message(), "1 sample row; a samples comparison needs at least 2");
+		/* two rows are a trajectory, but not the reference's (issue 23) */
 		rc = ema_cmp_run(tpath("run"), tpath("two.csv"), &o, &r);
-		ck_assert_int_eq(rc, EMA_OK);
-		ck_assert_uint_eq(r->n_rows, 2);
-		ema_cmp_free(r);
+		ck_assert_int_eq(rc, EMA_EINPUT);
+		ck_assert_has(ema_error_message(), "every reference sample is required");
 	}
 }
 END_TEST

@@ -40,6 +40,18 @@
  * tol_rel |ref_i|, tol_rms RMS) (defaults 0, 1e-6, 1e-5; tol_rms does not
  * apply to FC).
  *
+ * Every reference sample is required: a candidate with fewer rows than the
+ * reference, or (unless opts.subset) without one of the reference's
+ * columns or channels, is EMA_EINPUT.  A candidate that carries
+ * parameters (a run directory, run.json, results.json, a reference
+ * solution) must be of the reference's case and parameters (solver.* and
+ * simulation.* aside; spall.* aside when both are normal): otherwise
+ * EMA_EINPUT naming the first difference.  A candidate without parameters
+ * (a CSV, a bare JSON object) is compared and res->params_checked is 0.
+ * Numbers are decimal: hexadecimal floats ("0x1p-3") are refused as in
+ * configuration.  A samples CSV whose header is a '#' comment (numpy's
+ * savetxt header='t,a_y_n') is read with that header.
+ *
  * Errors: EMA_EIO (a file cannot be read), EMA_EINPUT (malformed or
  * mismatched input: wrong or duplicate columns, times that are not the
  * reference's, non-numbers, unknown channels, nothing to compare), each
@@ -74,6 +86,9 @@ typedef struct ema_cmp_opts {
 	double tol_rms;		/* 1e-5 */
 	double scd_ratio;	/* <= 0: RMS (samples, harmonics), 1 (FC) */
 	const char *ref_case;	/* case of a results.json ("normal") */
+	int subset;		/* 1: the candidate may give a subset of the
+				   reference's columns (channels); 0 (default):
+				   every one is required.  Rows: always all. */
 } ema_cmp_opts;
 void ema_cmp_opts_default(ema_cmp_opts *o);
 
@@ -90,6 +105,13 @@ typedef struct ema_cmp_item {
 	double ratio;		/* atol/rtol of the mixed error */
 	double digits;
 	int pass;
+	/* the tolerance that decided: at the value with the largest
+	 * |d| / limit, the term of max(tol_abs, tol_rel |ref|, tol_rms RMS)
+	 * that was the limit ("abs", "rel", "rms"), the limit and the ratio */
+	char decided_by[8];
+	double limit, margin;
+	int comoving;		/* a position or velocity that matches the
+				   reference once the nominal motion is added */
 } ema_cmp_item;
 
 typedef struct ema_cmp_result {
@@ -97,6 +119,9 @@ typedef struct ema_cmp_result {
 	char ref_kind[32];	/* reference-solution, run, results, samples */
 	char ref_file[8200];	/* the file the reference values came from */
 	char cand_file[4096];
+	char ref_case[16];	/* "normal", "faulty" ("" unknown) */
+	char cand_case[16];	/* "" when the candidate carries no parameters */
+	int params_checked;	/* the candidate's parameters equal the reference's */
 	ema_cmp_opts opts;
 	size_t n_rows;		/* samples compared */
 	size_t n_ignored;	/* candidate rows after the reference window */

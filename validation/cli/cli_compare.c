@@ -16,7 +16,7 @@ static const char usage_text[] =
 	"usage: emaref compare --reference REF --candidate FILE\n"
 	"                      [--quantity samples|harmonics|fc|auto] [--case normal|faulty]\n"
 	"                      [--tol X] [--tol-rel X] [--tol-abs X] [--tol-rms X]\n"
-	"                      [--digits-ratio X] [--json OUT] [--quiet]\n\n"
+	"                      [--digits-ratio X] [--subset] [--json OUT] [--quiet]\n\n"
 	"Compares a candidate (another implementation of the model, or another\n"
 	"emaref run) with a reference:\n"
 	"  REF   a shipped reference solution (reference/solutions/reference-*.json,\n"
@@ -34,7 +34,10 @@ static const char usage_text[] =
 	"(IVP Test Set) with atol/rtol = the quantity's RMS (1 for fc) unless\n"
 	"--digits-ratio is given.  Pass when every |d| <= max(tol-abs, tol-rel |ref|,\n"
 	"tol-rms RMS); defaults tol-rel 1e-6, tol-abs 0, tol-rms 1e-5 (not for fc);\n"
-	"--tol X sets tol-rel and tol-rms.\n"
+	"--tol X sets tol-rel and tol-rms.  Every reference sample (row) and, unless\n"
+	"--subset, every reference column or channel is required.  A candidate\n"
+	"with parameters (run directory, run.json, results.json) must be of the\n"
+	"reference's case and parameters (exit 2 otherwise).\n"
 	"Exit: 0 all within tolerance, 1 one is not, 2 usage or input error.\n";
 
 static int num_arg(const char *opt, const char *s, double *v)
@@ -49,8 +52,14 @@ static int num_arg(const char *opt, const char *s, double *v)
 
 static void print_table(const ema_cmp_result *r)
 {
+	const ema_cmp_item *w = NULL;
+
 	printf("emaref compare: %s of %s\n  against %s (%s)\n", ema_cmp_quantity_name(r->quantity),
 	       r->cand_file, r->ref_file, r->ref_kind);
+	printf("  case: %s; candidate: %s\n", r->ref_case[0] ? r->ref_case : "not stated",
+	       r->params_checked ? "same case and parameters (checked)"
+	       : r->cand_case[0] ? r->cand_case
+	       : "carries no parameters (its case and parameters are not checked)");
 	if (r->quantity == EMA_CMP_SAMPLES)
 		printf("  %zu samples compared%s", r->n_rows, r->n_ignored ? "" : "\n");
 	if (r->quantity == EMA_CMP_SAMPLES && r->n_ignored)
@@ -61,22 +70,39 @@ static void print_table(const ema_cmp_result *r)
 	       r->opts.scd_ratio > 0 ? "--digits-ratio" : r->quantity == EMA_CMP_FC ? "1" : "RMS");
 	if (r->quantity == EMA_CMP_SAMPLES && r->opts.tol_rms > 0)
 		printf("  (tol-rms = %g)\n", r->opts.tol_rms);
-	printf("  %-12s %24s %24s %10s %10s %10s %7s  %s\n", "quantity", "reference", "candidate",
-	       "max|d|", "rel", "|d|/RMS", "digits", "");
+	printf("  %-12s %24s %24s %10s %10s %10s %7s %-4s %9s  %s\n", "quantity", "reference",
+	       "candidate", "max|d|", "rel", "|d|/RMS", "digits", "by", "|d|/lim", "");
 	for (size_t i = 0; i < r->n; i++) {
 		const ema_cmp_item *it = &r->items[i];
-		printf("  %-12s %24.17g %24.17g %10.3e %10.3e %10.3e %7.2f  %s\n", it->name, it->ref,
-		       it->cand, it->abs_err, it->rel_err, it->rms_err, it->digits,
-		       it->pass ? "ok" : "FAIL");
+		printf("  %-12s %24.17g %24.17g %10.3e %10.3e %10.3e %7.2f %-4s %9.2e  %s", it->name,
+		       it->ref, it->cand, it->abs_err, it->rel_err, it->rms_err, it->digits,
+		       it->decided_by, it->margin, it->pass ? "ok" : "FAIL");
+		if (isfinite(it->t_worst))
+			printf("  at t = %.9g s", it->t_worst);
+		printf("\n");
+		if (it->comoving)
+			printf("    hint: %s matches the reference once the nominal motion is added "
+			       "(MODEL_SPEC §1): the candidate's positions look co-moving; write "
+			       "absolute ones\n", it->name);
+		if (!w || it->margin > w->margin)
+			w = it;
 	}
 	printf("\n  %s: %zu of %zu quantities out of tolerance; fewest correct digits %.2f\n",
 	       r->all_pass ? "PASS" : "FAIL", r->n_fail, r->n, r->min_digits);
+	if (w && isfinite(w->t_worst))
+		printf("  worst: %s at t = %.17g s, |d| = %.3e, %.3g of its limit (%s)\n", w->name,
+		       w->t_worst, w->abs_err, w->margin, w->decided_by);
+	else if (w)
+		printf("  worst: %s, |d| = %.3e, %.3g of its limit (%s)\n", w->name, w->abs_err,
+		       w->margin, w->decided_by);
+	printf("  by: the tolerance that decided (abs, rel: tol-rel |ref|, rms: tol-rms RMS), at "
+	       "the value nearest its limit\n");
 	if (r->quantity == EMA_CMP_SAMPLES)
 		printf("  (reference and candidate columns are at the sample of the largest |d|)\n");
 }
 
 enum { OPT_REFERENCE = CLI_OPT_OWN, OPT_CANDIDATE, OPT_JSON, OPT_QUANTITY, OPT_CASE,
-       OPT_TOL, OPT_TOL_REL, OPT_TOL_ABS, OPT_TOL_RMS, OPT_DIGITS_RATIO };
+       OPT_TOL, OPT_TOL_REL, OPT_TOL_ABS, OPT_TOL_RMS, OPT_DIGITS_RATIO, OPT_SUBSET };
 
 static const cli_option options[] = {
 	{ "reference", OPT_REFERENCE, "a value" },
@@ -89,6 +115,7 @@ static const cli_option options[] = {
 	{ "tol-abs", OPT_TOL_ABS, "a value" },
 	{ "tol-rms", OPT_TOL_RMS, "a value" },
 	{ "digits-ratio", OPT_DIGITS_RATIO, "a value" },
+	{ "subset", OPT_SUBSET, NULL },
 	{ NULL, 0, NULL }
 };
 
@@ -104,6 +131,7 @@ static int option(void *ctx, int id, const char *v)
 
 	switch (id) {
 	case OPT_REFERENCE: c->ref = v; return 0;
+	case OPT_SUBSET: c->o.subset = 1; return 0;
 	case OPT_CANDIDATE: c->cand = v; return 0;
 	case OPT_JSON: c->json_out = v; return 0;
 	case OPT_CASE:

@@ -69,14 +69,22 @@ static void measure(ema_cmp_item *it, const double *ref, const double *cand,
 	it->count = n;
 	it->abs_err = 0;
 	it->pass = 1;
+	it->margin = -1;
 	for (size_t i = 0; i < n; i++) {
 		double d = fabs(cand[i] - ref[i]);
-		double lim = fmax(o->tol_abs, o->tol_rel * fabs(ref[i]));
+		double la = o->tol_abs, lr = o->tol_rel * fabs(ref[i]);
+		double lq = is_fc ? 0 : o->tol_rms * rms;
+		double lim = fmax(la, fmax(lr, lq));
 		double den = ratio + fabs(ref[i]);
-		if (!is_fc)
-			lim = fmax(lim, o->tol_rms * rms);
+		double m = lim > 0 ? d / lim : d > 0 ? INFINITY : 0;
 		if (d > lim)
 			it->pass = 0;
+		if (m > it->margin) {	/* the value nearest to failing decides */
+			it->margin = m;
+			it->limit = lim;
+			snprintf(it->decided_by, sizeof it->decided_by, "%s",
+				 lim == lq && lq > 0 ? "rms" : lim == lr && lr > 0 ? "rel" : "abs");
+		}
 		if (d > it->abs_err || i == 0) {
 			it->abs_err = d;
 			worst = i;
@@ -108,6 +116,29 @@ static int result_new(ema_cmp_result **res, size_t nmax)
 	return 0;
 }
 
+/* 1 when column q (z_n, theta_s, theta_m or their velocities) of the
+ * candidate matches the reference within a thousandth of its error once
+ * the nominal motion of MODEL_SPEC §1 is added: a co-moving candidate. */
+static int comoving(const cmp_ref *r, int q, const double *cand, size_t n,
+		    const ema_cmp_item *it)
+{
+	static const int cols[] = { 5, 6, 7, 13, 14, 15 };
+	double rate, e = 0;
+	int k = -1;
+
+	for (int i = 0; i < 6; i++)
+		if (cols[i] == q)
+			k = i;
+	if (k < 0 || !isfinite(r->eta) || !isfinite(r->omega_s))
+		return 0;
+	rate = (k % 3 == 0 ? r->eta : 1.0) * r->omega_s;
+	for (size_t i = 0; i < n; i++) {
+		double m = k < 3 ? rate * r->t[i] : rate;
+		e = fmax(e, fabs(cand[i] + m - r->col[q][i]));
+	}
+	return e <= 1e-3 * it->abs_err;
+}
+
 static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 		       ema_cmp_result **res)
 {
@@ -118,7 +149,8 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 	c.r = r;
 	if ((rc = ema_cmp_ref_samples(r)))
 		return rc;
-	if ((rc = ema_csv_each(cand, ema_cmp_cand_row, &c)))
+	if ((rc = ema_cmp_comment_header(cand, c.chdr, sizeof c.chdr)) ||
+	    (rc = ema_csv_each(cand, ema_cmp_cand_row, &c)))
 		goto out;
 	if (c.nf == 0) {
 		rc = EMA_ERROR(EMA_EINPUT, "%s: empty file (expected a header row and samples)", cand);
@@ -133,6 +165,29 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 			       "at least %d (a trajectory, not a point)", cand, c.n,
 			       c.n == 1 ? "" : "s", EMA_CMP_MIN_ROWS);
 		goto out;
+	}
+	if (c.n < r->n) {	/* every reference sample is required */
+		rc = EMA_ERROR(EMA_EINPUT, "%s: %zu sample rows (t = %.17g .. %.17g s), but the reference "
+			       "%s has %zu (to t = %.17g s): every reference sample is required", cand,
+			       c.n, r->t[0], r->t[c.n - 1], r->samples, r->n, r->t[r->n - 1]);
+		goto out;
+	}
+	if (!o->subset) {	/* and every reference column */
+		char miss[1024] = "";
+		size_t k = 0, nm = 0;
+		for (int q = 0; q < NQ; q++)
+			if (r->col[q] && c.qcol[q] < 0) {
+				if (k < sizeof miss - 64)
+					k += (size_t)snprintf(miss + k, sizeof miss - k, "%s%s",
+							      nm ? ", " : "", ema_column_name(q));
+				nm++;
+			}
+		if (nm) {
+			rc = EMA_ERROR(EMA_EINPUT, "%s: %zu column%s of the reference missing (%s): every "
+				       "reference column is required (--subset compares only those given)",
+				       cand, nm, nm == 1 ? "" : "s", miss);
+			goto out;
+		}
 	}
 	if ((rc = result_new(res, NQ)))
 		goto out;
@@ -149,6 +204,8 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 		for (size_t i = 0; i < c.n; i++)
 			s += r->col[q][i] * r->col[q][i];
 		measure(it, r->col[q], c.col[q], r->t, c.n, sqrt(s / (double)c.n), 0, o);
+		if (!it->pass)
+			it->comoving = comoving(r, q, c.col[q], c.n, it);
 	}
 out:
 	for (int q = 0; q < NQ; q++)
@@ -179,6 +236,14 @@ static int cmp_tables(cmp_ref *r, const char *cand, int fc, const ema_cmp_opts *
 	if ((rc = result_new(res, EMA_NDOF * EMA_NHARM)))
 		return rc;
 	snprintf((*res)->ref_file, sizeof (*res)->ref_file, "%s", fc ? r->fc_file : r->harm_file);
+	for (int ch = 0; !o->subset && ch < EMA_NDOF; ch++)
+		if ((fc ? r->fc_have[ch] : r->harm_have[ch]) && !c.have[ch]) {
+			ema_cmp_free(*res);
+			*res = NULL;
+			return EMA_ERROR(EMA_EINPUT, "%s: channel %s of the reference is missing: every "
+					 "reference channel is required (--subset compares only those "
+					 "given)", cand, ema_channel_names[ch]);
+		}
 	for (int ch = 0; ch < EMA_NDOF; ch++) {
 		if (!c.have[ch])
 			continue;
@@ -284,7 +349,43 @@ void ema_cmp_ref_close(ema_cmp_ref *r)
 	if (!r)
 		return;
 	ema_cmp_ref_free(r);
+	json_decref(r->params);
 	free(r);
+}
+
+/* The candidate's parameters and case, when it carries them (a run
+ * directory, a JSON document with a parameter table), checked against the
+ * reference's; 0, or EMA_EINPUT naming the first difference.  *checked: 1
+ * when they were compared. */
+static int check_params(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
+			char *cand_case, size_t n, int *checked)
+{
+	char p[PATHN];
+	json_t *j, *cp;
+	int rc = 0;
+
+	*checked = 0;
+	cand_case[0] = '\0';
+	if (ema_cmp_is_dir(cand)) {
+		snprintf(p, sizeof p, "%s/run.json", cand);
+		if (access(p, R_OK) != 0)
+			snprintf(p, sizeof p, "%s/results.json", cand);
+	} else if (ema_cmp_ends_with(cand, ".json"))
+		snprintf(p, sizeof p, "%s", cand);
+	else
+		return 0;
+	if (access(p, R_OK) != 0)
+		return 0;
+	if (!(j = ema_cmp_load_json(p)))
+		return ema_error_status();
+	cp = ema_cmp_doc_params(j, o->ref_case, cand_case, n);
+	if (cp && r->params) {
+		rc = ema_cmp_params_same(r->params, r->json, r->case_name, cp, p, cand_case);
+		*checked = rc == 0;
+	} else if (*cand_case && *r->case_name && strcmp(cand_case, r->case_name))
+		rc = ema_cmp_params_same(NULL, r->json, r->case_name, NULL, p, cand_case);
+	json_decref(j);
+	return rc;
 }
 
 int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
@@ -304,6 +405,10 @@ int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 		return rc;
 	if (access(cand, R_OK) != 0)
 		return EMA_ERROR(EMA_EIO, "%s: cannot open the candidate for reading", cand);
+	char ccase[16];
+	int checked;
+	if ((rc = check_params(r, cand, o, ccase, sizeof ccase, &checked)))
+		return rc;
 	q = o->quantity;
 	if (q == EMA_CMP_AUTO && (rc = detect(cand, &q)))
 		return rc;
@@ -327,6 +432,9 @@ int ema_cmp_run_ref(ema_cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 		x->opts = *o;
 		snprintf(x->ref_kind, sizeof x->ref_kind, "%s", r->kind);
 		snprintf(x->cand_file, sizeof x->cand_file, "%s", cpath);
+		snprintf(x->ref_case, sizeof x->ref_case, "%s", r->case_name);
+		snprintf(x->cand_case, sizeof x->cand_case, "%s", ccase);
+		x->params_checked = checked;
 		x->all_pass = 1;
 		x->min_digits = EMA_CMP_DIGITS_MAX;
 		for (size_t i = 0; i < x->n; i++) {
@@ -381,6 +489,9 @@ json_t *ema_cmp_json(const ema_cmp_result *r)
 	json_object_set_new(j, "reference", json_pack("{s:s,s:s}", "kind", r->ref_kind,
 						       "file", r->ref_file));
 	json_object_set_new(j, "candidate", json_string(r->cand_file));
+	json_object_set_new(j, "case", json_pack("{s:s,s:s,s:b}", "reference", r->ref_case,
+						  "candidate", r->cand_case,
+						  "parameters_checked", r->params_checked));
 	json_object_set_new(tol, "rel", json_real(r->opts.tol_rel));
 	json_object_set_new(tol, "abs", json_real(r->opts.tol_abs));
 	json_object_set_new(tol, "rms", json_real(r->opts.tol_rms));
@@ -411,6 +522,12 @@ json_t *ema_cmp_json(const ema_cmp_result *r)
 		json_object_set_new(o, "atol_over_rtol", ema_json_finite(it->ratio));
 		json_object_set_new(o, "digits", json_real(it->digits));
 		json_object_set_new(o, "pass", json_boolean(it->pass));
+		json_object_set_new(o, "decided_by", json_string(it->decided_by));
+		json_object_set_new(o, "limit", ema_json_finite(it->limit));
+		json_object_set_new(o, "margin", ema_json_finite(it->margin));
+		if (it->comoving)
+			json_object_set_new(o, "hint", json_string(
+				"matches once the nominal motion is added: the candidate is co-moving"));
 		json_array_append_new(items, o);
 	}
 	json_object_set_new(j, "items", items);

@@ -23,7 +23,9 @@ typedef struct cmp_ref {
 	char json[PATHN];		/* the JSON file ("" for a bare CSV) */
 	char samples[PATHN];		/* its samples CSV ("" if none) */
 	int comoving;			/* shipped reference solution frame */
-	double eta, omega_s;
+	double eta, omega_s;		/* NaN when the reference has none */
+	char case_name[16];		/* "normal", "faulty" or "" */
+	json_t *params;			/* {"model.fault": {...}, ...} or NULL */
 	int harm_have[EMA_NDOF];
 	double P[EMA_NDOF][EMA_NHARM];
 	int harm_any;
@@ -49,6 +51,8 @@ typedef struct cand_samples {
 	double *col[NQ];
 	size_t n, ignored;
 	double dt;
+	char chdr[4096];	/* the last '#' line before the first row */
+	int chdr_used;
 } cand_samples;
 
 /* Harmonics (fc = 0) or FC (fc = 1) of a candidate CSV file. */
@@ -84,5 +88,17 @@ int ema_cmp_cand_row(void *ctx, size_t line, int nf, char **f);
 int ema_cmp_table_row(void *ctx, size_t line, int nf, char **f);
 int ema_cmp_cand_json(const char *path, int fc, const ema_cmp_opts *o, cand_table *c);
 int ema_cmp_csv_header(const char *path, char *buf, size_t n);
+/* The last '#' comment line before the first data line of path, without
+ * its '#' and blanks, into buf ("" if none).  0 or EMA_EIO. */
+int ema_cmp_comment_header(const char *path, char *buf, size_t n);
+/* A parameter table of an emaref JSON document (params.parameters,
+ * parameters.parameters or parameters) and its case ("normal"/"faulty",
+ * "" unknown; results.json: results_case).  Borrowed reference or NULL. */
+json_t *ema_cmp_doc_params(json_t *doc, const char *results_case, char *case_name,
+			   size_t n);
+/* 0 when the parameter tables a (reference, file fa) and b (candidate, fb)
+ * are of the same problem; EMA_EINPUT naming the first difference. */
+int ema_cmp_params_same(json_t *a, const char *fa, const char *case_a, json_t *b,
+			const char *fb, const char *case_b);
 
 #endif

@@ -49,6 +49,33 @@ static int sibling(char *buf, size_t n, const char *file, const char *name)
 /* A CSV row callback: fields f[0..nf-1] (trimmed, NUL-terminated) of the
  * line with number line (1-based, comment lines counted). */
 
+/* a hexadecimal float as strtod() reads it: [blanks][sign]0x... */
+static int is_hex(const char *s)
+{
+	while (*s == ' ' || *s == '\t')
+		s++;
+	if (*s == '+' || *s == '-')
+		s++;
+	return s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+}
+
+/* x as the shortest decimal that reads back to it, or a JSON text */
+static void value_text(json_t *x, char *buf, size_t n)
+{
+	if (json_is_number(x)) {
+		double v = json_number_value(x);
+		for (int p = 1; p <= 17; p++) {
+			snprintf(buf, n, "%.*g", p, v);
+			if (strtod(buf, NULL) == v)
+				return;
+		}
+		return;
+	}
+	char *t = json_dumps(x, JSON_ENCODE_ANY);
+	snprintf(buf, n, "%s", t ? t : "?");
+	free(t);
+}
+
 static int parse_num(const char *path, size_t line, int col, const char *cname,
 		     const char *s, double *v)
 {
@@ -57,6 +84,10 @@ static int parse_num(const char *path, size_t line, int col, const char *cname,
 	if (!*s)
 		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d (%s): empty field, expected a number",
 				 path, line, col, cname);
+	if (is_hex(s))	/* strtod() reads "0x1p-3"; configuration does not */
+		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d (%s): '%s': hexadecimal floats are "
+				 "not accepted (write the number in decimal, as in configuration)",
+				 path, line, col, cname, s);
 	*v = strtod(s, &e);
 	if (*e || !isfinite(*v))
 		return EMA_ERROR(EMA_EINPUT, "%s:%zu: column %d (%s): '%s' is not a finite number",
@@ -165,6 +196,110 @@ static int refsol_harm(const char *path, json_t *j, int have[EMA_NDOF],
 	return read_table(path, "harmonics.exact", ex, 0, have, P, NULL, any);
 }
 
+/* The file name of the other case of reference solution path (document j,
+ * this case normal or not): its "companion" key when it has one, else the
+ * base name with "normal" and "faulty" exchanged (reference-normal.json ->
+ * reference-faulty.json, harmonics-faulty.json -> harmonics-normal.json). */
+static int companion(const char *path, json_t *j, int normal, char *name, size_t n)
+{
+	const char *c = json_string_value(json_object_get(j, "companion"));
+	const char *base = strrchr(path, '/'), *from = normal ? "normal" : "faulty";
+	const char *hit;
+
+	if (c) {
+		if (strchr(c, '/') || strlen(c) >= n)
+			return EMA_ERROR(EMA_EINPUT, "%s: companion '%s': must be a file name beside it",
+					 path, c);
+		snprintf(name, n, "%s", c);
+		return 0;
+	}
+	base = base ? base + 1 : path;
+	if (!(hit = strstr(base, from)) || strlen(base) >= n) {
+		snprintf(name, n, "%s", "(no companion: the file name holds no case)");
+		return 0;
+	}
+	snprintf(name, n, "%.*s%s%s", (int)(hit - base), base, normal ? "faulty" : "normal",
+		 hit + strlen(from));
+	return 0;
+}
+
+/* the case of a fault value */
+static const char *fault_case(const char *fault)
+{
+	return !fault ? "" : !strcmp(fault, "none") || !strcmp(fault, "normal") ? "normal"
+		: !strcmp(fault, "spall") || !strcmp(fault, "faulty") ? "faulty" : "";
+}
+
+json_t *ema_cmp_doc_params(json_t *doc, const char *results_case, char *case_name, size_t n)
+{
+	json_t *p = jpath(doc, "params", "parameters", NULL);
+	const char *schema = json_string_value(json_object_get(doc, "schema"));
+	const char *cs = json_string_value(json_object_get(doc, "case"));
+
+	if (!p)
+		p = jpath(doc, "parameters", "parameters", NULL);
+	if (!p && json_object_get(jpath(doc, "parameters", NULL, NULL), "model.fault"))
+		p = json_object_get(doc, "parameters");
+	if (!json_is_object(p))
+		p = NULL;
+	case_name[0] = '\0';
+	if (schema && !strncmp(schema, "emaref-report/", 14))
+		snprintf(case_name, n, "%s", results_case ? fault_case(results_case) : "");
+	else if (cs)
+		snprintf(case_name, n, "%s", fault_case(cs));
+	if (!case_name[0] && p) {
+		json_t *v = json_object_get(json_object_get(p, "model.fault"), "value");
+		snprintf(case_name, n, "%s", fault_case(json_string_value(v)));
+	}
+	return p;
+}
+
+/* A parameter the problem does not depend on: how it is solved and
+ * sampled (solver.*, simulation.*), which case (model.fault: the cases
+ * are compared by name), and the spall of two normal cases. */
+static int params_ignored(const char *key, int both_normal)
+{
+	return !strncmp(key, "solver.", 7) || !strncmp(key, "simulation.", 11) ||
+	       !strcmp(key, "model.fault") || (both_normal && !strncmp(key, "spall.", 6));
+}
+
+int ema_cmp_params_same(json_t *a, const char *fa, const char *case_a, json_t *b,
+			const char *fb, const char *case_b)
+{
+	int both_normal = !strcmp(case_a, "normal") && !strcmp(case_b, "normal");
+	const char *key;
+	json_t *va;
+
+	if (*case_a && *case_b && strcmp(case_a, case_b))
+		return EMA_ERROR(EMA_EINPUT, "the candidate %s is the %s case, the reference %s the %s "
+				 "case%s%s%s", fb, case_b, fa, case_a,
+				 ema_cmp_ends_with(fa, "results.json") ? " (give --case " : "",
+				 ema_cmp_ends_with(fa, "results.json") ? case_b : "",
+				 ema_cmp_ends_with(fa, "results.json") ? ")" : "");
+	json_object_foreach(a, key, va) {
+		json_t *x = json_object_get(va, "value");
+		json_t *y = json_object_get(json_object_get(b, key), "value");
+		int same;
+		if (params_ignored(key, both_normal))
+			continue;
+		if (!y)
+			continue;	/* an older writer's table: not a difference */
+		if (json_is_number(x) && json_is_number(y))
+			same = json_number_value(x) == json_number_value(y);
+		else
+			same = json_equal(x, y);
+		if (!same) {
+			char sx[256], sy[256];
+			value_text(x, sx, sizeof sx);
+			value_text(y, sy, sizeof sy);
+			return EMA_ERROR(EMA_EINPUT, "the candidate %s and the reference %s are different "
+					 "problems: %s = %s in the candidate, %s in the reference", fb, fa,
+					 key, sy, sx);
+		}
+	}
+	return 0;
+}
+
 int ema_cmp_ref_load(const char *ref, const ema_cmp_opts *o, cmp_ref *r)
 {
 	json_t *j = NULL;
@@ -173,6 +308,7 @@ int ema_cmp_ref_load(const char *ref, const ema_cmp_opts *o, cmp_ref *r)
 
 	memset(r, 0, sizeof *r);
 	r->tcol = -1;
+	r->eta = r->omega_s = NAN;
 	snprintf(r->why_no_harm, sizeof r->why_no_harm, "it holds no exact harmonics");
 	snprintf(r->why_no_fc, sizeof r->why_no_fc,
 		 "it holds no FC (give a results.json, or a shipped reference solution beside the other case)");
@@ -196,14 +332,20 @@ int ema_cmp_ref_load(const char *ref, const ema_cmp_opts *o, cmp_ref *r)
 	schema = json_string_value(json_object_get(j, "schema"));
 	if (!schema)
 		schema = "";
-	if (!strncmp(schema, "emaref-reference/", 17)) {
+	if ((r->params = ema_cmp_doc_params(j, o->ref_case, r->case_name, sizeof r->case_name)))
+		json_incref(r->params);
+	{
 		json_t *der = jpath(j, "params", "derived", NULL);
+		if (!der)
+			der = json_object_get(j, "derived");
+		r->eta = jnum(der, "eta");
+		r->omega_s = jnum(der, "omega_s");
+	}
+	if (!strncmp(schema, "emaref-reference/", 17)) {
 		const char *file = json_string_value(jpath(j, "samples", "file", NULL));
 		const char *cs = json_string_value(json_object_get(j, "case"));
 		snprintf(r->kind, sizeof r->kind, "reference-solution");
 		r->comoving = 1;
-		r->eta = jnum(der, "eta");
-		r->omega_s = jnum(der, "omega_s");
 		if (!isfinite(r->eta) || !isfinite(r->omega_s)) {
 			rc = EMA_ERROR(EMA_EINPUT, "%s: params.derived.eta or omega_s missing: cannot convert the co-moving frame",
 				       r->json);
@@ -225,10 +367,32 @@ int ema_cmp_ref_load(const char *ref, const ema_cmp_opts *o, cmp_ref *r)
 			int normal = !strcmp(cs, "normal");
 			json_t *jo;
 
-			snprintf(name, sizeof name, "reference-%s.json", normal ? "faulty" : "normal");
-			if ((rc = sibling(other, sizeof other, r->json, name)))
+			if ((rc = companion(r->json, j, normal, name, sizeof name)) ||
+			    (rc = sibling(other, sizeof other, r->json, name)))
 				goto out;
+			if (!r->harm_any)
+				snprintf(r->why_no_fc, sizeof r->why_no_fc, "FC needs the exact harmonics "
+					 "of both cases and this file holds none (the shipped "
+					 "harmonics-%s.json and its companion do: give that file)", cs);
+			else
+				snprintf(r->why_no_fc, sizeof r->why_no_fc,
+					 "FC needs both cases: %s (the %s case) is not beside it", name,
+					 normal ? "faulty" : "normal");
 			if (access(other, R_OK) == 0 && r->harm_any && (jo = ema_cmp_load_json(other))) {
+				char oc[16];
+				json_t *op = ema_cmp_doc_params(jo, NULL, oc, sizeof oc);
+				/* the companion must be the other case of the same problem */
+				if (strcmp(oc, normal ? "faulty" : "normal")) {
+					json_decref(jo);
+					rc = EMA_ERROR(EMA_EINPUT, "%s: its FC companion %s is the '%s' case, expected %s",
+						       r->json, other, oc, normal ? "faulty" : "normal");
+					goto out;
+				}
+				if (r->params && op && (rc = ema_cmp_params_same(r->params, r->json, "",
+										 op, other, ""))) {
+					json_decref(jo);
+					goto out;
+				}
 				rc = refsol_harm(other, jo, normal ? hf : hn,
 						 normal ? Pf : Pn, &any);
 				json_decref(jo);
@@ -378,14 +542,21 @@ int ema_cmp_ref_samples(cmp_ref *r)
 
 /* ---- the candidate -------------------------------------------------- */
 
-int ema_cmp_cand_row(void *ctx, size_t line, int nf, char **f)
+/* 1 when s reads whole as a number (a data field, not a column name) */
+static int is_number(const char *s)
 {
-	cand_samples *c = ctx;
-	cmp_ref *r = c->r;
-	double t;
-	int rc;
+	char *e;
+	if (!*s)
+		return 0;
+	(void)strtod(s, &e);
+	return *e == '\0';
+}
 
-	if (c->nf == 0) {	/* header */
+static int cand_header(cand_samples *c, size_t line, int nf, char **f)
+{
+	cmp_ref *r = c->r;
+
+	{
 		c->tcol = -1;
 		for (int q = 0; q < NQ; q++)
 			c->qcol[q] = -1;
@@ -425,6 +596,48 @@ int ema_cmp_cand_row(void *ctx, size_t line, int nf, char **f)
 		c->dt = r->n > 1 ? r->t[1] - r->t[0] : 1.0;
 		return 0;
 	}
+}
+
+int ema_cmp_cand_row(void *ctx, size_t line, int nf, char **f)
+{
+	cand_samples *c = ctx;
+	cmp_ref *r = c->r;
+	double t;
+	int rc;
+
+	if (c->nf == 0 && nf > 0 && is_number(f[0])) {
+		/* no header row: numpy's savetxt(header=...) writes it as a
+		 * comment "# t,a_y_n"; take that one when it names the columns */
+		char *hf[2 * NQ + 8], *s = c->chdr;
+		int hn = 0;
+		if (!c->chdr[0])
+			return EMA_ERROR(EMA_EINPUT, "%s:%zu: column 1: '%s' is a number, not a column name: "
+					 "the header row (t and the column names) is missing", c->path,
+					 line, f[0]);
+		while (s && hn < (int)(sizeof hf / sizeof hf[0])) {
+			char *comma = strchr(s, ',');
+			char *e;
+			if (comma)
+				*comma = '\0';
+			while (*s == ' ' || *s == '\t')
+				s++;
+			e = s + strlen(s);
+			while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
+				*--e = '\0';
+			hf[hn++] = s;
+			s = comma ? comma + 1 : NULL;
+		}
+		if ((rc = cand_header(c, line, hn, hf))) {
+			char m[1024];
+			snprintf(m, sizeof m, "%s", ema_error_message());
+			return EMA_ERROR(rc, "%s (the header taken from the '#' comment line "
+					 "before line %zu, as numpy's savetxt(header=...) writes it; "
+					 "savetxt(..., comments='') writes a plain header)",
+					 m, line);
+		}
+		c->chdr_used = 1;
+	} else if (c->nf == 0)
+		return cand_header(c, line, nf, f);
 	if (nf != c->nf)
 		return EMA_ERROR(EMA_EINPUT, "%s:%zu: %d fields, but the header has %d",
 				 c->path, line, nf, c->nf);
@@ -481,6 +694,31 @@ int ema_cmp_table_row(void *ctx, size_t line, int nf, char **f)
 			return rc;
 	}
 	c->have[ch] = 1;
+	return 0;
+}
+
+int ema_cmp_comment_header(const char *path, char *buf, size_t n)
+{
+	char line[4096];
+	FILE *f = fopen(path, "r");
+
+	buf[0] = '\0';
+	if (!f)
+		return EMA_ERROR(EMA_EIO, "%s: cannot open for reading", path);
+	while (fgets(line, (int)sizeof line, f)) {
+		char *s = line;
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (*s == '\n' || *s == '\r' || !*s)
+			continue;
+		if (*s != '#')
+			break;
+		s++;
+		while (*s == ' ' || *s == '\t' || *s == '#')
+			s++;
+		snprintf(buf, n, "%s", s);
+	}
+	fclose(f);
 	return 0;
 }
 

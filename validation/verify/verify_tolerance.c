@@ -111,7 +111,10 @@ int ema_vf_section_tolerance(vctx *v, json_t *out, json_t *jwp)
 			Wt[s][k] = ema_vf_median(wall, reps < 16 ? reps : 16);
 			if (!lines[s].third_party)
 				snprintf(cand, sizeof cand, "%s/samples.csv", tmpdir);
-			if ((rc = ema_cmp_run(v->o->reference, cand, NULL, &cr)))
+			ema_cmp_opts co;
+			ema_cmp_opts_default(&co);
+			co.subset = 1;	/* rk8pd's file holds the accelerations only */
+			if ((rc = ema_cmp_run(v->o->reference, cand, &co, &cr)))
 				return rc;
 			E[s][k] = 0;
 			double dig = EMA_CMP_DIGITS_MAX;
