@@ -249,3 +249,17 @@ uninstall:
 
 clean:
 	rm -rf $(BUILD) build-san $(FUZZ_BUILD)
+
+# ---- the conformance suite (issue 23; reference/suite/README.md) ----
+# make suite: every case of reference/suite/suite.def, its references and
+# the manifest, regenerated (prints its wall time; minutes, not in CI).
+# make conformance: emaref itself (radau5, the repository's adapter)
+# through the suite, into reports/conformance.
+.PHONY: suite conformance
+suite: $(PROG)
+	sh reference/suite/make-suite.sh $(abspath $(PROG)) reference/suite \
+		"$$(git describe --always --dirty 2>/dev/null || echo unknown)"
+conformance: $(PROG)
+	EMAREF=$(abspath $(PROG)) $(PROG) conformance --suite reference/suite \
+		--candidate-cmd 'sh reference/suite/adapters/emaref-adapter.sh {case} {out}' \
+		--out reports/conformance --junit reports/conformance/junit.xml

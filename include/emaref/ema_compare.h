@@ -1,7 +1,8 @@
 /* ema_compare.h - compare another implementation's results with emaref's:
  * samples, exact harmonics or FC of a candidate file against a reference
  * (a shipped reference solution of reference/solutions/, an emaref run
- * directory or run.json, or a report's results.json).
+ * directory or run.json, a report's results.json, or a conformance suite
+ * reference, emaref-suite-reference/1, reference/suite/).
  *
  * Exchange formats (README "Outputs and their schemas", `emaref compare`):
  *   samples    CSV, a header row with the column names of `emaref simulate`
@@ -89,6 +90,9 @@ typedef struct ema_cmp_opts {
 	int subset;		/* 1: the candidate may give a subset of the
 				   reference's columns (channels); 0 (default):
 				   every one is required.  Rows: always all. */
+	int fft;		/* a suite reference (emaref-suite-reference/1):
+				   its FFT-peak harmonics and FC instead of the
+				   exact ones */
 } ema_cmp_opts;
 void ema_cmp_opts_default(ema_cmp_opts *o);
 

@@ -11,6 +11,7 @@ int cli_report(int argc, char **argv);
 int cli_reference(int argc, char **argv);
 int cli_verify(int argc, char **argv);
 int cli_compare(int argc, char **argv);
+int cli_conformance(int argc, char **argv);
 int cli_sweep(int argc, char **argv);
 int cli_uq(int argc, char **argv);
 

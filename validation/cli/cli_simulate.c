@@ -7,6 +7,7 @@
  * are not computed on this path (run.json has the FFT peaks only); the
  * certified ones come from `emaref reference`. */
 #include "cli.h"
+#include "ema_conformance.h"
 #include "ema_error.h"
 #include "ema_mp_run.h"
 #include "ema_io.h"
@@ -22,7 +23,7 @@
 static const char usage_text[] =
 	"usage: emaref simulate [--config F] [--set section.key=value]...\n"
 	"                       [--fault none|spall] [--solver rk45|rk45-fixed|radau5|dop853|mpfr]\n"
-	"                       [--t-end S] [--rtol X] [--bits B] [--out DIR] [--quiet]\n\n"
+	"                       [--t-end S] [--rtol X] [--bits B] [--case FILE] [--out DIR] [--quiet]\n\n"
 	"Solves the EMA ball-screw model of MODEL_SPEC.md from its initial state\n"
 	"(static equilibrium by default) and writes\n"
 	"  DIR/samples.csv  t, x_s..theta_m (absolute), v_<name>, a_<name> at t = n/f_s\n"
@@ -34,6 +35,9 @@ static const char usage_text[] =
 	"solver.rtol=....  --solver mpfr: the MPFR model and extrapolation\n"
 	"integrator at --bits B (default 128; give a small --t-end and a tight\n"
 	"--rtol, e.g. 1e-25); samples are its nearest doubles; no exact harmonics.\n"
+	"--case FILE: the parameters of a conformance case (emaref-case/1,\n"
+	"reference/suite/cases/), run to cover its samples and one period after\n"
+	"t_settle; --set, --solver, --rtol apply on top (not --config).\n"
 	"Exit: 0 success, 1 the computation failed, 2 usage or configuration error.\n";
 
 static void progress(void *ctx, double t, double t_end)
@@ -44,7 +48,7 @@ static void progress(void *ctx, double t, double t_end)
 		fputc('\n', stderr);
 }
 
-enum { OPT_FAULT = CLI_OPT_OWN, OPT_SOLVER, OPT_T_END, OPT_RTOL, OPT_BITS };
+enum { OPT_FAULT = CLI_OPT_OWN, OPT_SOLVER, OPT_T_END, OPT_RTOL, OPT_BITS, OPT_CASE };
 
 /* The shorthands name the parameter they set (cli_config_add); --bits is
  * the MPFR path's own. */
@@ -54,12 +58,14 @@ static const cli_option options[] = {
 	{ "t-end", OPT_T_END, "a value" },
 	{ "rtol", OPT_RTOL, "a value" },
 	{ "bits", OPT_BITS, "a value" },
+	{ "case", OPT_CASE, "a file" },
 	{ NULL, 0, NULL }
 };
 
 typedef struct sim_args {
 	cli_args a;
 	long bits;
+	const char *case_file;
 } sim_args;
 
 static int option(void *ctx, int id, const char *val)
@@ -71,6 +77,10 @@ static int option(void *ctx, int id, const char *val)
 	sim_args *s = ctx;
 	char *end;
 
+	if (id == OPT_CASE) {
+		s->case_file = val;
+		return 0;
+	}
 	if (id != OPT_BITS)
 		return cli_config_add(&s->a.cfg, "simulate", key[id - OPT_FAULT][0], val,
 				      key[id - OPT_FAULT][1]);
@@ -78,6 +88,29 @@ static int option(void *ctx, int id, const char *val)
 	if (end == val || *end || s->bits < 64 || s->bits > 4096)
 		return cli_usage_error("simulate", "--bits must be a whole number in [64, 4096]");
 	return 0;
+}
+
+/* The parameters of a conformance case, then the overrides of cfg; 0, 2
+ * (a usage error printed) or an ema_status. */
+static int case_params(const cli_config *cfg, const char *file, ema_params *p, ema_derived *d)
+{
+	ema_conf_case cc;
+	int rc;
+
+	if (cfg->config)
+		return cli_usage_error("simulate", "--case and --config: give one of them");
+	rc = ema_conf_case_load(file, &cc);
+	if (!rc) {
+		ema_conf_case_run_params(&cc, p);
+		for (int k = 0; !rc && k < cfg->nsets; k++)
+			rc = cfg->keys[k] ? ema_params_set_key(p, cfg->keys[k], cfg->sets[k],
+							       cfg->origins[k])
+					  : ema_params_set(p, cfg->sets[k], "--set");
+		if (!rc)
+			rc = ema_params_derive(p, d);
+	}
+	ema_conf_case_free(&cc);
+	return rc;
 }
 
 int cli_simulate(int argc, char **argv)
@@ -98,7 +131,13 @@ int cli_simulate(int argc, char **argv)
 		return rc == 1 ? 0 : 2;
 	out = s.a.out ? s.a.out : "reports/simulate";
 	quiet = s.a.quiet;
-	if ((rc = cli_config_load(&s.a.cfg, &p, &d)))
+	if (s.case_file)
+		rc = case_params(&s.a.cfg, s.case_file, &p, &d);
+	else
+		rc = cli_config_load(&s.a.cfg, &p, &d);
+	if (rc == 2)
+		return 2;
+	if (rc)
 		return cli_fail("simulate", rc);
 	if ((rc = ema_out_dir_check(out)))	/* before the computation */
 		return cli_fail("simulate", rc);

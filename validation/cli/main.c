@@ -18,6 +18,7 @@ static const struct {
 	{ "reference", cli_reference, "extended-precision (MPFR) reference solutions with agreeing digits" },
 	{ "verify", cli_verify, "the verification report: orders, tolerances, u_num of every published number" },
 	{ "compare", cli_compare, "compare another implementation's results with a reference" },
+	{ "conformance", cli_conformance, "score another implementation on the conformance suite" },
 	{ "sweep", cli_sweep, "many cases (serial or under mpirun): FC maps over operating conditions" },
 	{ "uq", cli_uq, "uncertainty, sensitivity, calibration and the V&V 20 validation table" },
 };

@@ -54,6 +54,8 @@ void ema_cmp_opts_default(ema_cmp_opts *o)
 	o->tol_rms = 1e-5;
 	o->scd_ratio = 0;
 	o->ref_case = "normal";
+	o->subset = 0;
+	o->fft = 0;
 }
 
 /* ---- measures ------------------------------------------------------- */

@@ -411,6 +411,25 @@ int ema_cmp_ref_load(const char *ref, const ema_cmp_opts *o, cmp_ref *r)
 				snprintf(r->fc_file, sizeof r->fc_file, "%s + %s", r->json, other);
 			}
 		}
+	} else if (!strncmp(schema, "emaref-suite-reference/", 23)) {
+		/* a conformance suite's reference: absolute frame, both forms */
+		const char *file = json_string_value(jpath(j, "samples", "file", NULL));
+		const char *form = o->fft ? "fft" : "exact";
+		json_t *ex = jpath(j, "harmonics", form, NULL), *fc = jpath(j, "fc", form, NULL);
+		snprintf(r->kind, sizeof r->kind, "suite-reference");
+		if (file && (rc = sibling(r->samples, sizeof r->samples, r->json, file)))
+			goto out;
+		if (ex && (rc = read_table(r->json, o->fft ? "harmonics.fft" : "harmonics.exact", ex,
+					   0, r->harm_have, r->P, NULL, &r->harm_any)))
+			goto out;
+		if (fc && (rc = read_table(r->json, o->fft ? "fc.fft" : "fc.exact", fc, 1,
+					   r->fc_have, NULL, r->fc, &r->fc_any)))
+			goto out;
+		snprintf(r->harm_file, sizeof r->harm_file, "%s", r->json);
+		snprintf(r->fc_file, sizeof r->fc_file, "%s", r->json);
+		snprintf(r->why_no_harm, sizeof r->why_no_harm, "its harmonics.%s is missing", form);
+		snprintf(r->why_no_fc, sizeof r->why_no_fc, "its fc.%s is missing (a normal case)",
+			 form);
 	} else if (!strncmp(schema, "emaref-run/", 11)) {
 		const char *file = json_string_value(jpath(j, "samples", "file", NULL));
 		json_t *ex = jpath(j, "harmonics", "exact", NULL);

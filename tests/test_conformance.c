@@ -1,0 +1,259 @@
+/* test_conformance.c - the conformance suite (issue 23): the case reader
+ * and its errors, `emaref simulate --case`, the runner's exit codes with
+ * the repository's adapter (emaref itself with radau5 against references
+ * made with dop853 and rk45), and the committed references reproduced.
+ *
+ * The fixture makes a two-case suite (normal and faulty at 600 rpm, the
+ * shortest period) with `emaref conformance --make-case`; expected:
+ *   the adapter passes both cases: exit 0;
+ *   the adapter with y_n P2 of the faulty case 10 x its tolerance off:
+ *     exit 1, that case failing in harmonics only;
+ *   a candidate writing nothing: every case "not attempted", exit 1;
+ *   a malformed output: "error", exit 2.
+ */
+#include "ema_test.h"
+#include "ema_conformance.h"
+#include "ema_error.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <jansson.h>
+
+#define OUTSZ 65536
+
+static char *tmp;
+static char out[OUTSZ];
+
+static const char *tpath(const char *name) { return ema_test_path(tmp, name); }
+
+static int emaref(const char *args)
+{
+	char cmd[16384];
+
+	snprintf(cmd, sizeof cmd, "cd '%s' && EMAREF='%s' '%s' %s 2>&1", tmp, ema_test_bin(),
+		 ema_test_bin(), args);
+	return ema_test_run(cmd, out, sizeof out);
+}
+
+static void expect(const char *args, int code, const char *msg)
+{
+	int rc = emaref(args);
+	ck_assert_msg(rc == code, "%s: exit %d, want %d: %s", args, rc, code, out);
+	if (msg)
+		ck_assert_msg(strstr(out, msg) != NULL, "%s: output lacks '%s': %s", args, msg, out);
+}
+
+static void setup(void)
+{
+	tmp = ema_test_tmpdir();
+	ck_assert_ptr_nonnull(tmp);
+	expect("conformance --make-case --quiet --id n600 --description 'normal, 600 rpm' "
+	       "--set operation.speed_rpm=600 --set simulation.t_settle=0.05 --out s", 0, NULL);
+	expect("conformance --make-case --quiet --id f600 --description 'spall, 600 rpm' "
+	       "--set operation.speed_rpm=600 --set simulation.t_settle=0.05 "
+	       "--set model.fault=spall --companion n600 --out s", 0, NULL);
+}
+
+static void teardown(void)
+{
+	ema_test_rmdir(tmp);
+	tmp = NULL;
+}
+
+static json_t *load(const char *name)
+{
+	json_error_t je;
+	json_t *j = json_load_file(tpath(name), 0, &je);
+	ck_assert_msg(j != NULL, "%s: %s", name, je.text);
+	return j;
+}
+
+/* the status of case id, quantity q in a conformance.json */
+static const char *qstatus(json_t *j, const char *id, const char *q)
+{
+	size_t i, k;
+	json_t *c, *x;
+	json_array_foreach(json_object_get(j, "cases"), i, c) {
+		if (strcmp(json_string_value(json_object_get(c, "id")), id))
+			continue;
+		if (!q)
+			return json_string_value(json_object_get(c, "status"));
+		json_array_foreach(json_object_get(c, "quantities"), k, x)
+			if (!strcmp(json_string_value(json_object_get(x, "name")), q))
+				return json_string_value(json_object_get(x, "status"));
+	}
+	return "(absent)";
+}
+
+#define ADAPTER "sh '%s/reference/suite/adapters/emaref-adapter.sh' {case} {out}"
+
+START_TEST(adapter_passes)
+{
+	char a[8192], *txt;
+	json_t *j;
+
+	snprintf(a, sizeof a, "conformance --suite s --candidate-cmd \"" ADAPTER "\" --out r1 "
+		 "--junit r1/junit.xml", ema_test_src());
+	expect(a, 0, "conforms on 2 of 2 cases");
+	j = load("r1/conformance.json");
+	ck_assert_str_eq(json_string_value(json_object_get(j, "schema")), EMA_CONF_SCHEMA);
+	ck_assert_int_eq(json_integer_value(json_object_get(json_object_get(j, "summary"),
+							    "passed")), 2);
+	ck_assert_str_eq(qstatus(j, "f600", "fc"), "pass");
+	json_decref(j);
+	txt = ema_test_slurp(tpath("r1/junit.xml"));
+	ck_assert_msg(txt && strstr(txt, "tests=\"8\" failures=\"0\""), "junit: %s", txt);
+	free(txt);
+	txt = ema_test_slurp(tpath("r1/conformance.md"));
+	ck_assert_msg(txt && strstr(txt, "**Verdict: conforms on 2 of 2 cases"), "md: %s", txt);
+	free(txt);
+}
+END_TEST
+
+/* one harmonic 10 x its tolerance off: exactly that case and quantity fail */
+START_TEST(perturbed_harmonic_fails)
+{
+	char a[8192];
+	json_t *j;
+
+	snprintf(a, sizeof a, "conformance --suite s --candidate-cmd \"ADAPTER_PERTURB=f600:y_n:2:10 "
+		 ADAPTER "\" --out r2", ema_test_src());
+	expect(a, 1, "f600 harmonics fail");
+	j = load("r2/conformance.json");
+	ck_assert_str_eq(qstatus(j, "n600", NULL), "pass");
+	ck_assert_str_eq(qstatus(j, "f600", NULL), "fail");
+	ck_assert_str_eq(qstatus(j, "f600", "harmonics"), "fail");
+	ck_assert_str_eq(qstatus(j, "f600", "samples"), "pass");
+	ck_assert_str_eq(qstatus(j, "f600", "harmonics_fft"), "pass");
+	ck_assert_str_eq(qstatus(j, "f600", "fc_fft"), "pass");
+	json_decref(j);
+	ck_assert_ptr_nonnull(strstr(out, "worst y_n P2"));
+}
+END_TEST
+
+START_TEST(nothing_written_not_attempted)
+{
+	json_t *j;
+
+	expect("conformance --suite s --candidate-cmd 'true {case} {out}' --out r3", 1,
+	       "not attempted: no output for any of the 2 cases");
+	j = load("r3/conformance.json");
+	ck_assert_str_eq(qstatus(j, "n600", NULL), "not attempted");
+	ck_assert_str_eq(qstatus(j, "f600", NULL), "not attempted");
+	ck_assert_int_eq(json_integer_value(json_object_get(json_object_get(j, "summary"),
+							    "not_attempted")), 2);
+	json_decref(j);
+}
+END_TEST
+
+/* outputs computed elsewhere: a partial one passes unless --require; a
+ * truncated or malformed one is unusable (exit 2); usage errors */
+START_TEST(candidate_dir)
+{
+	char cmd[8192];
+
+	snprintf(cmd, sizeof cmd, "cd '%s' && mkdir -p cd/n600 cd/f600 && "
+		 "head -20 s/refs/n600/samples.csv > cd/f600/samples.csv && "
+		 "cp s/refs/n600/samples.csv cd/n600/samples.csv", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	expect("conformance --suite s --candidate-dir cd --out r4", 2, "f600 samples error");
+	ck_assert_ptr_nonnull(strstr(out, "every reference sample is required"));
+	expect("conformance --suite s --candidate-dir cd --only n600 --out r5", 0,
+	       "conforms on 1 of 1 cases");
+	expect("conformance --suite s --candidate-dir cd --only n600 --require --out r6", 1,
+	       "not written (--require)");
+	expect("conformance --suite s --out r7", 2, "give one of --candidate-cmd and --candidate-dir");
+	expect("conformance --suite s --candidate-cmd 'x {case}' --out r8", 2, "must contain {out}");
+	expect("conformance --suite nosuch --candidate-dir cd --out r9", 2, "manifest.json");
+}
+END_TEST
+
+/* simulate --case runs a case; its FFT harmonics are the reference's */
+START_TEST(simulate_case)
+{
+	expect("simulate --case s/cases/n600.json --solver dop853 --rtol 1e-12 --quiet --out sim", 0,
+	       NULL);
+	expect("compare --reference s/refs/n600/reference.json --candidate sim/samples.csv", 0,
+	       "PASS");
+	expect("simulate --case s/cases/n600.json --config x.ini --out sim2", 2, "--case and --config");
+}
+END_TEST
+
+/* the case reader: every field named on error */
+START_TEST(case_reader_errors)
+{
+	ema_conf_case c;
+	char cmd[8192];
+	/* each a Python statement on the case j */
+	static const struct { const char *py, *msg; } bad[] = {
+		{ "j['schema'] = 'emaref-case/9'", "expected emaref-case/1" },
+		{ "j['params']['derived']['f_b']['value'] = 1.5", "params.derived.f_b = 1.5" },
+		{ "j['params']['parameters']['operation.preloadx'] = "
+		  "j['params']['parameters'].pop('operation.preload')", "preloadx" },
+		{ "j['tolerances']['samples']['rms'] = -1", "tolerances.samples.rms" },
+		{ "j['expected_outcome'] = 'maybe'", "expected_outcome" },
+		{ "j['params']['parameters']['operation.preload']['value'] = -3",
+		  "preload = -3" },
+		{ "j.pop('companion')", "ask.fc" },
+	};
+
+	ck_assert_int_eq(ema_conf_case_load(tpath("s/cases/f600.json"), &c), 0);
+	ck_assert_str_eq(c.id, "f600");
+	ck_assert_str_eq(c.companion, "n600");
+	ck_assert(c.faulty && c.asks[EMA_CONF_FC] && !c.diverges);
+	ema_conf_case_free(&c);
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+		snprintf(cmd, sizeof cmd, "cd '%s' && python3 -c \"import json; "
+			 "j = json.load(open('s/cases/f600.json')); %s; "
+			 "json.dump(j, open('bad.json', 'w'))\"", tmp, bad[i].py);
+		ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+		ck_assert_msg(ema_conf_case_load(tpath("bad.json"), &c) != 0, "case %zu read", i);
+		ck_assert_msg(strstr(ema_error_message(), bad[i].msg) != NULL, "case %zu: %s", i,
+			      ema_error_message());
+		ema_conf_case_free(&c);
+	}
+}
+END_TEST
+
+/* make suite reproduces a committed reference within its digits: the
+ * 600 rpm normal case regenerated into a copy of the suite */
+START_TEST(committed_reference_reproduced)
+{
+	char cmd[16384];
+
+	snprintf(cmd, sizeof cmd, "cd '%s' && mkdir -p cs/cases && cp '%s/reference/suite/cases/"
+		 "normal-600rpm.json' cs/cases/", tmp, ema_test_src());
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	expect("conformance --make-reference --suite cs --quiet", 0, NULL);
+	snprintf(cmd, sizeof cmd, "compare --reference '%s/reference/suite/refs/normal-600rpm/"
+		 "reference.json' --candidate cs/refs/normal-600rpm/samples.csv --tol 1e-9",
+		 ema_test_src());
+	expect(cmd, 0, "PASS");
+	snprintf(cmd, sizeof cmd, "compare --reference '%s/reference/suite/refs/normal-600rpm/"
+		 "reference.json' --candidate cs/refs/normal-600rpm/reference.json --quantity "
+		 "harmonics --tol 1e-9", ema_test_src());
+	expect(cmd, 0, "PASS");
+}
+END_TEST
+
+Suite *make_suite(void)
+{
+	Suite *s = suite_create("conformance");
+	TCase *tc = ema_tcase(s, "runner", 0, 300);
+
+	tcase_add_unchecked_fixture(tc, setup, teardown);
+	tcase_add_test(tc, adapter_passes);
+	tcase_add_test(tc, perturbed_harmonic_fails);
+	tcase_add_test(tc, nothing_written_not_attempted);
+	tcase_add_test(tc, candidate_dir);
+	tcase_add_test(tc, simulate_case);
+	tcase_add_test(tc, committed_reference_reproduced);
+	tc = ema_tcase(s, "case", 1, 120);
+	tcase_add_unchecked_fixture(tc, setup, teardown);
+	tcase_add_test(tc, case_reader_errors);
+	return s;
+}
+
+EMA_TEST_MAIN()
