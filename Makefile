@@ -263,3 +263,9 @@ conformance: $(PROG)
 	EMAREF=$(abspath $(PROG)) $(PROG) conformance --suite reference/suite \
 		--candidate-cmd 'sh reference/suite/adapters/emaref-adapter.sh {case} {out}' \
 		--out reports/conformance --junit reports/conformance/junit.xml
+# make conformance-mutants: the mutation study (reference/suite/mutants.sh;
+# MUTANT_CASES=id,id,... a subset) into build/mutants/mutants.md
+.PHONY: conformance-mutants
+conformance-mutants: $(PROG)
+	sh reference/suite/mutants.sh $(abspath $(PROG)) $(CURDIR) $(abspath $(BUILD))/mutants \
+		$(MUTANT_CASES)

@@ -18,7 +18,7 @@
 static const char usage_text[] =
 	"usage: emaref conformance --candidate-cmd 'CMD {case} {out}' | --candidate-dir DIR\n"
 	"                          [--suite DIR] [--out DIR] [--junit FILE] [--timeout S]\n"
-	"                          [--require] [--only ID] [--quiet]\n"
+	"                          [--require] [--only ID[,ID...]] [--quiet]\n"
 	"       emaref conformance --make-case --id ID --description TEXT [--companion ID]\n"
 	"                          [--diverges] [--method-required] [--config F]\n"
 	"                          [--set S.K=V]... [--no-reference] --out DIR\n"
@@ -124,7 +124,7 @@ static int make_case(conf_args *c, cli_args *a)
 	if ((rc = cli_config_load(&a->cfg, &p, &d)))
 		return cli_fail("conformance", rc);
 	/* the run covers the samples (2 T_b) and one whole period after t_settle */
-	p.t_end = fmax(2 * d.T_b, p.t_settle + d.T_b * (1 + 1e-6));
+	p.t_end = fmax(2 * d.T_b, p.t_settle + d.T_b * (1 + EMA_CONF_PERIOD_MARGIN));
 	if ((rc = ema_params_derive(&p, &d)))
 		return cli_fail("conformance", rc);
 	if (!(j = ema_conf_case_new(&p, &d, c->id, c->desc, c->companion, c->diverges,

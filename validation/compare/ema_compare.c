@@ -118,9 +118,13 @@ static int result_new(ema_cmp_result **res, size_t nmax)
 	return 0;
 }
 
+/* A position is taken for co-moving when adding the nominal motion leaves
+ * at most this fraction of its error. */
+#define COMOVING_FRACTION 1e-3
+
 /* 1 when column q (z_n, theta_s, theta_m or their velocities) of the
- * candidate matches the reference within a thousandth of its error once
- * the nominal motion of MODEL_SPEC §1 is added: a co-moving candidate. */
+ * candidate matches the reference within COMOVING_FRACTION of its error
+ * once the nominal motion of MODEL_SPEC §1 is added: a co-moving candidate. */
 static int comoving(const cmp_ref *r, int q, const double *cand, size_t n,
 		    const ema_cmp_item *it)
 {
@@ -138,7 +142,7 @@ static int comoving(const cmp_ref *r, int q, const double *cand, size_t n,
 		double m = k < 3 ? rate * r->t[i] : rate;
 		e = fmax(e, fabs(cand[i] + m - r->col[q][i]));
 	}
-	return e <= 1e-3 * it->abs_err;
+	return e <= COMOVING_FRACTION * it->abs_err;
 }
 
 static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,

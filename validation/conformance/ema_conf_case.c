@@ -31,11 +31,12 @@ const char *ema_conf_q_file(int q) { return q >= 0 && q < EMA_CONF_NQ ? qfile[q]
 /* The default tolerances (README of the suite, "Tolerances"): samples 1e-6
  * of the column's RMS; the harmonics, exact and FFT-peak, 1e-6 of |P_h| or
  * of the channel's RMS, whichever is larger (a harmonic far below the
- * others of its channel is not held to its own size); FC 1e-6 relative or
- * 1e-6 absolute (FC is a sum of relative changes and can be near zero). */
+ * others of its channel is not held to its own size); FC 1e-5 relative or
+ * absolute: FC = sum_h of relative changes of six harmonics, so harmonics
+ * within 1e-6 give FC within about 6e-6 (and FC can be near zero). */
 static const ema_conf_tol default_tol[EMA_CONF_NQ] = {
-	{ 0, 0, 1e-6 }, { 1e-6, 0, 1e-6 }, { 1e-6, 0, 1e-6 }, { 1e-6, 1e-6, 0 },
-	{ 1e-6, 1e-6, 0 }, { 0, 0, 0 } };
+	{ 0, 0, 1e-6 }, { 1e-6, 0, 1e-6 }, { 1e-6, 0, 1e-6 }, { 1e-5, 1e-5, 0 },
+	{ 1e-5, 1e-5, 0 }, { 0, 0, 0 } };
 
 static int valid_id(const char *s)
 {
@@ -288,7 +289,7 @@ int ema_conf_case_load(const char *path, ema_conf_case *c)
 
 void ema_conf_case_run_params(const ema_conf_case *c, ema_params *p)
 {
-	double t = fmax(c->t_samples, c->p.t_settle + c->d.T_b * (1 + 1e-6));
+	double t = fmax(c->t_samples, c->p.t_settle + c->d.T_b * (1 + EMA_CONF_PERIOD_MARGIN));
 
 	*p = c->p;
 	if (!c->diverges)

@@ -67,6 +67,8 @@ static void cell(FILE *f, const ema_conf_qres *x, int html)
 {
 	if (!x->asked)
 		fputs(html ? "<td></td>" : " |", f);
+	else if (x->status == EMA_CONF_PASS && !isfinite(x->digits))	/* the outcome */
+		fputs(html ? "<td class=\"pass\">pass</td>" : " pass |", f);
 	else if ((x->status == EMA_CONF_PASS || x->status == EMA_CONF_FAIL) && html)
 		fprintf(f, "<td class=\"%s\">%s %.1f</td>", ema_conf_status_name(x->status),
 			x->status == EMA_CONF_PASS ? "pass" : "FAIL", x->digits);

@@ -297,6 +297,20 @@ static void clear_outputs(const char *out)
 	}
 }
 
+/* 1 when id is one of the comma-separated ids of list */
+static int in_list(const char *list, const char *id)
+{
+	size_t n = strlen(id);
+	for (const char *s = list; *s;) {
+		const char *e = strchr(s, ',');
+		size_t k = e ? (size_t)(e - s) : strlen(s);
+		if (k == n && !strncmp(s, id, n))
+			return 1;
+		s += k + (e != NULL);
+	}
+	return 0;
+}
+
 static int join(char *buf, size_t n, const char *dir, const char *rel)
 {
 	int k = rel[0] == '/' ? snprintf(buf, n, "%s", rel) : snprintf(buf, n, "%s/%s", dir, rel);
@@ -355,7 +369,7 @@ int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res)
 			ema_conf_case_free(&cc);
 			break;
 		}
-		if (o->only && strcmp(o->only, cc.id)) {
+		if (o->only && !in_list(o->only, cc.id)) {
 			ema_conf_case_free(&cc);
 			continue;
 		}

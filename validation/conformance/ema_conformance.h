@@ -39,6 +39,9 @@
 #define EMA_CASE_SCHEMA "emaref-case/1"
 #define EMA_CONF_REF_SCHEMA "emaref-suite-reference/1"
 #define EMA_CONF_SCHEMA "emaref-conformance/1"
+/* a case's run ends this fraction of T_b after t_settle + T_b, so that
+ * the one period of its harmonics lies inside the run whatever rounding */
+#define EMA_CONF_PERIOD_MARGIN 1e-6
 /* a tolerance must be at least this many times the reference's u_ref */
 #define EMA_CONF_TOL_UREF 2.0
 
@@ -172,7 +175,8 @@ typedef struct ema_conf_opts {
 	const char *work;	/* where the command's outputs go (--out/candidate) */
 	double timeout_s;	/* per case (600) */
 	int require;		/* a missing quantity fails */
-	const char *only;	/* run only the case of this id (NULL: all) */
+	const char *only;	/* run only the cases of these comma-separated
+				   ids (NULL: all) */
 } ema_conf_opts;
 
 /* Score a candidate on every case of o->suite (its manifest.json lists

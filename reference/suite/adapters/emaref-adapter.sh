@@ -12,6 +12,8 @@
 # beside OUT (the runner runs normal cases first), and status.json
 # {"outcome": "diverged"} when the run fails (exit 1).
 # EMAREF: the emaref program (default: emaref on PATH).
+# ADAPTER_SET='--set k=v ...' adds overrides to simulate (the mutation study's
+# parameter mutants, reference/suite/mutants.sh).
 # ADAPTER_PERTURB=ID:CHANNEL:H:K multiplies harmonic H of CHANNEL of case ID
 # by (1 + K tol_rel) - the test of the runner's power to find one wrong number.
 set -eu
@@ -22,10 +24,12 @@ solver=${ADAPTER_SOLVER:-radau5}
 rtol=${ADAPTER_RTOL:-1e-12}
 mkdir -p "$out"
 required=$(python3 -c 'import json,sys; print(1 if json.load(open(sys.argv[1])).get("method_required") else 0)' "$case_file")
+# shellcheck disable=SC2086
 if [ "$required" = 1 ]; then
-	set -- simulate --case "$case_file" --quiet --out "$out/run"
+	set -- simulate --case "$case_file" ${ADAPTER_SET:-} --quiet --out "$out/run"
 else
-	set -- simulate --case "$case_file" --solver "$solver" --rtol "$rtol" --quiet --out "$out/run"
+	set -- simulate --case "$case_file" --solver "$solver" --rtol "$rtol" ${ADAPTER_SET:-} \
+		--quiet --out "$out/run"
 fi
 rc=0
 "$EMAREF" "$@" || rc=$?
