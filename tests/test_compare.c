@@ -273,6 +273,11 @@ START_TEST(trap_every_sample_required)
 	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
 	expect("compare --reference rk --candidate trunc.csv", 2, "every reference sample is required");
 	expect("compare --reference rk --candidate three.csv", 2, "3 sample rows");
+	/* a window named explicitly: every reference sample before it */
+	expect("compare --reference rk --candidate trunc.csv --window 0.00390625", 0,
+	       "100 samples compared");
+	expect("compare --reference rk --candidate trunc.csv --window 0.0040", 2,
+	       "before --window");
 	snprintf(a, sizeof a, "compare --reference '%s/reference/solutions/reference-normal.json' "
 		 "--candidate trunc.csv", ema_test_src());
 	expect(a, 2, "has 1269");

@@ -49,6 +49,9 @@ static void check_case(const char *name, const char *fault, const char *method)
 	co.tol_rel = 0;
 	co.tol_abs = 0;
 	co.tol_rms = IND_TOL_RMS;
+	/* the 0.2 s references hold t = 0 .. 0.2 (5121 samples), the run
+	 * t < 0.2: compare requires every reference sample of the window */
+	co.window = IND_T_END;
 	ck_assert_msg(ema_cmp_run(ref, cand, &co, &r) == 0, "%s", ema_error_message());
 	for (size_t i = 0; i < r->n; i++) {
 		const ema_cmp_item *it = &r->items[i];

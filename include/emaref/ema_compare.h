@@ -90,6 +90,8 @@ typedef struct ema_cmp_opts {
 	int subset;		/* 1: the candidate may give a subset of the
 				   reference's columns (channels); 0 (default):
 				   every one is required.  Rows: always all. */
+	double window;		/* > 0: only the reference samples with t < window
+				   (every one of them required); 0: all */
 	int fft;		/* a suite reference (emaref-suite-reference/1):
 				   its FFT-peak harmonics and FC instead of the
 				   exact ones */

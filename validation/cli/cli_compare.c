@@ -16,7 +16,7 @@ static const char usage_text[] =
 	"usage: emaref compare --reference REF --candidate FILE\n"
 	"                      [--quantity samples|harmonics|fc|auto] [--case normal|faulty]\n"
 	"                      [--tol X] [--tol-rel X] [--tol-abs X] [--tol-rms X]\n"
-	"                      [--digits-ratio X] [--subset] [--json OUT] [--quiet]\n\n"
+	"                      [--digits-ratio X] [--subset] [--window S] [--json OUT] [--quiet]\n\n"
 	"Compares a candidate (another implementation of the model, or another\n"
 	"emaref run) with a reference:\n"
 	"  REF   a shipped reference solution (reference/solutions/reference-*.json,\n"
@@ -35,7 +35,8 @@ static const char usage_text[] =
 	"--digits-ratio is given.  Pass when every |d| <= max(tol-abs, tol-rel |ref|,\n"
 	"tol-rms RMS); defaults tol-rel 1e-6, tol-abs 0, tol-rms 1e-5 (not for fc);\n"
 	"--tol X sets tol-rel and tol-rms.  Every reference sample (row) and, unless\n"
-	"--subset, every reference column or channel is required.  A candidate\n"
+	"--subset, every reference column or channel is required (--window S: only\n"
+	"the reference samples with t < S, every one of them).  A candidate\n"
 	"with parameters (run directory, run.json, results.json) must be of the\n"
 	"reference's case and parameters (exit 2 otherwise).\n"
 	"Exit: 0 all within tolerance, 1 one is not, 2 usage or input error.\n";
@@ -102,7 +103,7 @@ static void print_table(const ema_cmp_result *r)
 }
 
 enum { OPT_REFERENCE = CLI_OPT_OWN, OPT_CANDIDATE, OPT_JSON, OPT_QUANTITY, OPT_CASE,
-       OPT_TOL, OPT_TOL_REL, OPT_TOL_ABS, OPT_TOL_RMS, OPT_DIGITS_RATIO, OPT_SUBSET };
+       OPT_TOL, OPT_TOL_REL, OPT_TOL_ABS, OPT_TOL_RMS, OPT_DIGITS_RATIO, OPT_SUBSET, OPT_WINDOW };
 
 static const cli_option options[] = {
 	{ "reference", OPT_REFERENCE, "a value" },
@@ -116,6 +117,7 @@ static const cli_option options[] = {
 	{ "tol-rms", OPT_TOL_RMS, "a value" },
 	{ "digits-ratio", OPT_DIGITS_RATIO, "a value" },
 	{ "subset", OPT_SUBSET, NULL },
+	{ "window", OPT_WINDOW, "a value" },
 	{ NULL, 0, NULL }
 };
 
@@ -150,7 +152,9 @@ static int option(void *ctx, int id, const char *v)
 		if (num_arg(opt, v, &x))
 			return 2;
 	}
-	if (id == OPT_TOL)
+	if (id == OPT_WINDOW)
+		c->o.window = x;
+	else if (id == OPT_TOL)
 		c->o.tol_rel = c->o.tol_rms = x;
 	else if (id == OPT_TOL_REL)
 		c->o.tol_rel = x;

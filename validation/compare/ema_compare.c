@@ -55,6 +55,7 @@ void ema_cmp_opts_default(ema_cmp_opts *o)
 	o->scd_ratio = 0;
 	o->ref_case = "normal";
 	o->subset = 0;
+	o->window = 0;
 	o->fft = 0;
 }
 
@@ -155,6 +156,15 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 	c.r = r;
 	if ((rc = ema_cmp_ref_samples(r)))
 		return rc;
+	c.nmax = r->n;
+	if (o->window > 0) {	/* the reference's samples with t < window */
+		c.nmax = 0;
+		while (c.nmax < r->n && r->t[c.nmax] < o->window)
+			c.nmax++;
+		if (c.nmax == 0)
+			return EMA_ERROR(EMA_EINPUT, "--window %.17g: no reference sample before it "
+					 "(the first is at t = %.17g s)", o->window, r->t[0]);
+	}
 	if ((rc = ema_cmp_comment_header(cand, c.chdr, sizeof c.chdr)) ||
 	    (rc = ema_csv_each(cand, ema_cmp_cand_row, &c)))
 		goto out;
@@ -172,10 +182,11 @@ static int cmp_samples(cmp_ref *r, const char *cand, const ema_cmp_opts *o,
 			       c.n == 1 ? "" : "s", EMA_CMP_MIN_ROWS);
 		goto out;
 	}
-	if (c.n < r->n) {	/* every reference sample is required */
+	if (c.n < c.nmax) {	/* every reference sample is required */
 		rc = EMA_ERROR(EMA_EINPUT, "%s: %zu sample rows (t = %.17g .. %.17g s), but the reference "
-			       "%s has %zu (to t = %.17g s): every reference sample is required", cand,
-			       c.n, r->t[0], r->t[c.n - 1], r->samples, r->n, r->t[r->n - 1]);
+			       "%s has %zu (to t = %.17g s%s): every reference sample is required", cand,
+			       c.n, r->t[0], r->t[c.n - 1], r->samples, c.nmax, r->t[c.nmax - 1],
+			       o->window > 0 ? ", before --window" : "");
 		goto out;
 	}
 	if (!o->subset) {	/* and every reference column */
@@ -324,6 +335,8 @@ static int check_opts(const ema_cmp_opts *o)
 	if (!(o->tol_rel >= 0) || !(o->tol_abs >= 0) || !(o->tol_rms >= 0) ||
 	    !isfinite(o->tol_rel + o->tol_abs + o->tol_rms))
 		return EMA_ERROR(EMA_ECONFIG, "tolerances must be finite and >= 0");
+	if (!(o->window >= 0) || !isfinite(o->window))
+		return EMA_ERROR(EMA_ECONFIG, "--window %g: must be a finite number >= 0", o->window);
 	return 0;
 }
 

@@ -50,6 +50,7 @@ typedef struct cand_samples {
 	int qcol[NQ];
 	double *col[NQ];
 	size_t n, ignored;
+	size_t nmax;		/* reference samples compared (the window's) */
 	double dt;
 	char chdr[4096];	/* the last '#' line before the first row */
 	int chdr_used;

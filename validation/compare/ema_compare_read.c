@@ -662,7 +662,7 @@ int ema_cmp_cand_row(void *ctx, size_t line, int nf, char **f)
 				 c->path, line, nf, c->nf);
 	if ((rc = parse_num(c->path, line, c->tcol + 1, "t", f[c->tcol], &t)))
 		return rc;
-	if (c->n >= r->n) {
+	if (c->n >= c->nmax) {
 		c->ignored++;
 		return 0;
 	}
