@@ -9,6 +9,7 @@
  *   the adapter with y_n P2 of the faulty case 10 x its tolerance off:
  *     exit 1, that case failing in harmonics only;
  *   a candidate writing nothing: every case "not attempted", exit 1;
+ *   the mutant t_f x 1.01 (dop853): the faulty case's samples fail;
  *   a malformed output: "error", exit 2.
  */
 #include "ema_test.h"
@@ -133,6 +134,25 @@ START_TEST(perturbed_harmonic_fails)
 }
 END_TEST
 
+/* the quick form of the mutation study (reference/suite/mutants.sh): the
+ * impact time t_f x 1.01, which moves the exact FC by about 1e-8, is
+ * caught by the faulty case's samples; the normal case does not see it */
+START_TEST(mutant_caught_by_samples)
+{
+	char a[8192];
+	json_t *j;
+
+	snprintf(a, sizeof a, "conformance --suite s --candidate-cmd \"ADAPTER_SOLVER=dop853 "
+		 "ADAPTER_SET='--set spall.impact_time=3.03e-05' " ADAPTER "\" --out r10",
+		 ema_test_src());
+	expect(a, 1, "f600 samples fail");
+	j = load("r10/conformance.json");
+	ck_assert_str_eq(qstatus(j, "n600", NULL), "pass");
+	ck_assert_str_eq(qstatus(j, "f600", "samples"), "fail");
+	json_decref(j);
+}
+END_TEST
+
 START_TEST(nothing_written_not_attempted)
 {
 	json_t *j;
@@ -247,6 +267,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, adapter_passes);
 	tcase_add_test(tc, perturbed_harmonic_fails);
 	tcase_add_test(tc, nothing_written_not_attempted);
+	tcase_add_test(tc, mutant_caught_by_samples);
 	tcase_add_test(tc, candidate_dir);
 	tcase_add_test(tc, simulate_case);
 	tcase_add_test(tc, committed_reference_reproduced);
