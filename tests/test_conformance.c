@@ -116,7 +116,7 @@ END_TEST
 /* one harmonic 10 x its tolerance off: exactly that case and quantity fail */
 START_TEST(perturbed_harmonic_fails)
 {
-	char a[8192];
+	char a[8192], *txt;
 	json_t *j;
 
 	snprintf(a, sizeof a, "conformance --suite s --candidate-cmd \"ADAPTER_PERTURB=f600:y_n:2:10 "
@@ -131,6 +131,10 @@ START_TEST(perturbed_harmonic_fails)
 	ck_assert_str_eq(qstatus(j, "f600", "fc_fft"), "pass");
 	json_decref(j);
 	ck_assert_ptr_nonnull(strstr(out, "worst y_n P2"));
+	txt = ema_test_slurp(tpath("r2/conformance.md"));
+	ck_assert_msg(txt && strstr(txt, "**f600** (spall, 600 rpm); a failure here points at: "
+				    "as its normal companion, and the spall force"), "md: %s", txt);
+	free(txt);
 }
 END_TEST
 

@@ -36,10 +36,11 @@ json_t *ema_conf_json(const ema_conf_result *r)
 					: x->status == EMA_CONF_NOT_ATTEMPTED ? json_null() : json_false(),
 				"message", x->message));
 		}
-		json_array_append_new(cases, json_pack("{s:s,s:s,s:s,s:o,s:f,s:i,s:s}", "id", c->id,
-			"description", c->description, "status", ema_conf_status_name(c->status),
-			"quantities", qs, "wall_time_s", c->wall_s, "candidate_exit", c->exit_code,
-			"candidate_log", c->stderr_file));
+		json_array_append_new(cases, json_pack("{s:s,s:s,s:s,s:o,s:f,s:i,s:s,s:s}", "id",
+			c->id, "description", c->description, "status",
+			ema_conf_status_name(c->status), "quantities", qs, "wall_time_s", c->wall_s,
+			"candidate_exit", c->exit_code, "candidate_log", c->stderr_file,
+			"sensitive_to", c->sensitive));
 	}
 	json_object_set_new(j, "cases", cases);
 	json_object_set_new(j, "summary", json_pack("{s:I,s:I,s:I,s:I,s:I,s:o,s:b,s:i}",
@@ -122,7 +123,8 @@ static int write_md(const ema_conf_result *r, const char *path)
 		const ema_conf_case_res *c = &r->cases[i];
 		if (c->status != EMA_CONF_FAIL && c->status != EMA_CONF_ERROR)
 			continue;
-		fprintf(o.f, "- **%s** (%s):\n", c->id, c->description);
+		fprintf(o.f, "- **%s** (%s); a failure here points at: %s\n", c->id, c->description,
+			c->sensitive);
 		for (int q = 0; q < EMA_CONF_NQ; q++)
 			if (c->q[q].status == EMA_CONF_FAIL || c->q[q].status == EMA_CONF_ERROR)
 				fprintf(o.f, "  - %s: %s\n", ema_conf_q_name(q), c->q[q].message);
@@ -172,7 +174,9 @@ static int write_html(const ema_conf_result *r, const char *path)
 			if (c->q[q].status == EMA_CONF_FAIL || c->q[q].status == EMA_CONF_ERROR) {
 				fprintf(o.f, "<li><b>%s</b> %s: ", c->id, ema_conf_q_name(q));
 				esc(o.f, c->q[q].message);
-				fprintf(o.f, "</li>\n");
+				fprintf(o.f, " <i>(points at: ");
+				esc(o.f, c->sensitive);
+				fprintf(o.f, ")</i></li>\n");
 			}
 	}
 	fprintf(o.f, "</ul>\n</body></html>\n");

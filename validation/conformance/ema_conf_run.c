@@ -297,6 +297,25 @@ static void clear_outputs(const char *out)
 	}
 }
 
+/* The ingredients a failure of case c points at, from the mutation study
+ * (reference/suite/README.md): every case sees the screw, nut, contact and
+ * inertia parameters and the equations of motion; a faulty one also the
+ * spall force, its direction and timing (the timing only in the samples
+ * and the FFT-peak harmonics); a finite depth below delta_p the depth cap. */
+static void sensitivity(const ema_conf_case *c, char *buf, size_t n)
+{
+	if (c->diverges)
+		snprintf(buf, n, "the errata of the profile (MODEL_SPEC §12): a run that does not "
+			 "diverge here solves another model");
+	else if (!c->faulty)
+		snprintf(buf, n, "geometry, contact stiffness k_n, damping, masses, gravity and the "
+			 "preload deflection of the equations of motion");
+	else
+		snprintf(buf, n, "as its normal companion, and the spall force (its axial part, the "
+			 "direction phi_f, the impact time t_f: samples and FFT harmonics)%s",
+			 isfinite(c->p.h_f) ? ", and the depth cap of a finite spall depth" : "");
+}
+
 /* 1 when id is one of the comma-separated ids of list */
 static int in_list(const char *list, const char *id)
 {
@@ -384,6 +403,7 @@ int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res)
 		snprintf(cr->id, sizeof cr->id, "%s", cc.id);
 		snprintf(cr->description, sizeof cr->description, "%s", cc.description);
 		cr->exit_code = -1;
+		sensitivity(&cc, cr->sensitive, sizeof cr->sensitive);
 		t0 = now_s();
 		if (o->cmd) {
 			/* the one place the candidate's output folder is taken:

@@ -156,6 +156,9 @@ typedef struct ema_conf_case_res {
 	ema_conf_status status;
 	ema_conf_qres q[EMA_CONF_NQ];
 	double wall_s;
+	/* what the case is sensitive to (the mutation study, README): the
+	 * model's ingredients a failure of it points at */
+	char sensitive[256];
 	int exit_code;		/* the candidate command's (-1: none run) */
 	char stderr_file[4200];	/* its stderr kept ("" none) */
 } ema_conf_case_res;
