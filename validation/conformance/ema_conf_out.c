@@ -151,10 +151,13 @@ static int write_html(const ema_conf_result *r, const char *path)
 		"<title>emaref conformance</title><style>body{font-family:sans-serif;margin:2em}"
 		"table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}"
 		".pass{background:#cfc}.fail{background:#fcc}.na{color:#777}"
-		".verdict{font-size:1.3em;font-weight:bold}</style></head><body>\n"
+		".verdict{font-size:1.3em;font-weight:bold}.table-wrap{overflow-x:auto;max-width:100%%}"
+		"@media print{body{margin:0;font-size:10pt}.table-wrap{overflow:visible}"
+		"table{font-size:6.5pt;width:100%%}}</style></head><body>\n"
 		"<h1>emaref conformance</h1>\n<p class=\"verdict\" id=\"verdict\">");
 	esc(o.f, v);
-	fprintf(o.f, "</p>\n<table id=\"cases\"><tr><th>case</th><th>status</th>");
+	fprintf(o.f, "</p>\n<div class=\"table-wrap\"><table id=\"cases\"><tr><th>case</th>"
+		"<th>status</th>");
 	for (int q = 0; q < EMA_CONF_NQ; q++)
 		fprintf(o.f, "<th>%s</th>", ema_conf_q_name(q));
 	fprintf(o.f, "</tr>\n");
@@ -167,7 +170,7 @@ static int write_html(const ema_conf_result *r, const char *path)
 			cell(o.f, &c->q[q], 1);
 		fprintf(o.f, "</tr>\n");
 	}
-	fprintf(o.f, "</table>\n<h2>Failing and unusable cases</h2>\n<ul>\n");
+	fprintf(o.f, "</table></div>\n<h2>Failing and unusable cases</h2>\n<ul>\n");
 	for (size_t i = 0; i < r->n; i++) {
 		const ema_conf_case_res *c = &r->cases[i];
 		for (int q = 0; q < EMA_CONF_NQ; q++)
@@ -179,6 +182,8 @@ static int write_html(const ema_conf_result *r, const char *path)
 				fprintf(o.f, ")</i></li>\n");
 			}
 	}
+	if (!r->failed && !r->errors)
+		fprintf(o.f, "<li>None.</li>\n");
 	fprintf(o.f, "</ul>\n</body></html>\n");
 	if (ferror(o.f)) {
 		ema_out_abort(&o);
