@@ -11,5 +11,6 @@ int ema_fuzz_one_record(const uint8_t *data, size_t size);
 int ema_fuzz_one_compare(const uint8_t *data, size_t size);
 int ema_fuzz_one_expdata(const uint8_t *data, size_t size);
 int ema_fuzz_one_simulate(const uint8_t *data, size_t size);
+int ema_fuzz_one_case(const uint8_t *data, size_t size);
 
 #endif

@@ -26,6 +26,7 @@ static const struct {
 	{ "compare", ema_fuzz_one_compare },
 	{ "expdata", ema_fuzz_one_expdata },
 	{ "simulate", ema_fuzz_one_simulate },
+	{ "case", ema_fuzz_one_case },
 };
 #define NHARNESS (sizeof harness / sizeof harness[0])
 
