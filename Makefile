@@ -321,3 +321,23 @@ clean:
 # the header dependencies of every output (DEPFLAGS above)
 -include $(LIB_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_AUX_OBJ:.o=.d) \
 	$(TEST_BIN:=.d) $(BENCH_OBJ:.o=.d) $(BUILD)/perf-sweep.d $(FUZZ_BIN:=.d)
+
+# ---- the conformance suite (issue 23; reference/suite/README.md) ----
+# make suite: every case of reference/suite/suite.def, its references and
+# the manifest, regenerated (prints its wall time; minutes, not in CI).
+# make conformance: emaref itself (radau5, the repository's adapter)
+# through the suite, into reports/conformance.
+.PHONY: suite conformance
+suite: $(PROG)
+	sh reference/suite/make-suite.sh $(abspath $(PROG)) reference/suite \
+		"$$(git describe --always --dirty 2>/dev/null || echo unknown)"
+conformance: $(PROG)
+	EMAREF=$(abspath $(PROG)) $(PROG) conformance --suite reference/suite \
+		--candidate-cmd 'sh reference/suite/adapters/emaref-adapter.sh {case} {out}' \
+		--out reports/conformance --junit reports/conformance/junit.xml
+# make conformance-mutants: the mutation study (reference/suite/mutants.sh;
+# MUTANT_CASES=id,id,... a subset) into build/mutants/mutants.md
+.PHONY: conformance-mutants
+conformance-mutants: $(PROG)
+	sh reference/suite/mutants.sh $(abspath $(PROG)) $(CURDIR) $(abspath $(BUILD))/mutants \
+		$(MUTANT_CASES)

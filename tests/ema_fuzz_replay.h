@@ -13,5 +13,6 @@ int ema_fuzz_one_expdata(const uint8_t *data, size_t size);
 int ema_fuzz_one_simulate(const uint8_t *data, size_t size);
 int ema_fuzz_one_ranges(const uint8_t *data, size_t size);
 int ema_fuzz_one_design(const uint8_t *data, size_t size);
+int ema_fuzz_one_case(const uint8_t *data, size_t size);
 
 #endif

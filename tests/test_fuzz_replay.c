@@ -28,6 +28,7 @@ static const struct {
 	{ "simulate", ema_fuzz_one_simulate },
 	{ "ranges", ema_fuzz_one_ranges },
 	{ "design", ema_fuzz_one_design },
+	{ "case", ema_fuzz_one_case },
 };
 #define NHARNESS (sizeof harness / sizeof harness[0])
 

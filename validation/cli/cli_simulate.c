@@ -7,6 +7,7 @@
  * are not computed on this path (run.json has the FFT peaks only); the
  * certified ones come from `emaref reference`. */
 #include "cli.h"
+#include "ema_conformance.h"
 #include "ema_error.h"
 #include "ema_mp_run.h"
 #include "ema_io.h"
@@ -30,6 +31,7 @@ static void progress(void *ctx, double t, double t_end)
 typedef struct sim_args {
 	cli_args a;
 	long bits;
+	const char *case_file;
 } sim_args;
 
 /* The shorthands name the parameter they set (cli_config_add); --bits is
@@ -42,6 +44,10 @@ static int option(void *ctx, int id, const cli_value *v)
 	};
 	sim_args *s = ctx;
 
+	if (id == SIM_CASE) {
+		s->case_file = v->text;
+		return 0;
+	}
 	if (id != SIM_BITS)
 		return cli_config_add(&s->a.cfg, "simulate", key[id - SIM_FAULT][0], v->text,
 				      key[id - SIM_FAULT][1]);
@@ -49,6 +55,29 @@ static int option(void *ctx, int id, const cli_value *v)
 		return cli_bad_value(v, "an integer in [64, 4096]");
 	s->bits = (long)v->i;
 	return 0;
+}
+
+/* The parameters of a conformance case, then the overrides of cfg; 0, 2
+ * (a usage error printed) or an ema_status. */
+static int case_params(const cli_config *cfg, const char *file, ema_params *p, ema_derived *d)
+{
+	ema_conf_case cc;
+	int rc;
+
+	if (cfg->config)
+		return cli_usage_error("simulate", "--case and --config: give one of them");
+	rc = ema_conf_case_load(file, &cc);
+	if (!rc) {
+		ema_conf_case_run_params(&cc, p);
+		for (int k = 0; !rc && k < cfg->nsets; k++)
+			rc = cfg->keys[k] ? ema_params_set_key(p, cfg->keys[k], cfg->sets[k],
+							       cfg->origins[k])
+					  : ema_params_set(p, cfg->sets[k], "--set");
+		if (!rc)
+			rc = ema_params_derive(p, d);
+	}
+	ema_conf_case_free(&cc);
+	return rc;
 }
 
 int cli_simulate(int argc, char **argv)
@@ -68,7 +97,13 @@ int cli_simulate(int argc, char **argv)
 		return rc == CLI_HELP ? 0 : rc;
 	out = s.a.out;
 	quiet = s.a.quiet;
-	if ((rc = cli_config_load(&s.a.cfg, &p, &d)))
+	if (s.case_file)
+		rc = case_params(&s.a.cfg, s.case_file, &p, &d);
+	else
+		rc = cli_config_load(&s.a.cfg, &p, &d);
+	if (rc == 2)
+		return 2;
+	if (rc)
 		return cli_fail("simulate", rc);
 	if ((rc = ema_out_dir_check(out)))	/* before the computation */
 		return cli_fail("simulate", rc);

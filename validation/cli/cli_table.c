@@ -20,7 +20,8 @@ CLI_TEXT(params,
 CLI_TEXT(simulate,
 	"usage: emaref simulate [--config F] [--set section.key=value]...\n"
 	"                       [--fault none|spall] [--solver rk45|rk45-fixed|radau5|dop853|mpfr]\n"
-	"                       [--t-end S] [--rtol X] [--bits B] [--out DIR] [--quiet]\n",
+	"                       [--t-end S] [--rtol X] [--bits B] [--case FILE] [--out DIR]\n"
+	"                       [--quiet]\n",
 	"Solves the EMA ball-screw model of MODEL_SPEC.md from its initial state\n"
 	"(static equilibrium by default) and writes\n"
 	"  DIR/samples.csv  t, x_s..theta_m (absolute), v_<name>, a_<name> at t = n/f_s\n"
@@ -29,7 +30,10 @@ CLI_TEXT(simulate,
 	"                   simulation.t_settle plus a whole ball-passage period.\n"
 	"--solver mpfr: the MPFR model and extrapolation integrator at --bits B\n"
 	"(give a small --t-end and a tight --rtol, e.g. 1e-25); samples are its\n"
-	"nearest doubles; no exact harmonics.\n",
+	"nearest doubles; no exact harmonics.\n"
+	"--case FILE: the parameters of a conformance case (emaref-case/1,\n"
+	"reference/suite/cases/), run to cover its samples and one period after\n"
+	"t_settle; --set, --solver, --rtol apply on top (not --config).\n",
 	"Exit: 0 success, 1 the computation failed, 2 usage or configuration error.\n")
 
 CLI_TEXT(spectrum,
@@ -103,7 +107,7 @@ CLI_TEXT(compare,
 	"usage: emaref compare --reference REF --candidate FILE\n"
 	"                      [--quantity samples|harmonics|fc|auto] [--case normal|faulty]\n"
 	"                      [--tol X] [--tol-rel X] [--tol-abs X] [--tol-rms X]\n"
-	"                      [--digits-ratio X] [--json OUT] [--quiet]\n",
+	"                      [--digits-ratio X] [--subset] [--window S] [--json OUT] [--quiet]\n",
 	"Compares a candidate (another implementation of the model, or another\n"
 	"emaref run) with a reference:\n"
 	"  REF   a shipped reference solution (reference/solutions/reference-*.json,\n"
@@ -120,8 +124,44 @@ CLI_TEXT(compare,
 	"error / RMS, and significant correct digits -log10 max|d|/(atol/rtol+|ref|)\n"
 	"(IVP Test Set) with atol/rtol = the quantity's RMS (1 for fc) unless\n"
 	"--digits-ratio is given.  Pass when every |d| <= max(tol-abs, tol-rel |ref|,\n"
-	"tol-rms RMS); the tolerances are numbers >= 0 (tol-rms not for fc).\n",
+	"tol-rms RMS); the tolerances are numbers >= 0 (tol-rms not for fc).\n"
+	"Every reference sample (row) and, unless --subset, every reference column\n"
+	"or channel is required (--window S: only the reference samples with t < S,\n"
+	"every one of them).  A candidate with parameters (run directory, run.json,\n"
+	"results.json) must be of the reference's case and parameters (exit 2\n"
+	"otherwise).\n",
 	"Exit: 0 all within tolerance, 1 one is not, 2 usage or input error.\n")
+
+CLI_TEXT(conformance,
+	"usage: emaref conformance --candidate-cmd 'CMD {case} {out}' | --candidate-dir DIR\n"
+	"                          [--suite DIR] [--out DIR] [--junit FILE] [--timeout S]\n"
+	"                          [--require] [--only ID[,ID...]] [--quiet]\n"
+	"       emaref conformance --make-case --id ID --description TEXT [--companion ID]\n"
+	"                          [--diverges] [--method-required] [--config F]\n"
+	"                          [--set S.K=V]... [--no-reference] --out DIR\n"
+	"       emaref conformance --make-reference [--suite DIR] [--only ID] [--revision R]\n"
+	"                          [--relax-tolerances]\n"
+	"       emaref conformance --manifest [--suite DIR] [--revision R]\n",
+	"Scores a candidate implementation on every case of the suite (default\n"
+	"reference/suite; protocol and formats: reference/suite/README.md).  With\n"
+	"--candidate-cmd the command runs once per case through sh, {case} replaced\n"
+	"by the case file and {out} by the folder it writes its outputs into\n"
+	"(OUT/candidate/<id>/, with its stdout and stderr kept in candidate.log),\n"
+	"killed after --timeout S (600); with --candidate-dir the outputs computed\n"
+	"elsewhere are read from DIR/<id>/.  Outputs: OUT/conformance.json (schema\n"
+	"emaref-conformance/1), conformance.md, conformance.html (default OUT:\n"
+	"reports/conformance), --junit FILE (JUnit XML).  A file the candidate does\n"
+	"not write is 'not attempted' and fails only with --require.\n"
+	"--make-case writes DIR/cases/<ID>.json for the parameters given (--config,\n"
+	"--set) and, unless --no-reference, its references DIR/refs/<ID>/ and the\n"
+	"manifest DIR/manifest.json; a faulty case needs --companion (a normal case\n"
+	"of DIR).  --make-reference regenerates the references (companions first)\n"
+	"and the manifest; --manifest only the manifest.  A case tolerance finer than\n"
+	"twice the reference's u_ref is refused, or with --relax-tolerances raised to\n"
+	"the next decade that the reference resolves (stated in the case's\n"
+	"tolerance_notes).\n",
+	"Exit: 0 all attempted cases pass (one at least), 1 a case fails or none\n"
+	"was attempted, 2 usage, an unusable candidate or input.\n")
 
 CLI_TEXT(sweep,
 	"usage: emaref sweep [--config F] [--set section.key=value]...\n"

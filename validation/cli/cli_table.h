@@ -51,6 +51,8 @@
 	  "the verification report: orders, tolerances, u_num of every published number") \
 	X(compare, CLI_USE_QUIET, NULL, \
 	  "compare another implementation's results with a reference") \
+	X(conformance, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET, NULL, \
+	  "score another implementation on the conformance suite") \
 	X(sweep, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET, "reports/sweep", \
 	  "many cases (serial or under mpirun): FC maps over operating conditions") \
 	X(uq, CLI_USE_CONFIG | CLI_USE_OUT | CLI_USE_QUIET, "reports/uncertainty", \
@@ -73,7 +75,9 @@
 	  "rk45, rk45-fixed, radau5, dop853 or mpfr (= --set solver.method=...)") \
 	X(SIM_T_END, "t-end", NUMBER, 0, "S", "the end time in s (= --set simulation.t_end=...)") \
 	X(SIM_RTOL, "rtol", NUMBER, 0, "X", "the relative tolerance (= --set solver.rtol=...)") \
-	X(SIM_BITS, "bits", INT, 0, "B", "--solver mpfr: working precision, 64..4096 (128)")
+	X(SIM_BITS, "bits", INT, 0, "B", "--solver mpfr: working precision, 64..4096 (128)") \
+	X(SIM_CASE, "case", PATH, 0, "FILE", \
+	  "the parameters of a conformance case (emaref-case/1)")
 
 #define CLI_OPTS_spectrum(X) \
 	X(SP_INPUT, "input", PATH, 0, "FILE", "the record (with --faulty: the normal record)") \
@@ -154,7 +158,37 @@
 	X(CMP_TOL_ABS, "tol-abs", NUMBER, 0, "X", "absolute tolerance (default 0)") \
 	X(CMP_TOL_RMS, "tol-rms", NUMBER, 0, "X", "tolerance relative to the RMS (default 1e-5)") \
 	X(CMP_DIGITS, "digits-ratio", NUMBER, 0, "X", "atol/rtol of the correct digits (default RMS)") \
+	X(CMP_SUBSET, "subset", FLAG, 0, NULL, \
+	  "the candidate may give only some columns or channels\n(never fewer rows)") \
+	X(CMP_WINDOW, "window", NUMBER, 0, "S", \
+	  "compare only the reference samples with t < S (every one)") \
 	X(CMP_JSON, "json", PATH, 0, "OUT", "also write the comparison as JSON to OUT")
+
+#define CLI_OPTS_conformance(X) \
+	X(CONF_CMD, "candidate-cmd", STRING, 0, "'CMD {case} {out}'", \
+	  "run the candidate once per case (through sh)") \
+	X(CONF_DIR, "candidate-dir", PATH, 0, "DIR", "read outputs computed elsewhere (DIR/<id>/)") \
+	X(CONF_SUITE, "suite", PATH, 0, "DIR", "the suite (default reference/suite)") \
+	X(CONF_JUNIT, "junit", PATH, 0, "FILE", "also write JUnit XML to FILE") \
+	X(CONF_TIMEOUT, "timeout", NUMBER, 0, "S", "kill a candidate run after S s (default 600)") \
+	X(CONF_REQUIRE, "require", FLAG, 0, NULL, "a case not attempted fails") \
+	X(CONF_ONLY, "only", STRING, 0, "ID[,ID...]", "only these cases") \
+	X(CONF_MAKE_CASE, "make-case", FLAG, 0, NULL, \
+	  "write a case (and its references) for --config/--set") \
+	X(CONF_ID, "id", STRING, 0, "ID", "--make-case: the case's id") \
+	X(CONF_DESC, "description", STRING, 0, "TEXT", "--make-case: its one-line description") \
+	X(CONF_COMPANION, "companion", STRING, 0, "ID", \
+	  "--make-case: the normal companion of a faulty case") \
+	X(CONF_DIVERGES, "diverges", FLAG, 0, NULL, "--make-case: its expected outcome is divergence") \
+	X(CONF_METHOD_REQUIRED, "method-required", FLAG, 0, NULL, \
+	  "--make-case: the candidate must use the case's method") \
+	X(CONF_NO_REFERENCE, "no-reference", FLAG, 0, NULL, "--make-case: write no references") \
+	X(CONF_MAKE_REFERENCE, "make-reference", FLAG, 0, NULL, \
+	  "regenerate the suite's references and manifest") \
+	X(CONF_MANIFEST, "manifest", FLAG, 0, NULL, "regenerate only the manifest") \
+	X(CONF_REVISION, "revision", STRING, 0, "R", "the revision recorded in the manifest") \
+	X(CONF_RELAX, "relax-tolerances", FLAG, 0, NULL, \
+	  "raise a tolerance finer than the reference resolves")
 
 #define CLI_OPTS_sweep(X) \
 	X(SW_GRID, "grid", KEYVAL, CLI_REPEAT, "KEY=VALUES", \
