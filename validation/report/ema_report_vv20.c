@@ -7,11 +7,150 @@
 #include "ema_report_priv.h"
 
 #include "ema_doc.h"
+#include "ema_vv20.h"
 
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+/* ---- the verdict (ema_vv20.h) ------------------------------------------ */
+
+static double z0(double u)
+{
+	return isfinite(u) ? u : 0;
+}
+
+void ema_vv20_decide(ema_vv20 *v)
+{
+	double un = z0(v->u_num), ui = z0(v->u_input), ud = z0(v->u_D);
+	/* the input term of the 2-sigma intervals: 2 u_input, or the central
+	 * 95 % interval's half-width of a far-from-normal sample */
+	double wi = isfinite(v->h95) ? v->h95 : 2 * ui;
+	v->E = v->S - v->D;
+	v->u_val = sqrt(un * un + ui * ui + ud * ud);
+	v->k_val = sqrt(4 * un * un + wi * wi + 4 * ud * ud);
+	v->ratio = v->u_val > 0 ? fabs(v->E) / v->u_val : INFINITY;
+	double w_model = sqrt(4 * un * un + wi * wi);
+	if (!isfinite(v->S) || !isfinite(v->D)) {
+		v->verdict = EMA_VV20_INCONSISTENT;
+		v->why = isfinite(v->S) ? "no datum" : "no model value";
+		v->ratio = NAN;
+	} else if (fabs(v->E) > v->k_val) {
+		v->verdict = EMA_VV20_INCONSISTENT;
+		v->why = "|E| > 2 u_val";
+	} else if (fabs(v->D) <= v->k_val) {
+		v->verdict = EMA_VV20_NOT_DISCRIMINATING;
+		v->why = "|D| <= 2 u_val: the datum is not distinguishable from 0";
+	} else if (fabs(v->S) <= w_model) {
+		v->verdict = EMA_VV20_NOT_DISCRIMINATING;
+		v->why = "|S| <= 2 sqrt(u_num^2 + u_input^2): the model value is not "
+			 "distinguishable from 0";
+	} else {
+		v->verdict = EMA_VV20_CONSISTENT;
+		v->why = "|E| <= 2 u_val, D and S both resolved from 0";
+	}
+}
+
+static int cmp_d(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+int ema_vv20_far_from_normal(const double *x, size_t n, double *skew, double *exkurt,
+			     double *h95)
+{
+	double *v = malloc((n ? n : 1) * sizeof *v);
+	size_t m = 0;
+	*skew = *exkurt = *h95 = NAN;
+	if (!v)
+		return -1;
+	for (size_t i = 0; i < n; i++)
+		if (isfinite(x[i]))
+			v[m++] = x[i];
+	if (m < 8) {
+		free(v);
+		return -1;
+	}
+	double mean = 0, m2 = 0, m3 = 0, m4 = 0;
+	for (size_t i = 0; i < m; i++)
+		mean += v[i];
+	mean /= m;
+	for (size_t i = 0; i < m; i++) {
+		double d = v[i] - mean, d2 = d * d;
+		m2 += d2;
+		m3 += d2 * d;
+		m4 += d2 * d2;
+	}
+	m2 /= m;
+	m3 /= m;
+	m4 /= m;
+	*skew = m2 > 0 ? m3 / pow(m2, 1.5) : 0;
+	*exkurt = m2 > 0 ? m4 / (m2 * m2) - 3 : 0;
+	qsort(v, m, sizeof *v, cmp_d);
+	/* the 2.5 and 97.5 % order statistics (nearest rank) */
+	size_t lo = (size_t)floor(0.025 * (double)(m - 1) + 0.5);
+	size_t hi = (size_t)floor(0.975 * (double)(m - 1) + 0.5);
+	*h95 = 0.5 * (v[hi] - v[lo]);
+	free(v);
+	return fabs(*skew) > 1 || fabs(*exkurt) > 2;
+}
+
+static void list(char *buf, size_t nb, size_t n, const char *const *quantity,
+		 const char *const *source, const char *const *verdict, const int *primary,
+		 const char *which)
+{
+	size_t l = strlen(buf), k = 0;
+	for (size_t i = 0; i < n && l + 1 < nb; i++) {
+		if ((primary && !primary[i]) || !verdict[i] || strcmp(verdict[i], which))
+			continue;
+		snprintf(buf + l, nb - l, "%s%s (%s)", k++ ? ", " : "", quantity[i], source[i]);
+		l = strlen(buf);
+	}
+}
+
+void ema_vv20_conclude(size_t n, const char *const *quantity, const char *const *source,
+		       const char *const *verdict, const int *primary, size_t count[3],
+		       char *buf, size_t nb)
+{
+	static const char *const word[3] = { EMA_VV20_INCONSISTENT, EMA_VV20_NOT_DISCRIMINATING,
+					     EMA_VV20_CONSISTENT };
+	size_t all = 0;
+	count[0] = count[1] = count[2] = 0;
+	for (size_t i = 0; i < n; i++) {
+		if (primary && !primary[i])
+			continue;
+		all++;
+		for (int w = 0; w < 3; w++)
+			count[w] += verdict[i] && !strcmp(verdict[i], word[w]);
+	}
+	buf[0] = 0;
+	if (!all) {
+		snprintf(buf, nb, "No comparison was made.");
+		return;
+	}
+	if (count[0]) {
+		snprintf(buf, nb, "The model is inconsistent with %zu of the %zu comparisons (", count[0],
+			 all);
+		list(buf, nb, n, quantity, source, verdict, primary, word[0]);
+		size_t l = strlen(buf);
+		snprintf(buf + l, nb - l, "); %zu cannot tell it right or wrong and %zu %s consistent.",
+			 count[1], count[2], count[2] == 1 ? "is" : "are");
+	} else if (!count[2]) {
+		snprintf(buf, nb, "None of the %zu comparisons discriminates: the published data, with "
+			 "their uncertainties, cannot tell the model right or wrong.", all);
+	} else {
+		snprintf(buf, nb, "No comparison contradicts the model; %zu of %zu discriminate and are "
+			 "consistent (", count[2], all);
+		list(buf, nb, n, quantity, source, verdict, primary, word[2]);
+		size_t l = strlen(buf);
+		snprintf(buf + l, nb - l, "), the other %zu cannot tell it right or wrong.", count[1]);
+	}
+}
+
+/* ---- the report's section -------------------------------------------------- */
 
 static const char *num(json_t *o, const char *k, char *buf)
 {

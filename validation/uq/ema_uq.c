@@ -172,66 +172,6 @@ static int eval_design(uq_study *s, const char *what, const double *U,
 	return ema_uq_eval_batch(s, what, NULL, U, n, Q, NULL);
 }
 
-/* ---- u_num ------------------------------------------------------------ */
-
-/* the verification report's summary: "normal x_s P1" / "FC x_s" -> u_num */
-static int u_num_from_verification(uq_study *s, const char *path)
-{
-	json_error_t e;
-	json_t *j = json_load_file(path, 0, &e);
-	if (!j)
-		return EMA_ERROR(EMA_EINPUT, "%s:%d: %s", path, e.line, e.text);
-	json_t *sum = json_object_get(j, "summary");
-	size_t i, found = 0;
-	json_t *row;
-	json_array_foreach(sum, i, row) {
-		const char *name = json_string_value(json_object_get(row, "quantity"));
-		json_t *u = json_object_get(row, "u_num");
-		if (!name || !json_is_number(u))
-			continue;
-		char c[16], ch[16], h[8], qn[48];
-		if (sscanf(name, "%15s %15s %7s", c, ch, h) == 3 && h[0] == 'P')
-			snprintf(qn, sizeof qn, "%s_%s_%s", c, h, ch);
-		else if (sscanf(name, "FC %15s", ch) == 1)
-			snprintf(qn, sizeof qn, "fc_%s", ch);
-		else
-			continue;
-		int q = ema_uq_qindex(qn);
-		if (q >= 0) {
-			s->u_num[q] = json_number_value(u);
-			found++;
-		}
-	}
-	json_decref(j);
-	if (!found)
-		return EMA_ERROR(EMA_EINPUT, "%s: no u_num of a published quantity in its summary", path);
-	snprintf(s->u_num_source, sizeof s->u_num_source,
-		 "the verification report's summary (%s, %zu quantities); others by tolerance refinement", path, found);
-	return 0;
-}
-
-static int compute_u_num(uq_study *s)
-{
-	double qf[UQ_NQ];
-	ema_params p = s->base;
-	char set[64];
-	snprintf(set, sizeof set, "solver.rtol=%.17g", s->base.rtol / 100);
-	if (ema_params_set(&p, set, "uq u_num"))
-		return EMA_ECONFIG;
-	ema_uq_say(s, "u_num: the nominal point at rtol %g", s->base.rtol / 100);
-	ema_uq_eval_point(s, &p, qf);
-	for (size_t i = 0; i < UQ_NQ; i++)
-		s->u_num[i] = fabs(s->q0[i] - qf[i]);
-	snprintf(s->u_num_source, sizeof s->u_num_source,
-		 "tolerance refinement |Q(rtol %g) - Q(rtol %g)|", s->base.rtol, s->base.rtol / 100);
-	if (s->o->verification) {
-		int rc = u_num_from_verification(s, s->o->verification);
-		if (rc)
-			return rc;
-	}
-	return 0;
-}
-
 /* ---- local sensitivities ------------------------------------------- */
 
 /* the step of range ri (0 with L->why set when there is none) */
@@ -251,7 +191,8 @@ static double local_step(uq_study *s, size_t ri)
 	}
 	double range = r->hi - r->lo;
 	L->s = r->nominal != 0 ? fabs(r->nominal) : 0.5 * range;
-	/* a difference of u_num should be a 1e-3 part of the change over the
+	/* from the measured noise (the study's u_num, ema_uq_numerics.c): a
+	 * difference of u_num should be a 1e-3 part of the change over the
 	 * step: h/s = 1e3 max_q u_num/|Q| (FC quantities), bounded */
 	double urel = 0;
 	for (int ch = 0; ch < EMA_NDOF; ch++) {
@@ -317,7 +258,13 @@ static int run_local(uq_study *s)
 			double c2 = (q2[q] - 2 * y0 + q1[q]) / (h * h);
 			L->e[q] = y0 != 0 ? L->d1[q] * L->s / y0 : NAN;
 			L->e2[q] = y0 != 0 ? 0.5 * c2 * L->s * L->s / y0 : NAN;
-			if (q >= EMA_UQ_Q_FC(0) && fabs(L->e2[q]) > fabs(L->e[q]) &&
+			/* the derivative's error: the measured noise u_num through the
+			 * central difference (u / (sqrt 2 h)) and the truncation
+			 * (d(h) - d(2h))/3, Richardson */
+			L->derr[q] = hypot(s->u_num[q] / (sqrt(2.0) * h), (L->d1[q] - L->d2[q]) / 3);
+			/* curvature over the parameter's range (half-width w), not |p| */
+			double w = 0.5 * (s->R.r[i].hi - s->R.r[i].lo);
+			if (q >= EMA_UQ_Q_FC(0) && fabs(0.5 * c2 * w * w) > fabs(L->d1[q] * w) &&
 			    fabs(c2 * h * h) > 10 * s->u_num[q])
 				L->curvature = 1;
 		}
@@ -492,6 +439,8 @@ static void study_free(uq_study *s)
 	free(s->mor);
 	ema_ident_free(&s->id);
 	ema_expdata_free(s->ed);
+	json_decref(s->proc);
+	json_decref(s->dunc);
 }
 
 int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
@@ -513,6 +462,7 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	for (size_t i = 0; i < UQ_NQ; i++) {
 		s->qmin[i] = INFINITY;
 		s->qmax[i] = -INFINITY;
+		s->u_num_verif[i] = s->v_value[i] = s->v_fft_u[i] = NAN;
 	}
 	if ((rc = ema_ranges_load(&s->R, o->ranges, base)))
 		goto out;
@@ -533,9 +483,18 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	{
 		char dir[4096];
 		const char *ed = o->expdata_dir ? o->expdata_dir : ema_expdata_default_dir(dir, sizeof dir);
-		if ((rc = ema_expdata_load(ed, &s->ed)))
+		if ((rc = ema_expdata_load(ed, &s->ed)) || (rc = ema_uq_data_load(s)))
 			goto out;
 	}
+	snprintf(s->hypothesis, sizeof s->hypothesis, "%s-profile, spall at %s (phi_f = %g, k_f = %d)",
+		 ema_profile_name(base->profile), base->phi_f == 0 ? "+y" : "the configured angle",
+		 base->phi_f, base->k_f);
+	snprintf(s->hypothesis_reason, sizeof s->hypothesis_reason,
+		 "the configuration given: MODEL_SPEC's profile and spall location (the paper states "
+		 "the rig's cut is in the y direction and nothing of the simulated spall's location); "
+		 "the other readings are the companion study's hypotheses");
+	if (o->verification && (rc = ema_uq_read_verification(s, o->verification)))
+		goto out;
 	/* the nominal point, at the paper's speed and at the rig's */
 	ema_uq_say(s, "nominal point (normal and faulty, each to its detected steady state, %s at rtol %g)",
 	    base->method, base->rtol);
@@ -543,8 +502,17 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 		rc = EMA_ERROR(rc, "the nominal point failed: %s", s->fail_msg[0]);
 		goto out;
 	}
-	if ((rc = ema_expdata_rig_fb(s->ed, &s->rig_fb, NULL)))
-		goto out;
+	{
+		ema_expdata_prov pv;
+		double T;
+		if ((rc = ema_expdata_rig_fb(s->ed, &s->rig_fb, &pv)) ||
+		    (rc = ema_expdata_number(s->ed, EMA_EXPDATA_RIG, "record_length", &T, NULL)))
+			goto out;
+		/* the speed calibration: the rig's f_b read off a 5 s record */
+		double df = 1 / T, kb = s->rig_fb / df;
+		s->rig_fb_u = df / sqrt(12.0);
+		s->rig_fb_on_bin = fabs(kb - round(kb)) < 1e-6 * kb;
+	}
 	{
 		ema_params p = s->base;
 		char set[64];
@@ -562,8 +530,10 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 			goto out;
 		for (size_t q = 0; q < UQ_NQ; q++)
 			s->drig[q] = qp[q] - s->q0_rig[q];
+		s->rig_speed_u = s->rig_speed * s->rig_fb_u / s->rig_fb;
 	}
-	if ((rc = compute_u_num(s)))
+	if ((rc = ema_uq_numerics(s)) || (rc = ema_uq_numerics_check(s)) ||
+	    (rc = ema_uq_records(s)))
 		goto out;
 	if (o->methods & (EMA_UQ_LOCAL | EMA_UQ_CALIBRATE)) {
 		if ((rc = run_local(s)))

@@ -5,17 +5,24 @@
  * What the study does, in order (each method optional):
  *   nominal  the quantity vector S at the base parameters (paper case),
  *            and at the rig's operating speed for the rig's rows;
- *   u_num    of every quantity at the nominal point: the verification
- *            report's summary when given (reports/verification), else the
- *            tolerance refinement |Q(rtol) - Q(rtol/100)|;
+ *   numerics the study's own u_num at its settings: the nominal point, the
+ *            rig's nominal and >= 20 points over the ranges rerun with
+ *            rtol and the steady-state tolerance / 100 (settings tightened
+ *            while it exceeds 0.1 of the points' spread); u_num of a
+ *            quantity is the larger of that and the verification report's;
+ *            the nominal f_b and FC must agree with the verification
+ *            report's within the combined u_num, else the study fails
+ *            (EMA_ETOL; ema_uq_numerics.c);
+ *   records  the nominal point processed like each FFT-derived datum
+ *            (experimental_data/processing.json; ema_uq_vv20.c);
  *   local    normalised sensitivities dQ/dp s/Q (s = |p|, or the half
  *            range where p = 0) by central differences at two steps h,
- *            2h (h from u_num: the step where a difference of u_num is a
- *            1e-3 change, bounded to [1e-4, 5e-2] of the range), their
- *            agreement, and the second-order term 1/2 d2Q/dp2 s^2/Q;
- *            a parameter whose second-order term exceeds its first-order
- *            one is flagged "curvature-dominated" (e.g. the spall angle,
- *            around which FC is even);
+ *            2h (h from the measured u_num: the step where a difference
+ *            of u_num is a 1e-3 change, bounded to [1e-4, 5e-2] of the
+ *            range), their agreement and error estimate, and the
+ *            second-order term 1/2 d2Q/dp2 s^2/Q; a parameter whose
+ *            second-order term exceeds its first-order one over the
+ *            parameter's half range is flagged "curvature-dominated";
  *   morris   r trajectories, mu* and sigma;
  *   sobol    first and total indices with bootstrap intervals;
  *   mc       QMC propagation (the Sobol base rows A and B when sobol ran,
@@ -27,12 +34,12 @@
  *            FC (Morris mu*, else |local|) fitted by multi-start
  *            Nelder-Mead to the paper's three simulated FC, to the rig's
  *            four FC (default reading) and to the other reading;
- *   vv20     one row per published quantity: S, D, E = S - D, u_num,
- *            u_input, u_D, u_val = sqrt(u_num^2 + u_input^2 + u_D^2), and
- *            the verdict (|E| <= 2 u_val "consistent"; else "model-form or
- *            specification error indicated", and "outside the model's whole
- *            range over the assumed parameters" when D lies outside every
- *            value the study evaluated and calibration could not reach it).
+ *   vv20     one row per comparison (Table 2's two readings are two rows;
+ *            the rig's f_b is the speed calibration, not a row): S (the
+ *            datum's processing), S_exact, D, u_D (data-uncertainty.json),
+ *            E, u_num, u_input, u_val, |E|/u_val and the verdict of
+ *            ema_vv20.h (inconsistent, not discriminating, consistent) with
+ *            its cause.
  * Points are evaluated in batches through the sweep engine (ema_sweep_exec:
  * every MPI rank computes, rank 0 collects and broadcasts), each point a
  * sweep point run to its detected steady state (ema_uq_model.h); a failed

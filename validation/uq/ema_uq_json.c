@@ -76,11 +76,12 @@ static json_t *local_json(const uq_study *s)
 		json_t *q = json_object();
 		for (size_t k = 0; k < UQ_NQ; k++)
 			json_object_set_new(q, ema_uq_qname(k),
-					    json_pack("{s:o,s:o,s:o,s:o,s:o}",
+					    json_pack("{s:o,s:o,s:o,s:o,s:o,s:o}",
 						      "normalised", num(L->e[k]),
 						      "second_order", num(L->e2[k]),
 						      "dQdp_h", num(L->d1[k]), "dQdp_2h", num(L->d2[k]),
-						      "agreement", num(L->agree[k])));
+						      "agreement", num(L->agree[k]),
+						      "dQdp_error", num(L->derr[k])));
 		json_object_set_new(o, "quantities", q);
 		json_array_append_new(a, o);
 	}
@@ -224,12 +225,116 @@ static json_t *vv20_json(const uq_study *s)
 	json_t *a = json_array();
 	for (size_t i = 0; i < s->nrows; i++) {
 		const vv_row *r = &s->rows[i];
-		json_array_append_new(a, json_pack("{s:s,s:s,s:o,s:o,s:o,s:o,s:o,s:o,s:o,s:s}",
-						   "quantity", r->quantity, "source", r->source,
-						   "S", num(r->S), "D", num(r->D), "E", num(r->E),
-						   "u_num", num(r->u_num), "u_input", num(r->u_input),
-						   "u_D", num(r->u_D), "u_val", num(r->u_val),
-						   "verdict", r->verdict));
+		json_t *o = json_pack("{s:s,s:s,s:s,s:b,s:s}", "quantity", r->quantity,
+				      "source", r->source, "hypothesis", s->hypothesis, "primary", 1,
+				      "processing", r->processing);
+		json_object_set_new(o, "S", num(r->S));
+		json_object_set_new(o, "S_exact", num(r->S_exact));
+		json_object_set_new(o, "D", num(r->D));
+		json_object_set_new(o, "u_D", num(r->u_D));
+		json_object_set_new(o, "u_D_model", json_string(r->u_D_model));
+		json_object_set_new(o, "E", num(r->E));
+		json_object_set_new(o, "u_num", num(r->u_num));
+		json_object_set_new(o, "u_input", num(r->u_input));
+		json_object_set_new(o, "u_val", num(r->u_val));
+		json_object_set_new(o, "ratio", num(r->ratio));
+		json_object_set_new(o, "verdict", json_string(r->verdict));
+		json_object_set_new(o, "cause", json_string(r->cause));
+		json_object_set_new(o, "u_num_exact", num(r->u_num_exact));
+		json_object_set_new(o, "verdict_exact", json_string(r->verdict_exact));
+		if (r->verdict_alt) {
+			const uq_record *R = &s->rec[r->rig ? UQ_REC_RIG : UQ_REC_PAPER];
+			json_object_set_new(o, "alternative", json_pack("{s:s,s:o,s:o,s:s}", "window",
+				R->wname[1], "S", num(r->S_alt), "u_num", num(r->u_num_alt),
+				"verdict", r->verdict_alt));
+		}
+		json_object_set_new(o, "input_distribution", json_pack("{s:o,s:o,s:o,s:b,s:s}",
+			"skewness", num(r->skew), "excess_kurtosis", num(r->exkurt),
+			"h95", num(r->h95), "far_from_normal", r->far_from_normal, "test",
+			"far from normal when |skewness| > 1 or |excess kurtosis| > 2 (sample moments "
+			"of the propagated exact values); then the central 95 % interval's half-width "
+			"h95 replaces 2 u_input"));
+		json_object_set_new(o, "range_over_inputs", json_pack("[o,o]", num(r->lo), num(r->hi)));
+		json_array_append_new(a, o);
+	}
+	return a;
+}
+
+/* the study's u_num per V&V row against sqrt(u_input^2 + u_D^2) */
+static json_t *numerics_json(const uq_study *s)
+{
+	const uq_numerics *N = &s->num;
+	json_t *o = json_pack("{s:s,s:f,s:f,s:f,s:f,s:i,s:I,s:I}", "solver", s->base.method,
+			      "rtol", N->rtol, "steady_tol", N->steady_tol, "rtol_fine", N->rtol_fine,
+			      "steady_tol_fine", N->steady_tol_fine, "tightened", N->tightened,
+			      "points_rerun", (json_int_t)N->npoints, "points_failed",
+			      (json_int_t)N->nfailed);
+	json_object_set_new(o, "points", json_string("the nominal point, the nominal point at the rig's "
+		"speed, and Sobol (QMC) points of the global inputs, each at the study's settings and "
+		"with rtol and the steady-state tolerance / 100"));
+	json_object_set_new(o, "u_num_study", qvec(N->u));
+	json_t *q = json_array();
+	int all = 1;
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		double den = hypot(isfinite(r->u_input) ? r->u_input : 0, r->u_D);
+		double rat = den > 0 ? r->u_num_exact / den : NAN;
+		int ok = isfinite(rat) && rat <= 0.1;
+		all &= ok;
+		json_array_append_new(q, json_pack("{s:s,s:s,s:o,s:o,s:o,s:b}", "quantity", r->quantity,
+			"source", r->source, "u_num_study", num(r->u_num_exact),
+			"sqrt_u_input2_u_D2", num(den), "ratio", num(rat), "ok", ok));
+	}
+	json_object_set_new(o, "quantities", q);
+	json_object_set_new(o, "all_within_0.1", json_boolean(all));
+	json_t *v = json_pack("{s:b}", "available", N->verif);
+	if (N->verif) {
+		json_object_set_new(v, "file", json_string(s->o->verification));
+		json_object_set_new(v, "worst_quantity", json_string(N->verif_worst_q));
+		json_object_set_new(v, "difference", num(N->verif_diff));
+		json_object_set_new(v, "combined_u_num", num(N->verif_u));
+		json_object_set_new(v, "ratio", num(N->verif_worst));
+		json_object_set_new(v, "ok", json_boolean(N->verif_ok));
+	}
+	json_object_set_new(o, "nominal_vs_verification", v);
+	return o;
+}
+
+static json_t *speed_json(const uq_study *s)
+{
+	return json_pack("{s:f,s:f,s:b,s:f,s:f,s:f,s:s}", "f_b_observed", s->rig_fb,
+			 "u_f_b", s->rig_fb_u, "f_b_on_bin", s->rig_fb_on_bin,
+			 "f_b_model_at_nominal_speed", s->q0[EMA_UQ_Q_FB],
+			 "speed_rpm", s->rig_speed, "u_speed_rpm", s->rig_speed_u, "how",
+			 "speed = nominal speed x observed f_b / model f_b (f_b is proportional to the "
+			 "speed, MODEL_SPEC section 3); u from the 5 s record's bin width / sqrt 12. The "
+			 "rig's f_b is the speed calibration, not a validation datum.");
+}
+
+static json_t *records_json(const uq_study *s)
+{
+	json_t *a = json_array();
+	for (int k = 0; k < UQ_NREC; k++) {
+		const uq_record *R = &s->rec[k];
+		json_t *o = json_pack("{s:s,s:b}", "record", k == UQ_REC_PAPER ? "paper" : "rig",
+				      "done", R->done);
+		if (!R->done) {
+			json_object_set_new(o, "why", json_string(R->why));
+		} else {
+			json_object_set_new(o, "t_start_s", json_real(R->t_start));
+			json_object_set_new(o, "t_end_s", json_real(R->t_end));
+			json_object_set_new(o, "speed_rpm", json_real(R->speed_rpm));
+			json_object_set_new(o, "delta_hz", json_real(R->delta));
+			json_object_set_new(o, "rtol", json_real(R->rtol));
+			json_object_set_new(o, "rtol_fine", json_real(R->rtol_fine));
+			for (int w = 0; w < UQ_NWIN; w++) {
+				json_t *x = json_pack("{s:s}", "window", R->wname[w]);
+				json_object_set_new(x, "quantities", qvec(R->q[w]));
+				json_object_set_new(x, "u_num", qvec(R->u[w]));
+				json_object_set_new(o, w ? "alternative" : "primary", x);
+			}
+		}
+		json_array_append_new(a, o);
 	}
 	return a;
 }
@@ -254,9 +359,9 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 		      const char *mach)
 {
 	const ema_uq_opts *o = s->o;
-	json_t *j = json_pack("{s:s,s:s,s:s,s:s}", "schema", "emaref-uq/1",
+	json_t *j = json_pack("{s:s,s:s,s:s,s:s,s:s}", "schema", "emaref-uq/1",
 			      "command", o->command ? o->command : "emaref uq",
-			      "date", date, "machine", mach);
+			      "revision", s->revision, "date", date, "machine", mach);
 	json_object_set_new(j, "wall_time_s", json_real(s->wall_s));
 	json_object_set_new(j, "evaluations", json_integer((json_int_t)s->evals));
 	json_object_set_new(j, "point_cost_s", num(s->evals ? s->eval_s / s->evals : NAN));
@@ -294,6 +399,11 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 	if (s->has_ident)
 		json_object_set_new(j, "identifiability", ident_json(s));
 	json_object_set_new(j, "calibration", calib_json(s));
+	json_object_set_new(j, "numerics", numerics_json(s));
+	json_object_set_new(j, "speed_calibration", speed_json(s));
+	json_object_set_new(j, "records", records_json(s));
+	json_object_set_new(j, "vv20_hypothesis", json_pack("{s:s,s:s}", "name", s->hypothesis,
+							    "reason", s->hypothesis_reason));
 	json_object_set_new(j, "vv20", vv20_json(s));
 	int rc = ema_json_write(j, path);
 	json_decref(j);

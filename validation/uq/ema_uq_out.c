@@ -8,6 +8,8 @@
 #include "ema_io.h"
 #include "ema_plot.h"
 #include "ema_results.h"
+#include "ema_runinfo.h"
+#include "ema_vv20.h"
 #include "ema_sweep_exec.h"
 
 #include <jansson.h>
@@ -206,19 +208,59 @@ static const char *g(double v, char *buf)
 	return buf;
 }
 
+/* the first screen: S +- u_val per row of the primary hypothesis, the
+ * verdict count and the generated conclusion (ema_vv20_conclude, the same
+ * generator the paper-case report uses on these rows) */
+static void doc_verdict(const uq_study *s, ema_doc *d)
+{
+	const char *q[UQ_MAX_ROWS], *src[UQ_MAX_ROWS], *v[UQ_MAX_ROWS];
+	size_t cnt[3];
+	char sent[2400], b[6][32];
+	for (size_t i = 0; i < s->nrows; i++) {
+		q[i] = s->rows[i].quantity;
+		src[i] = s->rows[i].source;
+		v[i] = s->rows[i].verdict;
+	}
+	ema_vv20_conclude(s->nrows, q, src, v, NULL, cnt, sent, sizeof sent);
+	ema_doc_h2(d, "Verdict (ASME V&V 20)");
+	ema_doc_p(d, "%s", sent);
+	ema_doc_p(d, "Hypothesis (primary): %s; %s.", s->hypothesis, s->hypothesis_reason);
+	ema_table *t = ema_doc_table(d, 6, "Every comparison under the primary hypothesis");
+	const char *hd[6] = { "quantity", "source", "S ± u_val", "u_num", "D ± u_D", "verdict" };
+	for (int i = 0; i < 6; i++)
+		ema_table_cell(t, "%s", hd[i]);
+	ema_table_end_row(t);
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		ema_table_cell(t, "%s", r->quantity);
+		ema_table_cell(t, "%s", r->source);
+		ema_table_cell(t, "%s ± %s", g(r->S, b[0]), g(r->u_val, b[1]));
+		ema_table_cell(t, "%s", g(r->u_num, b[2]));
+		ema_table_cell(t, "%s ± %s", g(r->D, b[3]), g(r->u_D, b[4]));
+		ema_table_cell(t, "%s", r->verdict);
+		ema_table_end_row(t);
+	}
+	ema_table_note(t, "%zu inconsistent, %zu not discriminating, %zu consistent. Rule (in this "
+		       "order): inconsistent if |E| > 2 u_val; not discriminating if |D| <= 2 u_val or "
+		       "|S| <= 2 sqrt(u_num^2 + u_input^2); else consistent. S is the datum's own "
+		       "processing (FFT peaks of the record processing.json states); S_exact, the "
+		       "causes and the other window's verdict are in the V&V 20 table below.",
+		       cnt[0], cnt[1], cnt[2]);
+}
+
 static void doc_vv20(const uq_study *s, ema_doc *d)
 {
-	char b[8][32];
-	ema_doc_h2(d, "V&V 20 validation: E = S - D against u_val");
-	ema_doc_p(d, "S: the model at the nominal parameters (the rig's rows at the rig's speed %.2f rpm, "
-		  "where the model's f_b equals the observed %.1f Hz); D: the published value; "
-		  "u_val = sqrt(u_num^2 + u_input^2 + u_D^2). Verdict: |E| <= 2 u_val is consistent; "
-		  "otherwise a model-form or specification error is indicated, and the value lies outside "
-		  "the model's whole range over the assumed parameters when D is outside every value the "
-		  "propagation evaluated and calibration could not reach it.", s->rig_speed, s->rig_fb);
-	ema_table *t = ema_doc_table(d, 10, "V&V 20 table");
-	const char *hd[10] = { "quantity", "source", "S", "D", "E", "u_num", "u_input", "u_D", "u_val", "verdict" };
-	for (int i = 0; i < 10; i++)
+	char b[10][32];
+	ema_doc_h2(d, "V&V 20 table: E = S - D against u_val");
+	ema_doc_p(d, "S: the model at the nominal parameters, processed as the datum was (the rig's rows "
+		  "at the calibrated rig speed %.2f ± %.2g rpm, where the model's f_b equals the observed "
+		  "%.1f Hz: the speed calibration, not a validation datum); S_exact: the exact harmonics "
+		  "(MODEL_SPEC §10); D: the published value; u_val = sqrt(u_num^2 + u_input^2 + u_D^2); "
+		  "ratio |E|/u_val.", s->rig_speed, s->rig_speed_u, s->rig_fb);
+	ema_table *t = ema_doc_table(d, 12, "V&V 20 table (primary hypothesis)");
+	const char *hd[12] = { "quantity", "source", "S", "S_exact", "D", "u_D", "u_num", "u_input",
+			       "u_val", "ratio", "verdict", "cause" };
+	for (int i = 0; i < 12; i++)
 		ema_table_cell(t, "%s", hd[i]);
 	ema_table_end_row(t);
 	for (size_t i = 0; i < s->nrows; i++) {
@@ -226,19 +268,73 @@ static void doc_vv20(const uq_study *s, ema_doc *d)
 		ema_table_cell(t, "%s", r->quantity);
 		ema_table_cell(t, "%s", r->source);
 		ema_table_cell(t, "%s", g(r->S, b[0]));
-		ema_table_cell(t, "%s", g(r->D, b[1]));
-		ema_table_cell(t, "%s", g(r->E, b[2]));
-		ema_table_cell(t, "%s", g(r->u_num, b[3]));
-		ema_table_cell(t, "%s", g(r->u_input, b[4]));
-		ema_table_cell(t, "%s", g(r->u_D, b[5]));
+		ema_table_cell(t, "%s", g(r->S_exact, b[1]));
+		ema_table_cell(t, "%s", g(r->D, b[2]));
+		ema_table_cell(t, "%s", g(r->u_D, b[3]));
+		ema_table_cell(t, "%s", g(r->u_num, b[4]));
+		ema_table_cell(t, "%s", g(r->u_input, b[5]));
 		ema_table_cell(t, "%s", g(r->u_val, b[6]));
+		ema_table_cell(t, "%s", g(r->ratio, b[7]));
 		ema_table_cell(t, "%s", r->verdict);
+		ema_table_cell(t, "%s", r->cause);
 		ema_table_end_row(t);
 	}
-	ema_table_note(t, "u_num: %s. u_input: the standard deviation over the propagation's %zu points "
-		       "(rig rows: with the rig speed's share). u_D: the printed precision (half a unit of "
-		       "the last digit) and, for the rig, half the spread between the two Table 2 readings.",
-		       s->u_num_source, s->nmc);
+	ema_table_note(t, "u_num: %s; for S the processed records' |S(rtol) - S(rtol/100)| (and for "
+		       "the paper's FC at least the verification report's FFT u_num). u_input: the "
+		       "standard deviation of the exact value over the propagation's %zu points (rig "
+		       "rows: with the speed calibration's share). u_D: the model of "
+		       "experimental_data/data-uncertainty.json, per row below.", s->u_num_source, s->nmc);
+	ema_doc_h3(d, "Processing and data uncertainty per row");
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		ema_doc_li(d, "%s, %s: S by %s; under S_exact %s%s%s. u_D: %s.", r->quantity, r->source,
+			   r->processing, r->verdict_exact, r->verdict_alt ? ", under the other window " : "",
+			   r->verdict_alt ? r->verdict_alt : "", r->u_D_model);
+	}
+	{
+		const char *n = json_string_value(json_object_get(json_object_get(json_object_get(
+			s->dunc, "data"), "rig.table2"), "location_s"));
+		if (n)
+			ema_doc_p(d, "Sensor location: %s", n);
+	}
+}
+
+static void doc_numerics(const uq_study *s, ema_doc *d)
+{
+	const uq_numerics *N = &s->num;
+	char b[4][32];
+	ema_doc_h2(d, "The study's numerical uncertainty");
+	ema_doc_p(d, "Measured at the study's settings (%s, rtol %g, steady-state tolerance %g%s): %zu "
+		  "points (the nominal point, the rig's nominal and points spread over the ranges) "
+		  "rerun at rtol %g and steady-state tolerance %g; the largest difference per quantity "
+		  "is the study's u_num. %s",
+		  s->base.method, N->rtol, N->steady_tol,
+		  N->tightened ? ", tightened from the default because u_num exceeded 0.1 of the "
+				 "points' spread" : "",
+		  N->npoints, N->rtol_fine, N->steady_tol_fine,
+		  N->verif ? "The nominal point against the verification report:" : "No verification "
+		  "report: every row uses the study's own u_num.");
+	if (N->verif)
+		ema_doc_p(d, "largest |S_exact - verified| / combined u_num %s at %s (difference %s, "
+			  "combined u_num %s): %s.", g(N->verif_worst, b[0]), N->verif_worst_q,
+			  g(N->verif_diff, b[1]), g(N->verif_u, b[2]),
+			  N->verif_ok ? "within" : "NOT within (the study fails)");
+	ema_table *t = ema_doc_table(d, 5, "u_num of each compared quantity against its other "
+				     "uncertainties (criterion <= 0.1)");
+	const char *hd[5] = { "quantity", "source", "u_num (study)", "sqrt(u_input^2 + u_D^2)", "ratio" };
+	for (int i = 0; i < 5; i++)
+		ema_table_cell(t, "%s", hd[i]);
+	ema_table_end_row(t);
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		double den = hypot(isfinite(r->u_input) ? r->u_input : 0, r->u_D);
+		ema_table_cell(t, "%s", r->quantity);
+		ema_table_cell(t, "%s", r->source);
+		ema_table_cell(t, "%s", g(r->u_num_exact, b[0]));
+		ema_table_cell(t, "%s", g(den, b[1]));
+		ema_table_cell(t, "%s", g(den > 0 ? r->u_num_exact / den : NAN, b[2]));
+		ema_table_end_row(t);
+	}
 }
 
 static void doc_ranges(const uq_study *s, ema_doc *d)
@@ -492,7 +588,13 @@ int ema_uq_write(uq_study *s)
 	const ema_uq_opts *o = s->o;
 	char path[4200], fig[4200], date[64], mach[512];
 	int rc;
-	ema_uq_when_where(date, sizeof date, mach, sizeof mach);
+	ema_runinfo prov;
+	{
+		ema_runinfo_get(&prov, o->command);
+		snprintf(date, sizeof date, "%s", prov.date);
+		snprintf(mach, sizeof mach, "%s", prov.machine);
+		snprintf(s->revision, sizeof s->revision, "%s", prov.revision);
+	}
 	if ((rc = ema_mkdir_p(o->out_dir)) ||
 	    (rc = ema_path_join(fig, sizeof fig, o->out_dir, "figures")) || (rc = ema_mkdir_p(fig)))
 		return rc;
@@ -519,16 +621,18 @@ int ema_uq_write(uq_study *s)
 
 	ema_doc *d = ema_doc_new("emaref: uncertainty, sensitivity and V&V 20 validation");
 	char b[32];
-	ema_doc_p(d, "Command: `%s`. Date %s on %s, %d MPI rank%s. %zu model evaluations (each the normal "
+	ema_doc_p(d, "Command: `%s`. Revision %s. Date %s on %s, %d MPI rank%s. %zu model evaluations (each the normal "
 		  "and the faulty case to its detected periodic steady state, %s at rtol %g), %s s of "
 		  "integration per point, %.1f s in all%s.",
-		  o->command ? o->command : "emaref uq", date, mach, ema_exec_size(),
+		  o->command ? o->command : "emaref uq", prov.revision, date, mach, ema_exec_size(),
 		  ema_exec_size() == 1 ? "" : "s", s->evals, s->base.method, s->base.rtol,
 		  g(s->evals ? s->eval_s / s->evals : NAN, b), s->wall_s,
 		  s->failed ? "" : ", none failed");
 	if (s->failed)
 		ema_doc_p(d, "%zu points failed and are left out; the first: %s", s->failed, s->fail_msg[0]);
+	doc_verdict(s, d);
 	doc_vv20(s, d);
+	doc_numerics(s, d);
 	if (s->has_local)
 		ema_doc_figure(d, "figures/tornado.svg", "Normalised local sensitivities of FC y_n and FC theta_m.");
 	doc_ranges(s, d);

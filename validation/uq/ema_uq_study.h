@@ -11,27 +11,78 @@
 #include "ema_uq.h"
 #include "ema_uq_model.h"
 
+#include <jansson.h>
+
 #define UQ_NQ EMA_UQ_NQ
 #define UQ_MAX_ROWS 32
 #define UQ_CALIB_MAX 8
 
-/* the report's agreement rule (EMA_REPORT_AGREE in ema_report.c): the
- * model's value has the published value's sign and lies within 10 % of it */
+/* the calibration's agreement rule (same sign, within 10 % of the
+ * target): only the calibration's own "reproduced" flags use it; every
+ * verdict is the V&V 20 rule of ema_vv20.h */
 #define UQ_AGREE 0.10
 
 enum vv_kind { VV_FB, VV_FC, VV_RATE };
 
+/* the processed records (processing.json): the paper's simulation and the
+ * rig's, each with the two windows */
+enum { UQ_REC_PAPER, UQ_REC_RIG, UQ_NREC };
+enum { UQ_WIN_PRIMARY, UQ_WIN_ALT, UQ_NWIN };
+
+typedef struct uq_record {
+	int done;
+	char why[300];			/* when not done */
+	double t_start, t_end;		/* the record, s */
+	double speed_rpm;
+	int window[UQ_NWIN];		/* ema_spec_window */
+	const char *wname[UQ_NWIN];	/* "rect", "hann" */
+	double delta;
+	/* the FFT quantity vector (f_b: the bin of the f_b channel's normal
+	 * P1 peak) per window, and |Q(rtol) - Q(rtol/100)| of the records */
+	double q[UQ_NWIN][UQ_NQ], u[UQ_NWIN][UQ_NQ];
+	double rtol, rtol_fine;
+} uq_record;
+
 typedef struct vv_row {
 	char quantity[48];	/* "FC y_n", "rate y_s 2f_b", "f_b" */
 	const char *source;	/* "paper (simulated)", "rig (Table 2, ...)" */
+	const char *datum;	/* key of data-uncertainty.json */
 	enum vv_kind kind;
 	int ch, h;		/* channel, harmonic (0-based) */
 	int rig;		/* S at the rig's speed */
-	double S, D, E, u_num, u_input, u_D, u_val;
-	double lo, hi;		/* the row's range over every evaluated point */
+	int reading;		/* Table 2 reading of a rig FC row, else -1 */
+	double S, D, E, u_num, u_input, u_D, u_val, ratio;
+	double S_exact, u_num_exact;
+	double S_alt, u_num_alt;	/* the alternative window */
+	double lo, hi;		/* the row's exact value over every evaluated point */
+	double skew, exkurt, h95;
+	int far_from_normal;
 	int calib;		/* calibration set that targeted it, or -1 */
-	const char *verdict;
+	int processed;		/* S from the record's processing (else S = S_exact) */
+	char processing[160];
+	char u_D_model[600];	/* the terms, in words */
+	const char *verdict, *why;
+	const char *verdict_exact, *verdict_alt;
+	char cause[900];
 } vv_row;
+
+/* the study's own numerical uncertainty (issue 24 item 4) */
+typedef struct uq_numerics {
+	int done;
+	size_t npoints;			/* rerun: nominal, rig nominal, spread */
+	double rtol, steady_tol;	/* the settings the study used */
+	double rtol_fine, steady_tol_fine;
+	int tightened;			/* times the settings were divided by 10 */
+	double u[UQ_NQ];		/* max |Q - Q_fine| over the points */
+	size_t nfailed;
+	/* the nominal against the verification report */
+	int verif;
+	size_t nverif;
+	double verif_worst;		/* max |S_exact - V| / combined u_num */
+	char verif_worst_q[48];
+	double verif_diff, verif_u;	/* at the worst quantity */
+	int verif_ok;
+} uq_numerics;
 
 typedef struct uq_local {
 	int done;
@@ -40,6 +91,7 @@ typedef struct uq_local {
 	double d1[UQ_NQ], d2[UQ_NQ];	/* dQ/dp at h and 2h */
 	double e[UQ_NQ], e2[UQ_NQ];	/* normalised first, second order */
 	double agree[UQ_NQ];	/* |d1 - d2| / max |d| */
+	double derr[UQ_NQ];	/* the error estimate of d1 (noise and truncation) */
 	int curvature;		/* flagged */
 } uq_local;
 
@@ -73,6 +125,17 @@ typedef struct uq_study {
 	int rig_range;			/* the rig speed's range, or -1 */
 	double u_num[UQ_NQ];
 	char u_num_source[300];
+	double u_num_verif[UQ_NQ];	/* the verification summary's (NaN: none) */
+	double v_value[UQ_NQ];		/* its converged values (NaN: none) */
+	double v_fft_u[UQ_NQ];		/* its FFT u_num (NaN: none) */
+	uq_numerics num;
+	uq_record rec[UQ_NREC];
+	json_t *proc, *dunc;		/* processing.json, data-uncertainty.json */
+	double rig_speed_u;		/* the speed calibration's standard uncertainty */
+	double rig_fb_u;
+	int rig_fb_on_bin;
+	char hypothesis[160], hypothesis_reason[400];
+	char revision[128];		/* of the source (ema_runinfo.h) */
 	uq_local loc[EMA_RANGES_MAX];	/* by range index */
 	int has_local;
 	ema_morris_index *mor;		/* [q * k + i] */
@@ -107,14 +170,27 @@ int ema_uq_eval_point(uq_study *s, const ema_params *p, double *q);
 int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		      const double *U, size_t n, double *Q, int *status);
 
-/* ema_uq_calib.c: the calibration targets, one calibration, the V&V 20
- * rows (build and finish) */
+/* ema_uq_calib.c: the calibration targets, one calibration */
 void ema_uq_calib_targets(uq_study *s);
 int ema_uq_calibrate(uq_study *s, uq_calib *c);
+/* ema_uq_vv20.c: the V&V 20 rows (build and decide) */
 void ema_uq_vv20(uq_study *s);
 
 /* the row's value from a quantity vector */
 double ema_uq_row_value(const vv_row *r, const double *q);
+
+/* ema_uq_vv20.c: the data files (processing.json, data-uncertainty.json),
+ * the processed records, the V&V 20 rows */
+int ema_uq_data_load(uq_study *s);
+int ema_uq_records(uq_study *s);
+
+/* ema_uq_numerics.c: the verification summary's u_num and values; the
+ * study's own u_num at its settings (tightening them when it is too
+ * large), and the nominal against the verification report (EMA_ETOL when
+ * they disagree beyond the combined u_num) */
+int ema_uq_read_verification(uq_study *s, const char *path);
+int ema_uq_numerics(uq_study *s);
+int ema_uq_numerics_check(uq_study *s);
 
 int ema_uq_write(uq_study *s);
 
