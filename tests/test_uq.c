@@ -8,7 +8,15 @@
  *     conformity) from FC targets the model itself produced there, within
  *     1 %;
  *   - `uq --quick` runs every method and its uq.json has the schema of the
- *     README (every section, the vv20 objects with all their fields).
+ *     README (every section, the vv20 objects with all their fields);
+ *     every verdict follows the V&V 20 rule (no "consistent" where
+ *     2 u_val >= |D|); an FFT-derived datum's S is the FFT value of
+ *     `emaref report` within its u_num; the paper-case report's first table
+ *     lists the same rows with the same verdicts;
+ *   - the verdict rule itself, in its order, and the normality test;
+ *   - a nominal point that disagrees with the verification report beyond
+ *     the combined u_num fails the study (exit 1); without a verification
+ *     report every row's cause says the study's own u_num was used.
  */
 #include "ema_calib.h"
 #include "ema_error.h"
@@ -16,6 +24,7 @@
 #include "ema_ranges.h"
 #include "ema_test.h"
 #include "ema_uq_model.h"
+#include "ema_vv20.h"
 
 #include <jansson.h>
 #include <string.h>
@@ -181,29 +190,53 @@ START_TEST(quick_study_schema)
 	json_t *j = json_load_file(path, 0, &e);
 	ck_assert_msg(j != NULL, "%s: %s", path, e.text);
 	ck_assert_str_eq(json_string_value(need(j, "schema")), "emaref-uq/1");
-	const char *sections[] = { "command", "date", "machine", "wall_time_s", "point_cost_s",
-				   "evaluations", "settings", "ranges", "nominal", "nominal_rig",
-				   "u_num", "local", "morris", "sobol", "propagation",
-				   "identifiability", "calibration", "vv20" };
+	const char *sections[] = { "command", "revision", "date", "machine", "wall_time_s",
+				   "point_cost_s", "evaluations", "settings", "ranges", "nominal",
+				   "nominal_rig", "u_num", "numerics", "speed_calibration", "records",
+				   "local", "morris", "sobol", "propagation", "identifiability",
+				   "calibration", "vv20" };
 	for (size_t i = 0; i < sizeof sections / sizeof sections[0]; i++)
 		need(j, sections[i]);
 	json_t *vv = need(j, "vv20");
-	/* f_b paper and rig, three simulated FC, four rig FC, twelve rates */
-	ck_assert_uint_eq(json_array_size(vv), 2 + 3 + 4 + 12);
+	/* paper f_b, three simulated FC, four rig FC under each of the two
+	 * Table 2 readings, twelve rates; the rig's f_b is not a row */
+	ck_assert_uint_eq(json_array_size(vv), 1 + 3 + 8 + 12);
+	ck_assert(json_is_number(need(need(j, "speed_calibration"), "speed_rpm")));
+	ck_assert(json_is_number(need(need(j, "speed_calibration"), "u_speed_rpm")));
+	json_t *num = need(j, "numerics");
+	ck_assert_uint_ge(json_integer_value(need(num, "points_rerun")), 22);
+	ck_assert_uint_eq(json_array_size(need(num, "quantities")), json_array_size(vv));
 	size_t i;
 	json_t *row;
 	json_array_foreach(vv, i, row) {
-		const char *f[] = { "quantity", "source", "S", "D", "E", "u_num", "u_input", "u_D", "u_val", "verdict" };
+		const char *f[] = { "quantity", "source", "hypothesis", "primary", "processing", "S",
+				    "S_exact", "D", "u_D", "E", "u_num", "u_input", "u_val", "ratio",
+				    "verdict", "cause" };
 		for (size_t k = 0; k < sizeof f / sizeof f[0]; k++)
 			need(row, f[k]);
+		ck_assert_msg(strcmp(json_string_value(need(row, "source")), "rig (observed; model at 180 rpm)"),
+			      "the rig's f_b is a vv20 row");
 		double S = json_number_value(need(row, "S")), D = json_number_value(need(row, "D"));
 		double E = json_number_value(need(row, "E")), uv = json_number_value(need(row, "u_val"));
 		double un = json_number_value(need(row, "u_num")), ui = json_number_value(need(row, "u_input"));
 		double ud = json_number_value(need(row, "u_D"));
 		ck_assert_abs(E, S - D, 1e-12 * fmax(1, fabs(S)));
 		ck_assert_abs(uv, sqrt(un * un + ui * ui + ud * ud), 1e-12 * fmax(uv, 1e-300));
+		ck_assert_abs(json_number_value(need(row, "ratio")), fabs(E) / uv, 1e-12 * fabs(E) / uv);
+		ck_assert(ud > 0);
+		/* the rule (far-from-normal rows use h95 in place of 2 u_input) */
+		json_t *dist = need(row, "input_distribution");
+		double w = json_is_true(need(dist, "far_from_normal")) ?
+			   json_number_value(need(dist, "h95")) : 2 * ui;
+		double k2 = sqrt(4 * un * un + w * w + 4 * ud * ud);
 		const char *v = json_string_value(need(row, "verdict"));
-		ck_assert(!strcmp(v, "consistent") == (fabs(E) <= 2 * uv));
+		const char *want = fabs(E) > k2 ? "inconsistent" :
+				   (fabs(D) <= k2 || fabs(S) <= sqrt(4 * un * un + w * w)) ?
+				   "not discriminating" : "consistent";
+		ck_assert_msg(!strcmp(v, want), "row %zu (%s): verdict %s, the rule gives %s", i,
+			      json_string_value(need(row, "quantity")), v, want);
+		ck_assert_msg(strcmp(v, "consistent") || 2 * uv < fabs(D),
+			      "row %zu consistent while 2 u_val %.17g >= |D| %.17g", i, 2 * uv, fabs(D));
 	}
 	/* every other section names parameters by their configuration keys */
 	json_t *sob = json_array_get(need(need(j, "sobol"), "indices"), 0);
@@ -222,8 +255,11 @@ START_TEST(quick_study_schema)
 	}
 	json_decref(j);
 	/* the paper-case report beside it carries the verdict of every
-	 * published quantity (its validation section reads ../uncertainty) */
+	 * published quantity (its validation section reads ../uncertainty);
+	 * run with the study's integrator, so that its FFT values are the
+	 * same computation as the study's processed S */
 	snprintf(cmd, sizeof cmd, "mv %s/uq %s/uncertainty && cd %s && %s report --quick --quiet "
+		 "--set solver.method=dop853 "
 		 "--out %s/paper-case 2>&1", dir, dir, ema_test_src(), ema_test_bin(), dir);
 	st = ema_test_run(cmd, out, sizeof out);
 	ck_assert_msg(st == 0, "report --quick exit %d: %s", st, out);
@@ -231,11 +267,143 @@ START_TEST(quick_study_schema)
 	j = json_load_file(path, 0, &e);
 	ck_assert_msg(j != NULL, "%s: %s", path, e.text);
 	json_t *val = need(j, "validation");
-	ck_assert_uint_eq(json_array_size(need(val, "rows")), 2 + 3 + 4 + 12);
+	ck_assert_uint_eq(json_array_size(need(val, "rows")), 1 + 3 + 8 + 12);
+	/* the first screen: the same rows, the same verdicts */
+	json_t *sr = need(need(j, "summary"), "rows");
+	snprintf(path, sizeof path, "%s/uncertainty/uq.json", dir);
+	json_t *u = json_load_file(path, 0, &e);
+	ck_assert_ptr_nonnull(u);
+	json_t *uv = need(u, "vv20");
+	ck_assert_uint_eq(json_array_size(sr), json_array_size(uv));
+	json_array_foreach(uv, i, row) {
+		json_t *x = json_array_get(sr, i);
+		ck_assert_str_eq(json_string_value(need(x, "quantity")),
+				 json_string_value(need(row, "quantity")));
+		ck_assert_str_eq(json_string_value(need(x, "source")), json_string_value(need(row, "source")));
+		ck_assert_str_eq(json_string_value(need(x, "verdict")), json_string_value(need(row, "verdict")));
+	}
+	/* like with like: the paper's FC rows' S is the FFT (rectangular)
+	 * value of `emaref report` on the same record, within its u_num */
+	json_t *fr = need(need(j, "fc"), "fft_rect");
+	size_t nfc = 0;
+	json_array_foreach(uv, i, row) {
+		const char *q = json_string_value(need(row, "quantity"));
+		if (strncmp(q, "FC ", 3) || strcmp(json_string_value(need(row, "source")), "paper (simulated)"))
+			continue;
+		double S = json_number_value(need(row, "S")), un = json_number_value(need(row, "u_num"));
+		double R = json_number_value(need(fr, q + 3));
+		ck_assert_msg(fabs(S - R) <= un, "%s: uq's S %.17g, the report's FFT value %.17g, "
+			      "difference %.3g beyond u_num %.3g", q, S, R, fabs(S - R), un);
+		nfc++;
+	}
+	ck_assert_uint_eq(nfc, 3);
+	json_decref(u);
 	snprintf(path, sizeof path, "%s/paper-case/report.html", dir);
 	char *html = ema_test_slurp(path);
 	ck_assert(html && strstr(html, "Validation (ASME V&amp;V 20)") && strstr(html, "../uncertainty/uq.html"));
 	free(html);
+	json_decref(j);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
+/* the verdict rule in its order (ema_vv20.h) */
+START_TEST(vv20_rule)
+{
+	/* FC z_s of the rig against the model before issue 24: |E| <= 2 u_val
+	 * but 2 u_val >= |D|, opposite signs: not discriminating, never
+	 * consistent */
+	ema_vv20 v = { .S = -0.750, .D = 0.440, .u_num = 7.5e-10, .u_input = 0.6, .u_D = 0.1,
+		       .h95 = NAN };
+	ema_vv20_decide(&v);
+	ck_assert_str_eq(v.verdict, "not discriminating");
+	ck_assert_abs(v.u_val, sqrt(7.5e-10 * 7.5e-10 + 0.36 + 0.01), 1e-15);
+	ck_assert_abs(v.ratio, 1.19 / v.u_val, 1e-14);
+	/* |E| > 2 u_val wins over the rest */
+	v = (ema_vv20){ .S = -10.6, .D = 1.41, .u_input = 1.3, .u_D = 3e-5, .h95 = NAN };
+	ema_vv20_decide(&v);
+	ck_assert_str_eq(v.verdict, "inconsistent");
+	/* |S| indistinguishable from 0 */
+	v = (ema_vv20){ .S = 0.1, .D = 0.3, .u_num = 0, .u_input = 0.12, .u_D = 0.01, .h95 = NAN };
+	ema_vv20_decide(&v);
+	ck_assert_str_eq(v.verdict, "not discriminating");
+	/* both resolved and close */
+	v = (ema_vv20){ .S = 1.0, .D = 1.1, .u_num = 1e-3, .u_input = 0.05, .u_D = 0.02, .h95 = NAN };
+	ema_vv20_decide(&v);
+	ck_assert_str_eq(v.verdict, "consistent");
+	/* a far-from-normal sample: its 95 % half-width replaces 2 u_input */
+	v.h95 = 1.0;
+	ema_vv20_decide(&v);
+	ck_assert_str_eq(v.verdict, "not discriminating");
+	/* the normality test: a normal-ish sample passes, a skewed one not */
+	double x[400], sk, ku, h;
+	for (int i = 0; i < 400; i++) {	/* a smooth symmetric sample: uniform quantiles of a
+					   triangular density (skew 0, excess kurtosis -0.6) */
+		double p = (i + 0.5) / 400;
+		x[i] = p < 0.5 ? sqrt(2 * p) - 1 : 1 - sqrt(2 * (1 - p));
+	}
+	ck_assert_int_eq(ema_vv20_far_from_normal(x, 400, &sk, &ku, &h), 0);
+	ck_assert_abs(sk, 0, 1e-10);
+	ck_assert_abs(h, 0.5 * (x[389] - x[10]), 1e-15);	/* nearest ranks 10, 389 */
+	for (int i = 0; i < 400; i++)	/* exponential quantiles: skewness 2 */
+		x[i] = -log(1 - (i + 0.5) / 400);
+	ck_assert_int_eq(ema_vv20_far_from_normal(x, 400, &sk, &ku, &h), 1);
+	ck_assert(sk > 1.5);
+	/* the conclusion counts what it says */
+	const char *q[3] = { "FC y_n", "FC y_s", "f_b" }, *src[3] = { "paper", "rig", "paper" };
+	const char *vd[3] = { "inconsistent", "not discriminating", "consistent" };
+	size_t cnt[3];
+	char buf[512];
+	ema_vv20_conclude(3, q, src, vd, NULL, cnt, buf, sizeof buf);
+	ck_assert_uint_eq(cnt[0], 1);
+	ck_assert_uint_eq(cnt[1], 1);
+	ck_assert_uint_eq(cnt[2], 1);
+	ck_assert_msg(strstr(buf, "inconsistent with 1 of the 3") && strstr(buf, "FC y_n (paper)"), "%s", buf);
+}
+END_TEST
+
+/* the nominal point against the verification summary: a verification
+ * report whose FC z_s differs beyond the combined u_num fails the study
+ * (exit 1); without one, the rows say the study's own u_num was used */
+START_TEST(nominal_vs_verification)
+{
+	char *dir = ema_test_tmpdir(), cmd[8192], out[16384], path[4200];
+	json_error_t e;
+	snprintf(path, sizeof path, "%s/reports/verification/verification.json", ema_test_src());
+	json_t *v = json_load_file(path, 0, &e);
+	ck_assert_msg(v != NULL, "%s: %s", path, e.text);
+	size_t i;
+	json_t *row;
+	int moved = 0;
+	json_array_foreach(need(v, "summary"), i, row)
+		if (!strcmp(json_string_value(need(row, "quantity")), "FC z_s")) {
+			double x = json_number_value(need(row, "value"));
+			json_object_set_new(row, "value", json_real(x + 0.05));
+			moved = 1;
+		}
+	ck_assert(moved);
+	snprintf(path, sizeof path, "%s/bad-verification.json", dir);
+	ck_assert_int_eq(json_dump_file(v, path, JSON_REAL_PRECISION(17)), 0);
+	json_decref(v);
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method mc --samples 4 "
+		 "--verification %s --out %s/bad 2>&1", ema_test_src(), ema_test_bin(), path, dir);
+	int st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 1, "exit %d (want 1): %s", st, out);
+	ck_assert_msg(strstr(out, "fc_z_s") && strstr(out, "verification report"), "%s", out);
+	/* no verification report: the study's own u_num, said in every row */
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method mc --samples 4 "
+		 "--ranges %s/experimental_data/assumed-ranges.ini "
+		 "--expdata %s/experimental_data --out %s/own 2>&1", dir, ema_test_bin(),
+		 ema_test_src(), ema_test_src(), dir);
+	st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 0, "exit %d: %s", st, out);
+	snprintf(path, sizeof path, "%s/own/uq.json", dir);
+	json_t *j = json_load_file(path, 0, &e);
+	ck_assert_msg(j != NULL, "%s: %s", path, e.text);
+	ck_assert(json_is_false(need(need(need(j, "numerics"), "nominal_vs_verification"), "available")));
+	json_array_foreach(need(j, "vv20"), i, row)
+		ck_assert_msg(strstr(json_string_value(need(row, "cause")), "own measured u_num"),
+			      "row %zu: %s", i, json_string_value(need(row, "cause")));
 	json_decref(j);
 	ema_test_rmdir(dir);
 }
@@ -339,6 +507,8 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "bad_ranges", 0, 60), bad_ranges);
 	tcase_add_test(ema_tcase(s, "calibration_recovers", 0, 300), calibration_recovers);
 	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);
+	tcase_add_test(ema_tcase(s, "vv20_rule", 1, 30), vv20_rule);
+	tcase_add_test(ema_tcase(s, "nominal_vs_verification", 0, 300), nominal_vs_verification);
 	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
 	tcase_add_test(ema_tcase(s, "mpi_identical", 0, 300), mpi_identical);
 	return s;

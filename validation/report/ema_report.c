@@ -13,9 +13,8 @@
  * Every published number comes from experimental_data/ through
  * ema_expdata; every other number is computed here.
  *
- * "Reproduced" is decided by one stated rule (EMA_REPORT_AGREE): the
- * model's value lies within that fraction of the published value and has
- * its sign.
+ * No verdict is decided here: the first screen shows the V&V 20 rows of
+ * the uncertainty report (ema_vv20.h, ema_report_summary.c).
  *
  * This file holds the runs and the assembly of the document; the summary
  * table at the top is ema_report_summary.c, the detailed sections
@@ -336,8 +335,6 @@ static int write_all(report *r)
 	json_object_set_new(res, "parameters", pj);
 	json_object_set_new(res, "findings", r->findings);
 	r->findings = NULL;
-	json_object_set_new(res, "agreement_rule", json_pack("{s:f,s:s}", "relative", EMA_REPORT_AGREE,
-		"text", "reproduced: same sign and within this fraction of the published value"));
 	if ((rc = ema_path_join(path, sizeof path, r->o->out, "results.json")) ||
 	    (rc = ema_json_write(res, path)))
 		goto out;

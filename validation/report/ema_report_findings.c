@@ -139,28 +139,26 @@ void ema_report_section_findings(report *r, ema_doc *doc)
 	int sign[3];
 
 	ema_doc_h2(doc, "What this shows");
-	ema_doc_p(doc, "Generated from the numbers above. A published number counts as reproduced "
-		  "when the model's value has its sign and lies within %.0f %% of it.",
-		  100 * EMA_REPORT_AGREE);
+	ema_doc_p(doc, "Generated from the numbers above. The verdicts are the V&V 20 table's "
+		  "(the summary at the top); these are the values it compares.");
 	ema_expdata_sim_fb(r->x, &fp, NULL);
 	ema_expdata_rig_fb(r->x, &fr, NULL);
-	ema_report_finding(r, doc, "f_b: the model gives %.6g Hz; the paper's simulated %.6g Hz is %s "
-		"(%+.3g %%); the rig's %.6g Hz is %s (%+.3g %%).", fb, fp,
-		ema_report_agrees(fb, fp) ? "reproduced" : "not reproduced", 100 * (fb - fp) / fp, fr,
-		ema_report_agrees(fb, fr) ? "reproduced" : "not reproduced", 100 * (fb - fr) / fr);
+	ema_report_finding(r, doc, "f_b: the model gives %.6g Hz (closed form, MODEL_SPEC §3); the "
+		"paper's simulated %.6g Hz differs by %+.3g Hz; the rig's %.6g Hz is the speed "
+		"calibration (the rig speed at which the model's f_b is %.6g Hz: %.5g rpm).", fb, fp,
+		fb - fp, fr, fr, r->base.n_s * fr / fb);
 	for (int ch = 0; ch < EMA_NDOF; ch++) {
 		const char *name = ema_channel_names[ch];
 		double ps, rr;
 		if (ema_expdata_sim_fc(r->x, name, &ps, NULL) == EMA_OK)
 			ema_report_finding(r, doc, "FC of %s: paper (simulated) %.4g, model %.4g (exact), %.4g "
-				"(FFT rect.): %s.", name, ps, r->fc[W_EXACT][ch], r->fc[W_RECT][ch],
-				ema_report_agrees(r->fc[W_EXACT][ch], ps) ? "reproduced" :
-				"not reproduced");
+				"(FFT rect.), %.4g (FFT Hann).", name, ps, r->fc[W_EXACT][ch],
+				r->fc[W_RECT][ch], r->fc[W_HANN][ch]);
 		if (ema_expdata_table2_fc(r->x, name, ema_expdata_table2_default(r->x), &rr) == EMA_OK)
-			ema_report_finding(r, doc, "FC of %s: rig %.4g (Table 2, %s reading), model %.4g (exact): %s.",
-				name, rr, ema_expdata_reading_name(ema_expdata_table2_default(r->x)),
-				r->fc[W_EXACT][ch], ema_report_agrees(r->fc[W_EXACT][ch], rr) ?
-				"reproduced" : "not reproduced");
+			ema_report_finding(r, doc, "FC of %s: rig %.4g (Table 2, %s reading), model %.4g "
+				"(exact, at the paper's speed).", name, rr,
+				ema_expdata_reading_name(ema_expdata_table2_default(r->x)),
+				r->fc[W_EXACT][ch]);
 	}
 	ema_error_clear();
 	if (ema_expdata_harmonic_change(r->x, EMA_EXPDATA_SIMULATED, sign, NULL) == EMA_OK) {

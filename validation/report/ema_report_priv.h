@@ -15,8 +15,6 @@
 #include <jansson.h>
 #include <stddef.h>
 
-/* relative agreement that counts as "reproduced" */
-#define EMA_REPORT_AGREE 0.10
 /* quick mode: simulated seconds */
 #define EMA_REPORT_QUICK_T 2.0
 /* the literal profile is run this long at most (it diverges in ~20 ms) */
@@ -90,8 +88,6 @@ typedef struct report {
 const char *ema_report_unit(int ch);
 const char *ema_report_num(double v, char *buf);
 const char *ema_report_pct(double model, double ref, char *buf);
-/* the agreement rule: same sign and within EMA_REPORT_AGREE of ref */
-int ema_report_agrees(double model, double ref);
 /* a bullet in the document and a string in results.json "findings" */
 void ema_report_finding(report *r, ema_doc *doc, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));

@@ -39,13 +39,6 @@ const char *ema_report_pct(double model, double ref, char *buf)
 	return buf;
 }
 
-int ema_report_agrees(double model, double ref)
-{
-	return isfinite(model) && isfinite(ref) && ref != 0 &&
-	       (model > 0) == (ref > 0) &&
-	       fabs(model - ref) <= EMA_REPORT_AGREE * fabs(ref);
-}
-
 void ema_report_finding(report *r, ema_doc *doc, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void ema_report_finding(report *r, ema_doc *doc, const char *fmt, ...)

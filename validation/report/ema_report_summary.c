@@ -1,139 +1,119 @@
-/* ema_report_summary.c - the table at the top of the paper-case report
- * (issue 11): one row per published number (f_b of the paper and of the
- * rig; FC of y_n, y_s, theta_m from the paper's simulation; FC of y_s,
- * z_s, y_n, z_n from the rig's Table 2; the paper's harmonic pattern) with
- * the model's value +- u_num, the published value, the difference and the
- * verdict of the report's agreement rule (EMA_REPORT_AGREE), then a link
- * to the verification report.
- *
- * u_num of an FC value: when the verification report's summary
- * (verification.json, schema of `emaref verify`) is readable, its u_num
- * for that FC plus |this report's value - verify's value| (the two runs'
- * settings differ; the sum bounds this report's error if verify's bound
- * holds); otherwise this report's own |FC(rtol) - FC(rtol/100)|.  Which
- * one was used is stated under the table and in results.json.  f_b is a
- * closed form (MODEL_SPEC §3): no integration error.
+/* ema_report_summary.c - the first screen of the paper-case report
+ * (issues 11, 24): the rows of the V&V 20 table of the uncertainty report
+ * (reports/uncertainty/uq.json "vv20", the primary hypothesis's), each
+ * S +- u_val with u_num apart, D +- u_D and the verdict decided there
+ * (ema_vv20.h: one rule, one place), the verdict count and the one-sentence
+ * conclusion generated from the rows (ema_vv20_conclude, as uq.md does);
+ * then the paper's harmonic pattern and a link to the verification report.
+ * Without the uncertainty report the screen says so and shows no verdict.
  */
 #include "ema_report_priv.h"
 #include "ema_error.h"
+#include "ema_vv20.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-/* The verification summary's {value, u_num} of "FC <channel>", or 0. */
-static int verify_fc(json_t *vj, const char *ch, double *v, double *u)
+static const char *jstr(json_t *o, const char *k)
 {
-	json_t *s = json_object_get(vj, "summary"), *e;
-	char q[64];
-	size_t i;
-
-	snprintf(q, sizeof q, "FC %s", ch);
-	json_array_foreach(s, i, e) {
-		const char *name = json_string_value(json_object_get(e, "quantity"));
-		json_t *jv = json_object_get(e, "value"), *ju = json_object_get(e, "u_num");
-		if (name && !strcmp(name, q) && json_is_number(jv) && json_is_number(ju)) {
-			*v = json_number_value(jv);
-			*u = json_number_value(ju);
-			return 1;
-		}
-	}
-	return 0;
+	const char *v = json_string_value(json_object_get(o, k));
+	return v ? v : "?";
 }
 
-static const char *verdict(double model, double ref)
+static double jnum(json_t *o, const char *k)
 {
-	return ema_report_agrees(model, ref) ? "reproduced" : "not reproduced";
+	json_t *v = json_object_get(o, k);
+	return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
-static void row(ema_table *t, json_t *rows, const char *quantity, double model, double u,
-		const char *how, double ref, const char *source)
+/* The first screen from the V&V 20 rows of the uncertainty report (the
+ * primary hypothesis's; every verdict is decided there, ema_vv20.h):
+ * S +- u_val, u_num apart, D +- u_D, the verdict; the count and the
+ * generated conclusion.  0, or -1 when there are no rows. */
+static int vv20_screen(report *r, ema_doc *doc, json_t *sum)
 {
-	char a[32], b[32];
-
-	ema_table_cell(t, "%s", quantity);
-	if (isfinite(u))
-		ema_table_cell(t, "%.6g ± %.2g", model, u);
+	char path[1200], sent[2400], a[64], c[32], d[64];
+	const char *q[64], *src[64], *v[64];
+	int prim[64];
+	size_t n = 0, cnt[3], i;
+	json_t *row, *rows;
+	if (r->o->uq)
+		snprintf(path, sizeof path, "%s", r->o->uq);
 	else
-		ema_table_cell(t, "%.10g (%s)", model, how);
-	ema_table_cell(t, "%s (%s)", ema_report_num(ref, a), source);
-	ema_table_cell(t, "%s (%s)", ema_report_num(model - ref, a), ema_report_pct(model, ref, b));
-	ema_table_cell(t, "%s", verdict(model, ref));
+		snprintf(path, sizeof path, "%s/../uncertainty/uq.json", r->o->out);
+	json_t *uq = json_load_file(path, 0, NULL);
+	rows = uq ? json_object_get(uq, "vv20") : NULL;
+	if (!json_array_size(rows) || !json_object_get(json_array_get(rows, 0), "primary")) {
+		ema_doc_p(doc, "No verdict: the verdicts are the V&V 20 table of the uncertainty report "
+			  "(%s, written by `emaref uq`; `make reports` runs it before this report), which "
+			  "is missing or of an older schema. The model's values against the published "
+			  "ones are in the sections below.", path);
+		json_object_set_new(sum, "source", json_string(path));
+		json_object_set_new(sum, "rows", json_null());
+		json_decref(uq);
+		return -1;
+	}
+	json_array_foreach(rows, i, row)
+		if (json_is_true(json_object_get(row, "primary")) && n < 64) {
+			q[n] = jstr(row, "quantity");
+			src[n] = jstr(row, "source");
+			v[n] = jstr(row, "verdict");
+			prim[n++] = 1;
+		}
+	ema_vv20_conclude(n, q, src, v, prim, cnt, sent, sizeof sent);
+	ema_doc_p(doc, "%s", sent);
+	n = 0;
+	ema_table *t = ema_doc_table(doc, 6, "Every published datum against the model (V&V 20, "
+				     "primary hypothesis)");
+	static const char *const hd[6] = { "quantity", "source", "S ± u_val", "u_num",
+					   "D ± u_D", "verdict" };
+	for (int k = 0; k < 6; k++)
+		ema_table_cell(t, "%s", hd[k]);
 	ema_table_end_row(t);
-	json_array_append_new(rows, json_pack("{s:s,s:f,s:o,s:s,s:f,s:s,s:f,s:s}",
-		"quantity", quantity, "model", model,
-		"u_num", isfinite(u) ? json_real(u) : json_null(), "u_num_source", how,
-		"published", ref, "source", source, "difference", model - ref,
-		"verdict", verdict(model, ref)));
+	json_t *out = json_array();
+	json_array_foreach(rows, i, row) {
+		if (!json_is_true(json_object_get(row, "primary")) || n == 64)
+			continue;
+		q[n] = jstr(row, "quantity");
+		src[n] = jstr(row, "source");
+		v[n] = jstr(row, "verdict");
+		prim[n] = 1;
+		ema_table_cell(t, "%s", q[n]);
+		ema_table_cell(t, "%s", src[n]);
+		ema_table_cell(t, "%s", ema_vv20_pm(jnum(row, "S"), jnum(row, "u_val"), a, sizeof a));
+		snprintf(c, sizeof c, "%.2g", jnum(row, "u_num"));
+		ema_table_cell(t, "%s", c);
+		ema_table_cell(t, "%s", ema_vv20_pm(jnum(row, "D"), jnum(row, "u_D"), d, sizeof d));
+		ema_table_cell(t, "%s", v[n]);
+		ema_table_end_row(t);
+		json_array_append(out, row);
+		n++;
+	}
+	ema_table_note(t, "%zu inconsistent, %zu not discriminating, %zu consistent; hypothesis %s. "
+		       "Each row is decided by the uncertainty report (%s, revision %s): inconsistent "
+		       "if |E| > 2 u_val, else not discriminating if |D| <= 2 u_val or |S| <= "
+		       "2 sqrt(u_num^2 + u_input^2), else consistent. S is the datum's own processing "
+		       "(FFT peaks of the record experimental_data/processing.json states); S_exact and "
+		       "the causes are in the validation section below.", cnt[0], cnt[1], cnt[2],
+		       jstr(json_array_get(out, 0), "hypothesis"), path, jstr(uq, "revision"));
+	json_object_set_new(sum, "source", json_string(path));
+	json_object_set_new(sum, "rows", out);
+	json_object_set_new(sum, "conclusion", json_string(sent));
+	json_object_set_new(sum, "counts", json_pack("{s:I,s:I,s:I}", "inconsistent",
+		(json_int_t)cnt[0], "not discriminating", (json_int_t)cnt[1], "consistent",
+		(json_int_t)cnt[2]));
+	json_decref(uq);
+	return 0;
 }
 
 int ema_report_section_summary(report *r, ema_doc *doc, json_t *res)
 {
-	static const char *const sim_ch[] = { "y_n", "y_s", "theta_m" };
-	static const char *const rig_ch[] = { "y_s", "z_s", "y_n", "z_n" };
-	const double fb = r->run[0].c.d.f_b;
-	enum ema_expdata_reading def = ema_expdata_table2_default(r->x);
-	json_t *sum = json_object(), *rows = json_array(), *vj = NULL;
-	char vpath[1024], src[96], how[2048];
-	double fp = NAN, fr = NAN;
+	json_t *sum = json_object();
 	int sign[3], nmatch = 0;
-	ema_table *t;
-
-	/* the verification report of record beside this one */
-	if (r->o->verification)
-		snprintf(vpath, sizeof vpath, "%s", r->o->verification);
-	else
-		snprintf(vpath, sizeof vpath, "%s/../verification/verification.json", r->o->out);
-	vj = json_load_file(vpath, 0, NULL);
-	if (vj && !json_is_array(json_object_get(vj, "summary"))) {
-		json_decref(vj);
-		vj = NULL;
-	}
-	if (vj)
-		snprintf(how, sizeof how, "u_num of FC from the verification report (%s, %s, "
-			 "revision %s): its u_num plus |this report's FC - its FC|", vpath,
-			 json_is_true(json_object_get(vj, "quick")) ? "quick variant" : "full settings",
-			 json_string_value(json_object_get(vj, "revision")) ?
-			 json_string_value(json_object_get(vj, "revision")) : "not recorded");
-	else
-		snprintf(how, sizeof how, "u_num of FC from this report, |FC(rtol %g) - "
-			 "FC(rtol %g)|: no verification report at %s", r->run[0].c.rtol,
-			 r->rtol_fine, vpath);
 
 	ema_doc_h2(doc, "Summary: the published numbers against the model");
-	t = ema_doc_table(doc, 5, "Every published number, the model's value and the verdict");
-	ema_table_cell(t, "published quantity"); ema_table_cell(t, "model ± u_num");
-	ema_table_cell(t, "published (source)"); ema_table_cell(t, "model - published");
-	ema_table_cell(t, "verdict");
-	ema_table_end_row(t);
-	ema_expdata_sim_fb(r->x, &fp, NULL);
-	ema_expdata_rig_fb(r->x, &fr, NULL);
-	row(t, rows, "f_b (Hz)", fb, NAN, "closed form, no integration", fp, "paper, simulated");
-	row(t, rows, "f_b (Hz)", fb, NAN, "closed form, no integration", fr, "rig, measured");
-	for (int k = 0; k < 7; k++) {
-		const char *ch = k < 3 ? sim_ch[k] : rig_ch[k - 3];
-		int chi = 0;
-		double ref = NAN, u, vv, uv;
-		char q[64];
-		for (int c = 0; c < EMA_NDOF; c++)
-			if (!strcmp(ema_channel_names[c], ch))
-				chi = c;
-		if (k < 3) {
-			ema_expdata_sim_fc(r->x, ch, &ref, NULL);
-			snprintf(src, sizeof src, "paper, simulated");
-		} else {
-			ema_expdata_table2_fc(r->x, ch, def, &ref);
-			snprintf(src, sizeof src, "rig, Table 2, %s", ema_expdata_reading_name(def));
-		}
-		ema_error_clear();
-		if (vj && verify_fc(vj, ch, &vv, &uv))
-			u = uv + fabs(r->fc[W_EXACT][chi] - vv);
-		else
-			u = r->u_fc[chi];
-		snprintf(q, sizeof q, "FC %s", ch);
-		row(t, rows, q, r->fc[W_EXACT][chi], u,
-		    vj ? "verification report" : "this report", ref, src);
-	}
+	vv20_screen(r, doc, sum);
 	if (ema_expdata_harmonic_change(r->x, EMA_EXPDATA_SIMULATED, sign, NULL) == EMA_OK) {
 		char pat[64];
 		for (int ch = 0; ch < EMA_NDOF; ch++) {
@@ -147,33 +127,19 @@ int ema_report_section_summary(report *r, ema_doc *doc, json_t *res)
 		}
 		snprintf(pat, sizeof pat, "P_1 %s, P_2 %s, P_3 %s", sign[0] < 0 ? "falls" : "rises",
 			 sign[1] < 0 ? "falls" : "rises", sign[2] < 0 ? "falls" : "rises");
-		ema_table_cell(t, "harmonic pattern with the spall");
-		ema_table_cell(t, "holds in %d of %d channels", nmatch, EMA_NDOF);
-		ema_table_cell(t, "%s (paper, simulated)", pat);
-		ema_table_cell(t, "%d channel(s) without it", EMA_NDOF - nmatch);
-		ema_table_cell(t, "%s", nmatch == EMA_NDOF ? "reproduced" :
-			       nmatch ? "partly reproduced" : "not reproduced");
-		ema_table_end_row(t);
-		json_array_append_new(rows, json_pack("{s:s,s:i,s:s,s:s}", "quantity",
-			"harmonic pattern", "channels_holding", nmatch, "published", pat, "verdict",
-			nmatch == EMA_NDOF ? "reproduced" : nmatch ? "partly reproduced" :
-			"not reproduced"));
+		ema_doc_p(doc, "The paper's harmonic pattern with the spall (%s, simulated) holds in the "
+			  "exact harmonics of %d of %d channels (each change larger than its u_num).",
+			  pat, nmatch, EMA_NDOF);
+		json_object_set_new(sum, "pattern", json_pack("{s:s,s:i}", "published", pat,
+			"channels_holding", nmatch));
 	}
 	ema_error_clear();
-	ema_table_note(t, "Agreement rule: a number is reproduced when the model's value has its "
-		       "sign and lies within %.0f %% of it; the pattern, when every channel shows "
-		       "all three changes, each larger than its u_num (sum of the normal and "
-		       "faulty cases'). Model values: exact harmonics (MODEL_SPEC §10). %s.",
-		       100 * EMA_REPORT_AGREE, how);
 	if (r->o->quick)
 		ema_doc_p(doc, "QUICK MODE: each case runs %g s instead of the paper's 10 s.",
 			  r->t_end);
 	ema_doc_link(doc, "../verification/verification.html",
 		     "The verification report: order of accuracy, solution verification and "
 		     "u_num of every quantity");
-	json_object_set_new(sum, "rows", rows);
-	json_object_set_new(sum, "u_num_source", json_string(how));
 	json_object_set_new(res, "summary", sum);
-	json_decref(vj);
 	return EMA_OK;
 }

@@ -1,4 +1,5 @@
-/* ema_report_vv20.c - the report's validation section: the ASME V&V 20
+/* ema_report_vv20.c - the V&V 20 verdict rule (ema_vv20.h) and the
+ * report's validation section: the ASME V&V 20
  * verdict of every published quantity, read from the uncertainty report
  * of record (reports/uncertainty/uq.json, written by `emaref uq`; its
  * "vv20" array), with a link to that report.  Without it the section says
@@ -98,6 +99,24 @@ int ema_vv20_far_from_normal(const double *x, size_t n, double *skew, double *ex
 	return fabs(*skew) > 1 || fabs(*exkurt) > 2;
 }
 
+const char *ema_vv20_pm(double S, double u, char *buf, size_t n)
+{
+	if (!isfinite(S))
+		snprintf(buf, n, "-");
+	else if (!isfinite(u) || !(u > 0))
+		snprintf(buf, n, "%.6g ± %s", S, isfinite(u) ? "0" : "-");
+	else {
+		int dec = 1 - (int)floor(log10(u));
+		if (dec < 0)
+			dec = 0;
+		if (dec > 12)
+			snprintf(buf, n, "%.10g ± %.2g", S, u);
+		else
+			snprintf(buf, n, "%.*f ± %.*f", dec, S, dec, u);
+	}
+	return buf;
+}
+
 static void list(char *buf, size_t nb, size_t n, const char *const *quantity,
 		 const char *const *source, const char *const *verdict, const int *primary,
 		 const char *which)
@@ -186,41 +205,47 @@ void ema_report_section_validation(report *r, ema_doc *doc, json_t *res)
 	}
 	const char *cmd = json_string_value(json_object_get(uq, "command"));
 	const char *date = json_string_value(json_object_get(uq, "date"));
-	ema_doc_p(doc, "Every published quantity against the model with its whole uncertainty: S the model "
-		  "at the nominal parameters, D the published value, E = S - D, u_val from the "
-		  "numerical (u_num), input (u_input: the assumed parameters over their ranges) and "
-		  "data (u_D) uncertainties. |E| <= 2 u_val is consistent; otherwise a model-form or "
-		  "specification error is indicated. From the uncertainty report (`%s`, %s).",
-		  cmd ? cmd : "emaref uq", date ? date : "date not recorded");
-	ema_table *t = ema_doc_table(doc, 7, "V&V 20 verdict of every published quantity");
-	const char *hd[7] = { "quantity", "source", "S (model)", "D (published)", "E = S - D",
-			      "u_val", "verdict" };
-	for (int i = 0; i < 7; i++)
+	ema_doc_p(doc, "Every comparison of a published datum with the model, with its whole "
+		  "uncertainty (the table the summary at the top reads): S the model at the nominal "
+		  "parameters processed as the datum was, S_exact its exact harmonics, D the datum, "
+		  "E = S - D, u_val = sqrt(u_num^2 + u_input^2 + u_D^2), ratio |E|/u_val. Verdict, in "
+		  "this order: inconsistent if |E| > 2 u_val; not discriminating if |D| <= 2 u_val or "
+		  "|S| <= 2 sqrt(u_num^2 + u_input^2); else consistent. From the uncertainty report "
+		  "(`%s`, %s).", cmd ? cmd : "emaref uq", date ? date : "date not recorded");
+	ema_table *t = ema_doc_table(doc, 8, "V&V 20 verdict of every comparison");
+	const char *hd[8] = { "quantity", "source", "S", "S_exact", "D", "u_val", "verdict",
+			      "cause" };
+	for (int i = 0; i < 8; i++)
 		ema_table_cell(t, "%s", hd[i]);
 	ema_table_end_row(t);
-	size_t i, consistent = 0;
+	size_t i, cnt[3] = { 0, 0, 0 };
 	json_t *row, *jr = json_array();
 	json_array_foreach(rows, i, row) {
 		const char *q = json_string_value(json_object_get(row, "quantity"));
 		const char *src = json_string_value(json_object_get(row, "source"));
 		const char *v = json_string_value(json_object_get(row, "verdict"));
+		const char *c = json_string_value(json_object_get(row, "cause"));
 		ema_table_cell(t, "%s", q ? q : "?");
 		ema_table_cell(t, "%s", src ? src : "?");
 		ema_table_cell(t, "%s", num(row, "S", b[0]));
-		ema_table_cell(t, "%s", num(row, "D", b[1]));
-		ema_table_cell(t, "%s", num(row, "E", b[2]));
+		ema_table_cell(t, "%s", num(row, "S_exact", b[1]));
+		ema_table_cell(t, "%s", num(row, "D", b[2]));
 		ema_table_cell(t, "%s", num(row, "u_val", b[3]));
 		ema_table_cell(t, "%s", v ? v : "?");
+		ema_table_cell(t, "%s", c ? c : "");
 		ema_table_end_row(t);
-		consistent += v && !strcmp(v, "consistent");
+		cnt[0] += v && !strcmp(v, EMA_VV20_INCONSISTENT);
+		cnt[1] += v && !strcmp(v, EMA_VV20_NOT_DISCRIMINATING);
+		cnt[2] += v && !strcmp(v, EMA_VV20_CONSISTENT);
 		json_array_append(jr, row);
 	}
-	ema_table_note(t, "%zu of %zu quantities consistent.", consistent, json_array_size(rows));
+	ema_table_note(t, "%zu inconsistent, %zu not discriminating, %zu consistent of %zu.", cnt[0],
+		       cnt[1], cnt[2], json_array_size(rows));
 	ema_doc_link(doc, "../uncertainty/uq.html",
 		     "The uncertainty report: ranges of the assumed parameters, sensitivities, Sobol "
 		     "indices, propagation, identifiability, calibration");
 	json_object_set_new(out, "rows", jr);
-	json_object_set_new(out, "consistent", json_integer((json_int_t)consistent));
+	json_object_set_new(out, "consistent", json_integer((json_int_t)cnt[2]));
 	json_object_set_new(res, "validation", out);
 	json_decref(uq);
 }

@@ -53,6 +53,10 @@ void ema_vv20_decide(ema_vv20 *v);
 int ema_vv20_far_from_normal(const double *x, size_t n, double *skew, double *exkurt,
 			     double *h95);
 
+/* "S ± u" with u to two significant digits and S to the same decimal
+ * place ("-10.30 ± 1.5"); NaN parts as "-". */
+const char *ema_vv20_pm(double S, double u, char *buf, size_t n);
+
 /* The count of each verdict over rows i with primary[i] set (count[0]
  * inconsistent, [1] not discriminating, [2] consistent; primary may be
  * NULL: every row) and one sentence of conclusion generated from them

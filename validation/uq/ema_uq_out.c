@@ -215,7 +215,7 @@ static void doc_verdict(const uq_study *s, ema_doc *d)
 {
 	const char *q[UQ_MAX_ROWS], *src[UQ_MAX_ROWS], *v[UQ_MAX_ROWS];
 	size_t cnt[3];
-	char sent[2400], b[6][32];
+	char sent[2400];
 	for (size_t i = 0; i < s->nrows; i++) {
 		q[i] = s->rows[i].quantity;
 		src[i] = s->rows[i].source;
@@ -234,9 +234,10 @@ static void doc_verdict(const uq_study *s, ema_doc *d)
 		const vv_row *r = &s->rows[i];
 		ema_table_cell(t, "%s", r->quantity);
 		ema_table_cell(t, "%s", r->source);
-		ema_table_cell(t, "%s ± %s", g(r->S, b[0]), g(r->u_val, b[1]));
-		ema_table_cell(t, "%s", g(r->u_num, b[2]));
-		ema_table_cell(t, "%s ± %s", g(r->D, b[3]), g(r->u_D, b[4]));
+		char pm[2][64];
+		ema_table_cell(t, "%s", ema_vv20_pm(r->S, r->u_val, pm[0], sizeof pm[0]));
+		ema_table_cell(t, "%.2g", r->u_num);
+		ema_table_cell(t, "%s", ema_vv20_pm(r->D, r->u_D, pm[1], sizeof pm[1]));
 		ema_table_cell(t, "%s", r->verdict);
 		ema_table_end_row(t);
 	}

@@ -117,7 +117,8 @@ static int run_record(uq_study *s, uq_record *R, double rtol, double q[UQ_NWIN][
 	for (int fault = 0; fault < 2; fault++) {
 		ema_params p = s->base;
 		ema_case c;
-		ema_case_opts o = { .t_end = R->t_end, .keep_samples = 1 };
+		/* the options of `emaref report` (ema_report.c run_main): the same run */
+		ema_case_opts o = { .t_end = R->t_end, .keep_samples = 1, .harmonics = 1 };
 		if ((st = ema_params_set_number(&p, "operation.speed_rpm", R->speed_rpm, "uq record")) ||
 		    (st = ema_params_set_number(&p, "solver.rtol", rtol, "uq record")) ||
 		    (st = ema_params_set_number(&p, "simulation.t_end", R->t_end, "uq record")) ||
