@@ -11,6 +11,8 @@
 //     most one level below the one before);
 //   - printed (print media, the width of an A4 page less the stylesheet's
 //     14 mm margins), no table and no figure is wider than the page;
+//   - no number in a table cell is broken across lines ("6.09e-" / "21"),
+//     and no rendered text holds a literal "**" (unrendered emphasis);
 // and saves a full-page screenshot of each under OUTDIR.
 //
 //   node check-reports.mjs OUTDIR REPORT.html...
@@ -75,6 +77,30 @@ function inspect(width) {
 			if (/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(th.textContent.trim()))
 				bad.push(`table "${cap}": header cell "${th.textContent.trim()}" is a number (a data cell in the header row)`);
 	});
+	// a number token of a table cell laid out on more than one line
+	const numRe = /[-+]?\d+(\.\d+)?([eE][-+]?\d+)?/g;
+	for (const td of document.querySelectorAll('td, th')) {
+		const walk = document.createTreeWalker(td, NodeFilter.SHOW_TEXT);
+		for (let node = walk.nextNode(); node; node = walk.nextNode()) {
+			const text = node.textContent;
+			for (const m of text.matchAll(numRe)) {
+				if (m[0].length < 2)
+					continue;
+				const rg = document.createRange();
+				rg.setStart(node, m.index);
+				rg.setEnd(node, m.index + m[0].length);
+				const tops = new Set(Array.from(rg.getClientRects()).map((r) => Math.round(r.top)));
+				if (tops.size > 1)
+					bad.push(`a table cell breaks the number "${m[0]}" across lines${where(td)}`);
+			}
+		}
+	}
+	{
+		const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+		for (let node = walk.nextNode(); node; node = walk.nextNode())
+			if (node.textContent.includes('**') && !node.parentElement.closest('code, pre'))
+				bad.push(`literal "**" in the rendered text: "${node.textContent.trim().slice(0, 60)}"`);
+	}
 	for (const img of document.images) {
 		const src = img.getAttribute('src') || '';
 		if (!img.complete || img.naturalWidth === 0)

@@ -31,6 +31,10 @@ echo "== browser test: the fixtures must be rejected"
 node check-reports.mjs --expect-fail "$out/shots/fixtures" fixtures/*.html | tee "$out/fixtures.log"
 grep -q 'table "Normal case": row 8 has 8 cells, the header 13' "$out/fixtures.log" ||
 	{ echo "browser test: the shifted harmonics table was not caught" >&2; exit 1; }
+grep -q 'a table cell breaks the number "6.09e-21"' "$out/fixtures.log" ||
+	{ echo "browser test: the number broken across lines was not caught" >&2; exit 1; }
+grep -q 'literal "\*\*" in the rendered text' "$out/fixtures.log" ||
+	{ echo "browser test: the literal ** was not caught" >&2; exit 1; }
 
 echo "== browser test: fresh quick reports"
 REPORTS_QUICK=1 REPORTS_DIR="$out/reports" REPORTS_PDF=0 bash "$root/scripts/reports.sh" "$bin" >/dev/null

@@ -10,6 +10,7 @@
 #include "ema_error.h"
 #include "ema_io.h"
 
+#include <ctype.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -342,23 +343,69 @@ int ema_doc_write_md(const ema_doc *d, const char *path)
 
 /* ---- HTML -------------------------------------------------------------- */
 
-/* Escape text; `...` becomes <code>...</code>. */
+/* The length of the number starting at s ([-+]d[.d][e[-+]d]), or 0. */
+static size_t number_len(const char *s)
+{
+	size_t i = 0;
+	if (s[i] == '-' || s[i] == '+')
+		i++;
+	if (!isdigit((unsigned char)s[i]))
+		return 0;
+	while (isdigit((unsigned char)s[i]))
+		i++;
+	if (s[i] == '.' && isdigit((unsigned char)s[i + 1]))
+		for (i++; isdigit((unsigned char)s[i]); i++)
+			;
+	if ((s[i] == 'e' || s[i] == 'E') &&
+	    (isdigit((unsigned char)s[i + 1]) ||
+	     ((s[i + 1] == '-' || s[i + 1] == '+') && isdigit((unsigned char)s[i + 2])))) {
+		i += 2;
+		while (isdigit((unsigned char)s[i]))
+			i++;
+	}
+	return i;
+}
+
+/* Escape text; `...` becomes <code>...</code>, **...** <strong>...</strong>;
+ * a number is one unbreakable token (a line never breaks inside
+ * "6.09e-21", issue 24). */
 static void html_text(FILE *f, const char *s)
 {
-	int code = 0;
+	int code = 0, strong = 0;
+	const char *start = s;
 
 	for (; *s; s++) {
+		size_t n;
+		/* a number: not inside a word ("x2", "P_1" stay as they are) */
+		if ((s == start || !isalnum((unsigned char)s[-1])) && (n = number_len(s)) > 1) {
+			fputs("<span class=\"n\">", f);
+			fwrite(s, 1, n, f);
+			fputs("</span>", f);
+			s += n - 1;
+			continue;
+		}
 		switch (*s) {
 		case '&': fputs("&amp;", f); break;
 		case '<': fputs("&lt;", f); break;
 		case '>': fputs("&gt;", f); break;
 		case '"': fputs("&quot;", f); break;
 		case '`': fputs(code ? "</code>" : "<code>", f); code = !code; break;
+		case '*':
+			if (s[1] == '*' && !code && (strong || strchr(s + 2, '*'))) {
+				fputs(strong ? "</strong>" : "<strong>", f);
+				strong = !strong;
+				s++;
+				break;
+			}
+			fputc(*s, f);
+			break;
 		default: fputc(*s, f);
 		}
 	}
 	if (code)
 		fputs("</code>", f);
+	if (strong)
+		fputs("</strong>", f);
 }
 
 static void html_table(FILE *f, const ema_table *t)
@@ -404,7 +451,7 @@ static const char css[] =
 	"caption{font-weight:bold;text-align:left;padding:0.3em 0}"
 	"figure{margin:1.5em 0}img{max-width:100%;height:auto}"
 	"figcaption{font-style:italic}.note{font-size:85%;color:#555}"
-	"code{background:#f4f4f4;padding:0 0.2em}"
+	"code{background:#f4f4f4;padding:0 0.2em}.n{white-space:nowrap}"
 	".table-wrap{overflow-x:auto;max-width:100%}"
 	"p,li,figcaption{overflow-wrap:anywhere}"
 	/* print: no row split across pages, the header repeated, figures
