@@ -10,7 +10,7 @@
 #   reports/operating-map/  scripts/operating-map.sh (full settings only)
 # each records the command, the git revision (EMAREF_REVISION: HEAD, with
 # "-dirty" when the source outside reports/ differs from it), the date and
-# the machine.  With Chromium installed, also report.pdf and
+# the machine.  With Chromium installed, also report.pdf, uq.pdf and
 # verification.pdf (headless print-to-PDF, the print stylesheet).
 # REPORTS_QUICK=1 runs the quick variants (CI), REPORTS_DIR another root,
 # REPORTS_PDF=0 writes no PDF.
@@ -49,7 +49,7 @@ fi
 chromium=$(command -v chromium || command -v chromium-browser || true)
 [ "${REPORTS_PDF:-1}" = 0 ] && chromium=
 if [ -n "$chromium" ]; then
-	for f in "$root/paper-case/report" "$root/verification/verification"; do
+	for f in "$root/paper-case/report" "$root/verification/verification" "$root/uncertainty/uq"; do
 		ud=$(mktemp -d)
 		timeout 300 "$chromium" --headless --no-sandbox --disable-gpu --disable-quic \
 			--no-first-run --disable-background-networking --disable-component-update \
