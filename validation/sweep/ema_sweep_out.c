@@ -3,6 +3,7 @@
 #include "ema_sweep.h"
 #include "ema_error.h"
 #include "ema_io.h"
+#include "ema_runinfo.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -165,6 +166,13 @@ static int write_json(const char *dir, const ema_sweep_design *d,
 	ema_sweep_signature(d, base, s, sig);
 	json_object_set_new(root, "schema", json_string("emaref-sweep/1"));
 	json_object_set_new(root, "command", json_string(info->command ? info->command : ""));
+	{	/* revision, date, machine (ema_runinfo.h), as every report */
+		ema_runinfo prov;
+		ema_runinfo_get(&prov, info->command);
+		json_object_set_new(root, "revision", json_string(prov.revision));
+		json_object_set_new(root, "date", json_string(prov.date));
+		json_object_set_new(root, "machine", json_string(prov.machine));
+	}
 	json_object_set_new(root, "ranks", json_integer(info->ranks));
 	json_object_set_new(root, "wall_time_s", jnum(info->wall_s));
 	json_object_set_new(root, "signature", json_string(sig));
@@ -343,6 +351,25 @@ static int pattern(const ema_sweep_result *r, int ch)
 	return f[0] < n[0] && f[1] < n[1] && f[2] > n[2];
 }
 
+/* the kind of a failed point: 0 state outside the physical range, 1 no
+ * periodic steady state, 2 divergence (state not finite, step underflow,
+ * step budget), 3 other */
+static const char *const fail_kind_name[4] = {
+	"State outside the physical range", "No periodic steady state",
+	"Divergence", "Other failures"
+};
+
+static int fail_kind(const ema_sweep_result *r)
+{
+	if (strstr(r->message, "physical range"))
+		return 0;
+	if (strstr(r->message, "no periodic steady state"))
+		return 1;
+	if (r->status == EMA_EDIVERGE || r->status == EMA_ESTEP || r->status == EMA_EMAXSTEP)
+		return 2;
+	return 3;
+}
+
 static int write_summary(const char *dir, const ema_sweep_design *d,
 			 const ema_sweep_settings *s, const ema_sweep_result *res,
 			 const ema_sweep_run_info *info)
@@ -382,13 +409,25 @@ static int write_summary(const char *dir, const ema_sweep_design *d,
 			fprintf(o.f, "- %s case: settling time used %.4g .. %.4g s\n",
 				ema_sweep_case_names[c], lo, hi);
 	}
-	for (size_t i = 0; i < d->npoints && nfail < 10; i++)
-		if (res[i].status) {
-			where(d, i, buf, sizeof buf);
-			if (!nfail++)
-				fprintf(o.f, "\n## Failed points\n\n");
-			fprintf(o.f, "- point %zu (%s): %s\n", i, buf, res[i].message);
-		}
+	/* every failed point, grouped by kind (issue 24) */
+	for (int k = 0; k < 4; k++) {
+		size_t nk_fail = 0;
+		for (size_t i = 0; i < d->npoints; i++)
+			nk_fail += res[i].status && fail_kind(&res[i]) == k;
+		if (!nk_fail)
+			continue;
+		if (!nfail)
+			fprintf(o.f, "\n## Failed points\n\n");
+		fprintf(o.f, "### %s (%zu point%s)\n\n", fail_kind_name[k], nk_fail,
+			nk_fail == 1 ? "" : "s");
+		for (size_t i = 0; i < d->npoints; i++)
+			if (res[i].status && fail_kind(&res[i]) == k) {
+				where(d, i, buf, sizeof buf);
+				fprintf(o.f, "- point %zu (%s): %s\n", i, buf, res[i].message);
+				nfail++;
+			}
+		fprintf(o.f, "\n");
+	}
 	if (!both(s)) {
 		fprintf(o.f, "\nFC needs both cases (--cases normal,faulty).\n");
 		goto done;
@@ -454,6 +493,7 @@ static int write_summary(const char *dir, const ema_sweep_design *d,
 		fprintf(o.f, "- smallest FC %.4g at %s\n", res[imin].fc[ch], buf);
 		fprintf(o.f, "- sign: positive at %zu, negative at %zu of %zu points\n",
 			npos, nneg, nfin);
+		size_t flips_k[EMA_SWEEP_MAXKEYS] = { 0 };
 		if (!d->file[0]) {
 			int listed = 0;
 			for (size_t i = 0; i < d->npoints; i++)
@@ -466,6 +506,7 @@ static int write_summary(const char *dir, const ema_sweep_design *d,
 					if (!(a * b < 0))
 						continue;
 					nflip++;
+					flips_k[k]++;
 					if (listed++ < 8) {
 						where(d, i, buf, sizeof buf);
 						fprintf(o.f, "%s between %s and %s = %s (FC %.3g -> %.3g)\n",
@@ -496,6 +537,24 @@ static int write_summary(const char *dir, const ema_sweep_design *d,
 			}
 		}
 		fprintf(o.f, "\n\n");
+		/* the same in one generated sentence */
+		fprintf(o.f, "In words: FC(%s) lies between %.4g and %.4g over the %zu points that ran",
+			ema_channel_names[ch], res[imin].fc[ch], res[imax].fc[ch], nfin);
+		if (!d->file[0] && nflip) {
+			size_t kb = 0;
+			for (size_t k = 1; k < nk; k++)
+				if (flips_k[k] > flips_k[kb])
+					kb = k;
+			fprintf(o.f, "; its sign changes %zu time%s between neighbouring points (", nflip,
+				nflip == 1 ? "" : "s");
+			for (size_t k = 0; k < nk; k++)
+				fprintf(o.f, "%s%zu along %s", k ? ", " : "", flips_k[k], d->keys[k]);
+			fprintf(o.f, "), so %s sets its sign most", d->keys[kb]);
+		} else if (!d->file[0]) {
+			fprintf(o.f, "; its sign is %s everywhere", npos ? "positive" : "negative");
+		}
+		fprintf(o.f, "; the paper's pattern holds %s (%zu of %zu points).\n\n",
+			npat == 0 ? "nowhere" : npat == nfin ? "everywhere" : "in part", npat, nfin);
 	}
 done:
 	if ((rc = ema_out_commit(&o)))
