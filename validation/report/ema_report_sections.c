@@ -34,8 +34,11 @@ const char *ema_report_pct(double model, double ref, char *buf)
 {
 	if (isnan(model) || isnan(ref) || ref == 0)
 		snprintf(buf, 32, "–");
-	else
-		snprintf(buf, 32, "%+.3g %%", 100.0 * (model - ref) / fabs(ref));
+	else {
+		/* fixed notation: "-1170 %", never "-1.17e+03 %" */
+		double p = 100.0 * (model - ref) / fabs(ref);
+		snprintf(buf, 32, fabs(p) >= 100 ? "%+.0f %%" : "%+.3g %%", p);
+	}
 	return buf;
 }
 
