@@ -226,7 +226,7 @@ static json_t *vv20_json(const uq_study *s)
 	for (size_t i = 0; i < s->nrows; i++) {
 		const vv_row *r = &s->rows[i];
 		json_t *o = json_pack("{s:s,s:s,s:s,s:b,s:s}", "quantity", r->quantity,
-				      "source", r->source, "hypothesis", s->hypothesis, "primary", 1,
+				      "source", r->source, "hypothesis", r->hypothesis, "primary", r->primary,
 				      "processing", r->processing);
 		json_object_set_new(o, "S", num(r->S));
 		json_object_set_new(o, "S_exact", num(r->S_exact));

@@ -214,14 +214,16 @@ static const char *g(double v, char *buf)
 static void doc_verdict(const uq_study *s, ema_doc *d)
 {
 	const char *q[UQ_MAX_ROWS], *src[UQ_MAX_ROWS], *v[UQ_MAX_ROWS];
+	int prim[UQ_MAX_ROWS];
 	size_t cnt[3];
 	char sent[2400];
 	for (size_t i = 0; i < s->nrows; i++) {
 		q[i] = s->rows[i].quantity;
 		src[i] = s->rows[i].source;
 		v[i] = s->rows[i].verdict;
+		prim[i] = s->rows[i].primary;
 	}
-	ema_vv20_conclude(s->nrows, q, src, v, NULL, cnt, sent, sizeof sent);
+	ema_vv20_conclude(s->nrows, q, src, v, prim, cnt, sent, sizeof sent);
 	ema_doc_h2(d, "Verdict (ASME V&V 20)");
 	ema_doc_p(d, "%s", sent);
 	ema_doc_p(d, "Hypothesis (primary): %s; %s.", s->hypothesis, s->hypothesis_reason);

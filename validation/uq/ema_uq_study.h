@@ -14,7 +14,7 @@
 #include <jansson.h>
 
 #define UQ_NQ EMA_UQ_NQ
-#define UQ_MAX_ROWS 32
+#define UQ_MAX_ROWS 128	/* rows of every hypothesis */
 #define UQ_CALIB_MAX 8
 
 /* the calibration's agreement rule (same sign, within 10 % of the
@@ -47,6 +47,12 @@ typedef struct vv_row {
 	char quantity[48];	/* "FC y_n", "rate y_s 2f_b", "f_b" */
 	const char *source;	/* "paper (simulated)", "rig (Table 2, ...)" */
 	const char *datum;	/* key of data-uncertainty.json */
+	/* the model-form hypothesis the row was computed under, and whether
+	 * it is the primary one (the first screens show only those); the
+	 * study computes the configuration given as primary, further
+	 * hypotheses add rows of their own */
+	const char *hypothesis;
+	int primary;
 	enum vv_kind kind;
 	int ch, h;		/* channel, harmonic (0-based) */
 	int rig;		/* S at the rig's speed */

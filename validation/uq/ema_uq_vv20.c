@@ -278,6 +278,8 @@ static vv_row *add_row(uq_study *s, const char *q, const char *src, const char *
 	r->h = h;
 	r->rig = rig;
 	r->reading = -1;
+	r->hypothesis = s->hypothesis;
+	r->primary = 1;
 	r->D = D;
 	r->calib = -1;
 	return r;
@@ -503,7 +505,7 @@ static void finish_row(uq_study *s, vv_row *r)
 		if (s->nmc && (r->D < r->lo || r->D > r->hi)) {
 			append(r->cause, sizeof r->cause, "; model form (hypothesis %s): D lies outside "
 			       "the exact value's range [%.4g, %.4g] over the assumed parameters",
-			       s->hypothesis, r->lo, r->hi);
+			       r->hypothesis, r->lo, r->hi);
 			est = 1;
 		}
 		if (!est)
