@@ -367,8 +367,8 @@ static size_t number_len(const char *s)
 }
 
 /* Escape text; `...` becomes <code>...</code>, **...** <strong>...</strong>;
- * a number is one unbreakable token (a line never breaks inside
- * "6.09e-21", issue 24). */
+ * a number with an exponent or of six characters or more is one
+ * unbreakable token (a line never breaks inside "6.09e-21", issue 24). */
 static void html_text(FILE *f, const char *s)
 {
 	int code = 0, strong = 0;
@@ -377,7 +377,10 @@ static void html_text(FILE *f, const char *s)
 	for (; *s; s++) {
 		size_t n;
 		/* a number: not inside a word ("x2", "P_1" stay as they are) */
-		if ((s == start || !isalnum((unsigned char)s[-1])) && (n = number_len(s)) > 1) {
+		/* (only where a line could break inside it: an exponent, or long
+		 * enough for overflow-wrap to split it) */
+		if ((s == start || !isalnum((unsigned char)s[-1])) && (n = number_len(s)) > 1 &&
+		    (n >= 6 || memchr(s, 'e', n) || memchr(s, 'E', n))) {
 			fputs("<span class=\"n\">", f);
 			fwrite(s, 1, n, f);
 			fputs("</span>", f);
