@@ -358,7 +358,7 @@ START_TEST(vv20_rule)
 	ck_assert_uint_eq(cnt[0], 1);
 	ck_assert_uint_eq(cnt[1], 1);
 	ck_assert_uint_eq(cnt[2], 1);
-	ck_assert_msg(strstr(buf, "inconsistent with 1 of the 3") && strstr(buf, "FC y_n (paper)"), "%s", buf);
+	ck_assert_msg(strstr(buf, "inconsistent with 1 of the 3") && strstr(buf, "(FC y_n, paper)"), "%s", buf);
 }
 END_TEST
 

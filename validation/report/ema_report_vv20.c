@@ -125,9 +125,12 @@ static void list(char *buf, size_t nb, size_t n, const char *const *quantity,
 	for (size_t i = 0; i < n && l + 1 < nb; i++) {
 		if ((primary && !primary[i]) || !verdict[i] || strcmp(verdict[i], which))
 			continue;
-		snprintf(buf + l, nb - l, "%s%s (%s)", k++ ? ", " : "", quantity[i], source[i]);
+		if (k++ < 4)	/* four named, the rest counted: one readable sentence */
+			snprintf(buf + l, nb - l, "%s%s, %s", k > 1 ? "; " : "", quantity[i], source[i]);
 		l = strlen(buf);
 	}
+	if (k > 4 && l + 1 < nb)
+		snprintf(buf + l, nb - l, "; and %zu more", k - 4);
 }
 
 void ema_vv20_conclude(size_t n, const char *const *quantity, const char *const *source,
