@@ -414,7 +414,9 @@ static void html_text(FILE *f, const char *s)
 static void html_table(FILE *f, const ema_table *t)
 {
 	/* the wrapper scrolls a table wider than the page (screen only) */
-	fputs("<div class=\"table-wrap\">\n<table>\n", f);
+	/* ten columns or more: a smaller print font (numbers do not break) */
+	fputs(t->ncol >= 10 ? "<div class=\"table-wrap\">\n<table class=\"wide\">\n"
+			    : "<div class=\"table-wrap\">\n<table>\n", f);
 	if (t->caption && *t->caption) {
 		fputs("<caption>", f);
 		html_text(f, t->caption);
@@ -461,7 +463,7 @@ static const char css[] =
 	 * scaled to the page and kept whole, wide tables shrunk to fit */
 	"@page{size:A4;margin:14mm}"
 	"@media print{body{max-width:none;margin:0;padding:0;font-size:10pt}"
-	".table-wrap{overflow:visible}table{font-size:6.5pt;width:100%}"
+	".table-wrap{overflow:visible}table{font-size:6.5pt;width:100%}table.wide{font-size:5.5pt}"
 	"th,td{padding:0.1em 0.2em}th{overflow-wrap:anywhere}"
 	"thead{display:table-header-group}tr,th,td{break-inside:avoid;page-break-inside:avoid}"
 	"figure{break-inside:avoid;page-break-inside:avoid}"
