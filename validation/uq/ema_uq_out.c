@@ -29,26 +29,48 @@ static const int key_ch[] = { 3, 2, 5, 4, 7 };	/* y_n y_s z_n z_s theta_m */
 
 static int fig_tornado(const uq_study *s, const char *dir)
 {
-	const char *cats[EMA_RANGES_MAX], *groups[2] = { "FC y_n", "FC theta_m" };
+	const char *cats[EMA_RANGES_MAX], *groups[2] = { "FC y\\_n", "FC theta\\_m" };
 	double v[EMA_RANGES_MAX * 2];
 	char names[EMA_RANGES_MAX][64];
 	size_t nc = 0;
-	for (size_t i = 0; i < s->R.n; i++) {
-		if (!s->loc[i].done)
-			continue;
-		snprintf(names[nc], sizeof names[0], "%s", ema_uq_pkey(s, (int)i));
-		for (char *c = names[nc]; *c; c++)
-			if (*c == '_')
-				*c = '-';
-		cats[nc] = names[nc];
-		v[nc * 2] = s->loc[i].e[EMA_UQ_Q_FC(3)];
-		v[nc * 2 + 1] = s->loc[i].e[EMA_UQ_Q_FC(7)];
-		nc++;
+	int order[EMA_RANGES_MAX];
+	for (size_t i = 0; i < s->R.n; i++)
+		if (s->loc[i].done)
+			order[nc++] = (int)i;
+	/* sorted by the larger |sensitivity|, largest first (a tornado) */
+	for (size_t a = 1; a < nc; a++)
+		for (size_t b = a; b > 0; b--) {
+			const uq_local *x = &s->loc[order[b]], *y = &s->loc[order[b - 1]];
+			double mx = fmax(fabs(x->e[EMA_UQ_Q_FC(3)]), fabs(x->e[EMA_UQ_Q_FC(7)]));
+			double my = fmax(fabs(y->e[EMA_UQ_Q_FC(3)]), fabs(y->e[EMA_UQ_Q_FC(7)]));
+			if (!(mx > my))
+				break;
+			int t = order[b];
+			order[b] = order[b - 1];
+			order[b - 1] = t;
+		}
+	for (size_t j = 0; j < nc; j++) {
+		int i = order[j];
+		/* the configuration key, its '_' escaped for gnuplot's enhanced
+		 * text (a data-file string: the backslash itself escaped) */
+		char *o = names[j];
+		for (const char *c = ema_uq_pkey(s, i); *c && o < names[j] + sizeof names[0] - 4; c++) {
+			if (*c == '_') {
+				*o++ = '\\';
+				*o++ = '\\';
+			}
+			*o++ = *c;
+		}
+		*o = 0;
+		cats[j] = names[j];
+		v[j * 2] = s->loc[i].e[EMA_UQ_Q_FC(3)];
+		v[j * 2 + 1] = s->loc[i].e[EMA_UQ_Q_FC(7)];
 	}
 	if (!nc)
 		return 0;
 	ema_plot *f;
-	int rc = ema_plot_create(&f, "Local sensitivities dFC/dp s/FC", NULL, "normalised sensitivity", 1000, 450);
+	int rc = ema_plot_create(&f, "Local sensitivities dFC/dp s/FC, sorted by size", NULL,
+				 "normalised sensitivity", 1000, 450);
 	if (!rc)
 		rc = ema_plot_set_bars(f, 0, cats, nc, groups, 2, v);
 	if (!rc)
