@@ -398,10 +398,12 @@ static void doc_local(const uq_study *s, ema_doc *d)
 	char b[32];
 	ema_doc_h2(d, "Local sensitivities");
 	ema_doc_p(d, "Normalised dQ/dp s/Q (s = |p|, or the half range where p = 0) by central differences "
-		  "at steps h and 2h; h is chosen from u_num (a difference of u_num is a 1e-3 part of the "
-		  "change over h, bounded to 1e-4..5e-2 of the range). The second-order term 1/2 d2Q/dp2 "
-		  "s^2/Q is reported beside it; a parameter whose second-order term exceeds its first-order "
-		  "one on an FC is flagged curvature-dominated: there the global methods carry the verdict.");
+		  "at steps h and 2h; h is chosen from the study's measured u_num (a difference of u_num is "
+		  "a 1e-3 part of the change over h, bounded to 1e-4..5e-2 of the range); uq.json gives "
+		  "each derivative's error estimate (the noise u_num/(sqrt 2 h) and the truncation "
+		  "|d(h) - d(2h)|/3). The second-order term 1/2 d2Q/dp2 s^2/Q is reported beside it; a "
+		  "parameter whose second-order change over half its range exceeds the first-order one on "
+		  "an FC is flagged curvature-dominated: there the global methods carry the verdict.");
 	ema_table *t = ema_doc_table(d, 2 + 2 * (int)NKEY + 1, "Normalised local sensitivities of FC (first order / second order)");
 	ema_table_cell(t, "parameter");
 	ema_table_cell(t, "step h");
