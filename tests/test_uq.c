@@ -206,6 +206,12 @@ START_TEST(quick_study_schema)
 	json_t *num = need(j, "numerics");
 	ck_assert_uint_ge(json_integer_value(need(num, "points_rerun")), 22);
 	ck_assert_uint_eq(json_array_size(need(num, "quantities")), json_array_size(vv));
+	/* the study's u_num within 0.1 of the other uncertainties, or tightened */
+	ck_assert(json_is_true(need(num, "all_within_0.1")) ||
+		  json_integer_value(need(num, "tightened")) > 0);
+	ck_assert(json_is_true(need(need(num, "nominal_vs_verification"), "ok")));
+	ck_assert(json_is_number(need(need(need(json_array_get(need(j, "local"), 0), "quantities"),
+					  "fc_y_n"), "dQdp_error")));
 	size_t i;
 	json_t *row;
 	json_array_foreach(vv, i, row) {
