@@ -27,6 +27,23 @@ static const int key_ch[] = { 3, 2, 5, 4, 7 };	/* y_n y_s z_n z_s theta_m */
 
 /* ---- figures -------------------------------------------------------- */
 
+/* src with each '_' escaped for gnuplot's enhanced text: "\\_" in a
+ * script string, "\\\\_" in a data-file string (data = 1) */
+static const char *gp_escape(char *dst, size_t n, const char *src, int data)
+{
+	size_t k = 0;
+	for (; *src && k + 4 < n; src++) {
+		if (*src == '_') {
+			dst[k++] = '\\';
+			if (data)
+				dst[k++] = '\\';
+		}
+		dst[k++] = *src;
+	}
+	dst[k] = 0;
+	return dst;
+}
+
 static int fig_tornado(const uq_study *s, const char *dir)
 {
 	const char *cats[EMA_RANGES_MAX], *groups[2] = { "FC y\\_n", "FC theta\\_m" };
@@ -51,17 +68,7 @@ static int fig_tornado(const uq_study *s, const char *dir)
 		}
 	for (size_t j = 0; j < nc; j++) {
 		int i = order[j];
-		/* the configuration key, its '_' escaped for gnuplot's enhanced
-		 * text (a data-file string: the backslash itself escaped) */
-		char *o = names[j];
-		for (const char *c = ema_uq_pkey(s, i); *c && o < names[j] + sizeof names[0] - 4; c++) {
-			if (*c == '_') {
-				*o++ = '\\';
-				*o++ = '\\';
-			}
-			*o++ = *c;
-		}
-		*o = 0;
+		gp_escape(names[j], sizeof names[0], ema_uq_pkey(s, i), 1);	/* the key */
 		cats[j] = names[j];
 		v[j * 2] = s->loc[i].e[EMA_UQ_Q_FC(3)];
 		v[j * 2 + 1] = s->loc[i].e[EMA_UQ_Q_FC(7)];
@@ -140,11 +147,8 @@ static int fig_dist(const uq_study *s, const char *dir)
 	for (int c = 0; c < 3 && !rc; c++) {
 		int ch = chs[c], q = EMA_UQ_Q_FC(ch);
 		int panel = 0;
-		char title[64];
-		snprintf(title, sizeof title, "FC %s", ema_channel_names[ch]);
-		for (char *x = title; *x; x++)
-			if (*x == '_')
-				*x = ' ';
+		char title[64], esc[32];
+		snprintf(title, sizeof title, "FC %s", gp_escape(esc, sizeof esc, ema_channel_names[ch], 0));
 		if (c > 0) {
 			panel = ema_plot_add_panel(f, title, "fraction");
 			if (panel < 0) {
@@ -172,10 +176,14 @@ static int fig_dist(const uq_study *s, const char *dir)
 			y[b < 0 ? 0 : b >= NB ? NB - 1 : b] += 1.0 / (double)s->nmc;
 		}
 		rc = ema_plot_add_series(f, panel, title, x, y, NB, EMA_PLOT_BOXES);
+		if (!rc)	/* the key clear of the panel label (left) and the data lines (right) */
+			rc = ema_plot_add_command(f, panel, "set key top center");
 		for (size_t r = 0; r < s->nrows && !rc; r++)
 			if (s->rows[r].kind == VV_FC && s->rows[r].ch == ch)
 				rc = ema_plot_add_vline(f, panel, s->rows[r].D,
-							s->rows[r].rig ? "rig" : "paper");
+							!s->rows[r].rig ? "paper" :
+							s->rows[r].reading == (int)ema_expdata_table2_default(s->ed) ?
+							"rig" : "rig, other reading");
 	}
 	if (!rc)
 		rc = ema_plot_write(f, dir, "fc-distribution");
@@ -194,11 +202,9 @@ static int fig_calib(const uq_study *s, const char *dir)
 		if (!x->done)
 			continue;
 		for (size_t t = 0; t < x->nt && n < 12; t++, n++) {
-			snprintf(names[n], sizeof names[0], "%s %s", x->name,
-				 ema_uq_qname(x->tq[t]) + 3);
-			for (char *p = names[n]; *p; p++)
-				if (*p == '_')
-					*p = ' ';
+			char q[48];
+			snprintf(q, sizeof q, "%s %s", x->name, ema_uq_qname(x->tq[t]) + 3);
+			gp_escape(names[n], sizeof names[0], q, 1);
 			cats[n] = names[n];
 			v[n * 3] = x->D[t];
 			v[n * 3 + 1] = s->q0[x->tq[t]];
