@@ -74,25 +74,35 @@ static int lines_figures(const char *dir, const ema_sweep_design *d,
 	for (size_t i = 0; i < n; i++)
 		x[i] = d->num[i];
 	axis_label(d, 0, xl, sizeof xl);
-	rc = ema_plot_create(&fig, "Fault characteristic FC (Eq. 34) of every channel",
-			     xl, "FC", 900, 450);
+	/* one panel per channel, each on its own linear scale: one channel's
+	 * large FC (x_s at a small preload) no longer flattens the others */
+	rc = ema_plot_create(&fig, "Fault characteristic FC (Eq. 34), one panel per channel "
+			     "(each its own scale)", xl, "FC", 900, 0);
 	for (int ch = 0; !rc && ch < EMA_NDOF; ch++) {
+		int panel = 0;
 		for (size_t i = 0; i < n; i++)
 			y[i] = res[i].status ? NAN : res[i].fc[ch];
 		chan_label(ch, cl, sizeof cl);
-		rc = ema_plot_add_series(fig, 0, cl, x, y, n, EMA_PLOT_LINESPOINTS);
+		if (ch > 0 && (panel = ema_plot_add_panel(fig, cl, "FC")) < 0) {
+			rc = panel;
+			break;
+		}
+		if (ch == 0)
+			rc = ema_plot_add_command(fig, 0, "set label 1 'x\\_s' at graph 0.01, graph 0.92");
+		if (!rc)
+			rc = ema_plot_add_series(fig, panel, NULL, x, y, n, EMA_PLOT_LINESPOINTS);
+		if (!rc && d->logscale[0])
+			rc = ema_plot_set_log(fig, panel, 1, 0);
+		if (!rc && isfinite(xp))
+			rc = ema_plot_add_vline(fig, panel, xp, ch == 0 ? "paper" : NULL);
 	}
-	if (!rc && d->logscale[0])
-		rc = ema_plot_set_log(fig, 0, 1, 0);
-	if (!rc && isfinite(xp))
-		rc = ema_plot_add_vline(fig, 0, xp, "paper");
 	if (!rc)
 		rc = ema_plot_write(fig, dir, "fc");
 	ema_plot_free(fig);
 	fig = NULL;
 	if (!rc)
 		rc = ema_plot_create(&fig, "Exact harmonics P_1..P_3 of the acceleration, "
-				     "normal (solid) and faulty (dashed)", xl, NULL, 900, 0);
+				     "normal (lines and points) and faulty (points)", xl, NULL, 900, 0);
 	for (int ch = 0; !rc && ch < EMA_NDOF; ch++) {
 		int panel = 0;
 		chan_label(ch, cl, sizeof cl);
