@@ -29,6 +29,7 @@ static int note_fig(report *r, int rc, const char *name)
  * full-resolution spectra.dat was 0.6 MB).  The harmonics themselves are
  * computed from the full spectrum, never from this. */
 #define EMA_FIG_BUCKETS 200
+#define EMA_FIG_BUCKETS_TEXT "200"	/* the same, for the titles */
 
 /* f, a: n points; out: at most 2 EMA_FIG_BUCKETS points; returns their count. */
 static size_t decimate_minmax(const double *f, const double *a, size_t n,
@@ -96,8 +97,10 @@ int ema_report_fig_spectra(report *r, const char *dir)
 		int ch = chans[i], pnl = 0;
 		snprintf(ylab, sizeof ylab, "%s (%s)", ema_channel_names[ch], ema_report_unit(ch));
 		if (i == 0)
-			rc = ema_plot_create(&fig, "Acceleration spectra, normal and faulty "
-					     "(rectangular window)", "frequency (Hz)", ylab, 900, 1100);
+			rc = ema_plot_create(&fig, "Acceleration spectra, normal and faulty (rectangular "
+					     "window; drawn decimated: each of " EMA_FIG_BUCKETS_TEXT
+					     " frequency buckets by its smallest and largest bin)",
+					     "frequency (Hz)", ylab, 900, 1100);
 		else
 			rc = pnl = ema_plot_add_panel(fig, NULL, ylab);
 		if (rc < 0)
