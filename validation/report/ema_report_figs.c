@@ -28,8 +28,7 @@ static int note_fig(report *r, int rc, const char *name)
  * floor between peaks survive, at a fraction of the data (issue 11: the
  * full-resolution spectra.dat was 0.6 MB).  The harmonics themselves are
  * computed from the full spectrum, never from this. */
-#define EMA_FIG_BUCKETS 200
-#define EMA_FIG_BUCKETS_TEXT "200"	/* the same, for the titles */
+/* EMA_FIG_BUCKETS, EMA_FIG_BUCKETS_TEXT: ema_report_priv.h */
 
 /* f, a: n points; out: at most 2 EMA_FIG_BUCKETS points; returns their count. */
 static size_t decimate_minmax(const double *f, const double *a, size_t n,

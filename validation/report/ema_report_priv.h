@@ -40,6 +40,10 @@
 #define EMA_AGREE_RTOL_RADAU5 4.641588833612779e-09	/* issue 10: 0.1 (1e-11)^(2/3), the tolerance radau5 was validated at (tests/test_agreement.c) */
 /* tolerance refinement factor of the u_num runs */
 #define EMA_UNUM_REFINE 100.0
+/* spectra figures: buckets of the decimated plot (ema_report_figs.c), the
+ * same as text for titles and captions */
+#define EMA_FIG_BUCKETS 200
+#define EMA_FIG_BUCKETS_TEXT "200"
 /* spectra figures: frequencies shown, as multiples of f_b */
 #define EMA_FIG_FMAX_FB 4.0
 
