@@ -306,8 +306,9 @@ static int write_all(report *r)
 		static const struct { const char *name, *caption; } cap[] = {
 			{ "spectra", "Acceleration spectra of y_n, y_s, z_n, z_s and theta_m, normal "
 			  "and faulty (rectangular window), with h f_b marked. Drawn decimated (each "
-			  "of " EMA_FIG_BUCKETS_TEXT " equal frequency buckets by its smallest and its largest bin, so every "
-			  "peak is kept); the harmonics are computed from the full spectrum." },
+			  "of " EMA_FIG_BUCKETS_TEXT " equal frequency buckets by its smallest and "
+			  "its largest bin, so every peak is kept); the harmonics are computed from "
+			  "the full spectrum." },
 			{ "yn_time", "y_n acceleration over three ball-passage periods after t_settle, "
 			  "normal and faulty, with the event times of MODEL_SPEC §7: a ball enters "
 			  "(in) and leaves (out) the loaded arc (both cases: two excitations per "
