@@ -1,6 +1,6 @@
 /* ema_uq_json.c - the uncertainty study's uq.json (schema emaref-uq/1,
- * README "Uncertainty and validation") and sobol-design.csv, and the
- * date and machine both reports record.  Writers only. */
+ * README "Uncertainty and validation") and sobol-design.csv (date,
+ * machine, revision: ema_runinfo.h).  Writers only. */
 #include "ema_uq_study.h"
 
 #include "ema_error.h"
@@ -12,9 +12,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/utsname.h>
-#include <time.h>
-#include <unistd.h>
 
 static json_t *num(double v)
 {
@@ -337,22 +334,6 @@ static json_t *records_json(const uq_study *s)
 		json_array_append_new(a, o);
 	}
 	return a;
-}
-
-void ema_uq_when_where(char *date, size_t nd, char *mach, size_t nm)
-{
-	time_t t = time(NULL);
-	struct tm tm;
-	gmtime_r(&t, &tm);
-	strftime(date, nd, "%Y-%m-%dT%H:%M:%SZ", &tm);
-	struct utsname u;
-	char host[256] = "?";
-	gethostname(host, sizeof host - 1);
-	if (uname(&u) == 0)
-		snprintf(mach, nm, "%s (%s %s, %ld cores)", host, u.sysname, u.machine,
-			 sysconf(_SC_NPROCESSORS_ONLN));
-	else
-		snprintf(mach, nm, "%s", host);
 }
 
 int ema_uq_write_json(const uq_study *s, const char *path, const char *date,

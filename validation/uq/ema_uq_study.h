@@ -200,10 +200,9 @@ int ema_uq_numerics_check(uq_study *s);
 
 int ema_uq_write(uq_study *s);
 
-/* ema_uq_json.c: a range's key; the date and machine; uq.json; the Sobol
- * rows as CSV */
+/* ema_uq_json.c: a range's key; uq.json; the Sobol rows as CSV (the date,
+ * machine and revision are ema_runinfo.h's) */
 const char *ema_uq_pkey(const uq_study *s, int ri);
-void ema_uq_when_where(char *date, size_t nd, char *mach, size_t nm);
 int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 		      const char *mach);
 int ema_uq_write_design(const uq_study *s, const char *path);
