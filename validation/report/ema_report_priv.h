@@ -15,8 +15,6 @@
 #include <jansson.h>
 #include <stddef.h>
 
-/* relative agreement that counts as "reproduced" */
-#define EMA_REPORT_AGREE 0.10
 /* quick mode: simulated seconds */
 #define EMA_REPORT_QUICK_T 2.0
 /* the literal profile is run this long at most (it diverges in ~20 ms) */
@@ -42,6 +40,10 @@
 #define EMA_AGREE_RTOL_RADAU5 4.641588833612779e-09	/* issue 10: 0.1 (1e-11)^(2/3), the tolerance radau5 was validated at (tests/test_agreement.c) */
 /* tolerance refinement factor of the u_num runs */
 #define EMA_UNUM_REFINE 100.0
+/* spectra figures: buckets of the decimated plot (ema_report_figs.c), the
+ * same as text for titles and captions */
+#define EMA_FIG_BUCKETS 200
+#define EMA_FIG_BUCKETS_TEXT "200"
 /* spectra figures: frequencies shown, as multiples of f_b */
 #define EMA_FIG_FMAX_FB 4.0
 
@@ -90,8 +92,6 @@ typedef struct report {
 const char *ema_report_unit(int ch);
 const char *ema_report_num(double v, char *buf);
 const char *ema_report_pct(double model, double ref, char *buf);
-/* the agreement rule: same sign and within EMA_REPORT_AGREE of ref */
-int ema_report_agrees(double model, double ref);
 /* a bullet in the document and a string in results.json "findings" */
 void ema_report_finding(report *r, ema_doc *doc, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));

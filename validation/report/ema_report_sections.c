@@ -35,16 +35,12 @@ const char *ema_report_pct(double model, double ref, char *buf)
 {
 	if (isnan(model) || isnan(ref) || ref == 0)
 		snprintf(buf, 32, "–");
-	else
-		snprintf(buf, 32, "%+.3g %%", 100.0 * (model - ref) / fabs(ref));
+	else {
+		/* fixed notation: "-1170 %", never "-1.17e+03 %" */
+		double p = 100.0 * (model - ref) / fabs(ref);
+		snprintf(buf, 32, fabs(p) >= 100 ? "%+.0f %%" : "%+.3g %%", p);
+	}
 	return buf;
-}
-
-int ema_report_agrees(double model, double ref)
-{
-	return isfinite(model) && isfinite(ref) && ref != 0 &&
-	       (model > 0) == (ref > 0) &&
-	       fabs(model - ref) <= EMA_REPORT_AGREE * fabs(ref);
 }
 
 void ema_report_finding(report *r, ema_doc *doc, const char *fmt, ...)

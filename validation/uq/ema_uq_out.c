@@ -8,6 +8,8 @@
 #include "ema_io.h"
 #include "ema_plot.h"
 #include "ema_results.h"
+#include "ema_runinfo.h"
+#include "ema_vv20.h"
 #include "ema_sweep_exec.h"
 
 #include <jansson.h>
@@ -25,28 +27,57 @@ static const int key_ch[] = { 3, 2, 5, 4, 7 };	/* y_n y_s z_n z_s theta_m */
 
 /* ---- figures -------------------------------------------------------- */
 
+/* src with each '_' escaped for gnuplot's enhanced text: "\\_" in a
+ * script string, "\\\\_" in a data-file string (data = 1) */
+static const char *gp_escape(char *dst, size_t n, const char *src, int data)
+{
+	size_t k = 0;
+	for (; *src && k + 4 < n; src++) {
+		if (*src == '_') {
+			dst[k++] = '\\';
+			if (data)
+				dst[k++] = '\\';
+		}
+		dst[k++] = *src;
+	}
+	dst[k] = 0;
+	return dst;
+}
+
 static int fig_tornado(const uq_study *s, const char *dir)
 {
-	const char *cats[EMA_RANGES_MAX], *groups[2] = { "FC y_n", "FC theta_m" };
+	const char *cats[EMA_RANGES_MAX], *groups[2] = { "FC y\\_n", "FC theta\\_m" };
 	double v[EMA_RANGES_MAX * 2];
 	char names[EMA_RANGES_MAX][64];
 	size_t nc = 0;
-	for (size_t i = 0; i < s->R.n; i++) {
-		if (!s->loc[i].done)
-			continue;
-		snprintf(names[nc], sizeof names[0], "%s", ema_uq_pkey(s, (int)i));
-		for (char *c = names[nc]; *c; c++)
-			if (*c == '_')
-				*c = '-';
-		cats[nc] = names[nc];
-		v[nc * 2] = s->loc[i].e[EMA_UQ_Q_FC(3)];
-		v[nc * 2 + 1] = s->loc[i].e[EMA_UQ_Q_FC(7)];
-		nc++;
+	int order[EMA_RANGES_MAX];
+	for (size_t i = 0; i < s->R.n; i++)
+		if (s->loc[i].done)
+			order[nc++] = (int)i;
+	/* sorted by the larger |sensitivity|, largest first (a tornado) */
+	for (size_t a = 1; a < nc; a++)
+		for (size_t b = a; b > 0; b--) {
+			const uq_local *x = &s->loc[order[b]], *y = &s->loc[order[b - 1]];
+			double mx = fmax(fabs(x->e[EMA_UQ_Q_FC(3)]), fabs(x->e[EMA_UQ_Q_FC(7)]));
+			double my = fmax(fabs(y->e[EMA_UQ_Q_FC(3)]), fabs(y->e[EMA_UQ_Q_FC(7)]));
+			if (!(mx > my))
+				break;
+			int t = order[b];
+			order[b] = order[b - 1];
+			order[b - 1] = t;
+		}
+	for (size_t j = 0; j < nc; j++) {
+		int i = order[j];
+		gp_escape(names[j], sizeof names[0], ema_uq_pkey(s, i), 1);	/* the key */
+		cats[j] = names[j];
+		v[j * 2] = s->loc[i].e[EMA_UQ_Q_FC(3)];
+		v[j * 2 + 1] = s->loc[i].e[EMA_UQ_Q_FC(7)];
 	}
 	if (!nc)
 		return 0;
 	ema_plot *f;
-	int rc = ema_plot_create(&f, "Local sensitivities dFC/dp s/FC", NULL, "normalised sensitivity", 1000, 450);
+	int rc = ema_plot_create(&f, "Local sensitivities dFC/dp s/FC, sorted by size", NULL,
+				 "normalised sensitivity", 1000, 450);
 	if (!rc)
 		rc = ema_plot_set_bars(f, 0, cats, nc, groups, 2, v);
 	if (!rc)
@@ -116,11 +147,8 @@ static int fig_dist(const uq_study *s, const char *dir)
 	for (int c = 0; c < 3 && !rc; c++) {
 		int ch = chs[c], q = EMA_UQ_Q_FC(ch);
 		int panel = 0;
-		char title[64];
-		snprintf(title, sizeof title, "FC %s", ema_channel_names[ch]);
-		for (char *x = title; *x; x++)
-			if (*x == '_')
-				*x = ' ';
+		char title[64], esc[32];
+		snprintf(title, sizeof title, "FC %s", gp_escape(esc, sizeof esc, ema_channel_names[ch], 0));
 		if (c > 0) {
 			panel = ema_plot_add_panel(f, title, "fraction");
 			if (panel < 0) {
@@ -148,10 +176,14 @@ static int fig_dist(const uq_study *s, const char *dir)
 			y[b < 0 ? 0 : b >= NB ? NB - 1 : b] += 1.0 / (double)s->nmc;
 		}
 		rc = ema_plot_add_series(f, panel, title, x, y, NB, EMA_PLOT_BOXES);
+		if (!rc)	/* the key clear of the panel label (left) and the data lines (right) */
+			rc = ema_plot_add_command(f, panel, "set key top center");
 		for (size_t r = 0; r < s->nrows && !rc; r++)
 			if (s->rows[r].kind == VV_FC && s->rows[r].ch == ch)
 				rc = ema_plot_add_vline(f, panel, s->rows[r].D,
-							s->rows[r].rig ? "rig" : "paper");
+							!s->rows[r].rig ? "paper" :
+							s->rows[r].reading == (int)ema_expdata_table2_default(s->ed) ?
+							"rig" : "rig, other reading");
 	}
 	if (!rc)
 		rc = ema_plot_write(f, dir, "fc-distribution");
@@ -170,11 +202,9 @@ static int fig_calib(const uq_study *s, const char *dir)
 		if (!x->done)
 			continue;
 		for (size_t t = 0; t < x->nt && n < 12; t++, n++) {
-			snprintf(names[n], sizeof names[0], "%s %s", x->name,
-				 ema_uq_qname(x->tq[t]) + 3);
-			for (char *p = names[n]; *p; p++)
-				if (*p == '_')
-					*p = ' ';
+			char q[48];
+			snprintf(q, sizeof q, "%s %s", x->name, ema_uq_qname(x->tq[t]) + 3);
+			gp_escape(names[n], sizeof names[0], q, 1);
 			cats[n] = names[n];
 			v[n * 3] = x->D[t];
 			v[n * 3 + 1] = s->q0[x->tq[t]];
@@ -206,19 +236,62 @@ static const char *g(double v, char *buf)
 	return buf;
 }
 
+/* the first screen: S +- u_val per row of the primary hypothesis, the
+ * verdict count and the generated conclusion (ema_vv20_conclude, the same
+ * generator the paper-case report uses on these rows) */
+static void doc_verdict(const uq_study *s, ema_doc *d)
+{
+	const char *q[UQ_MAX_ROWS], *src[UQ_MAX_ROWS], *v[UQ_MAX_ROWS];
+	int prim[UQ_MAX_ROWS];
+	size_t cnt[3];
+	char sent[2400];
+	for (size_t i = 0; i < s->nrows; i++) {
+		q[i] = s->rows[i].quantity;
+		src[i] = s->rows[i].source;
+		v[i] = s->rows[i].verdict;
+		prim[i] = s->rows[i].primary;
+	}
+	ema_vv20_conclude(s->nrows, q, src, v, prim, cnt, sent, sizeof sent);
+	ema_doc_h2(d, "Verdict (ASME V&V 20)");
+	ema_doc_p(d, "%s", sent);
+	ema_doc_p(d, "Hypothesis (primary): %s; %s.", s->hypothesis, s->hypothesis_reason);
+	ema_table *t = ema_doc_table(d, 6, "Every comparison under the primary hypothesis");
+	const char *hd[6] = { "quantity", "source", "S ± u_val", "u_num", "D ± u_D", "verdict" };
+	for (int i = 0; i < 6; i++)
+		ema_table_cell(t, "%s", hd[i]);
+	ema_table_end_row(t);
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		ema_table_cell(t, "%s", r->quantity);
+		ema_table_cell(t, "%s", r->source);
+		char pm[2][64];
+		ema_table_cell(t, "%s", ema_vv20_pm(r->S, r->u_val, pm[0], sizeof pm[0]));
+		ema_table_cell(t, "%.2g", r->u_num);
+		ema_table_cell(t, "%s", ema_vv20_pm(r->D, r->u_D, pm[1], sizeof pm[1]));
+		ema_table_cell(t, "%s", r->verdict);
+		ema_table_end_row(t);
+	}
+	ema_table_note(t, "%zu inconsistent, %zu not discriminating, %zu consistent. Rule (in this "
+		       "order): inconsistent if |E| > 2 u_val; not discriminating if |D| <= 2 u_val or "
+		       "|S| <= 2 sqrt(u_num^2 + u_input^2); else consistent. S is the datum's own "
+		       "processing (FFT peaks of the record processing.json states); S_exact, the "
+		       "causes and the other window's verdict are in the V&V 20 table below.",
+		       cnt[0], cnt[1], cnt[2]);
+}
+
 static void doc_vv20(const uq_study *s, ema_doc *d)
 {
-	char b[8][32];
-	ema_doc_h2(d, "V&V 20 validation: E = S - D against u_val");
-	ema_doc_p(d, "S: the model at the nominal parameters (the rig's rows at the rig's speed %.2f rpm, "
-		  "where the model's f_b equals the observed %.1f Hz); D: the published value; "
-		  "u_val = sqrt(u_num^2 + u_input^2 + u_D^2). Verdict: |E| <= 2 u_val is consistent; "
-		  "otherwise a model-form or specification error is indicated, and the value lies outside "
-		  "the model's whole range over the assumed parameters when D is outside every value the "
-		  "propagation evaluated and calibration could not reach it.", s->rig_speed, s->rig_fb);
-	ema_table *t = ema_doc_table(d, 10, "V&V 20 table");
-	const char *hd[10] = { "quantity", "source", "S", "D", "E", "u_num", "u_input", "u_D", "u_val", "verdict" };
-	for (int i = 0; i < 10; i++)
+	char b[10][32];
+	ema_doc_h2(d, "V&V 20 table: E = S - D against u_val");
+	ema_doc_p(d, "S: the model at the nominal parameters, processed as the datum was (the rig's rows "
+		  "at the calibrated rig speed %.2f ± %.2g rpm, where the model's f_b equals the observed "
+		  "%.1f Hz: the speed calibration, not a validation datum); S_exact: the exact harmonics "
+		  "(MODEL_SPEC §10); D: the published value; u_val = sqrt(u_num^2 + u_input^2 + u_D^2); "
+		  "ratio |E|/u_val.", s->rig_speed, s->rig_speed_u, s->rig_fb);
+	ema_table *t = ema_doc_table(d, 12, "V&V 20 table (primary hypothesis)");
+	const char *hd[12] = { "quantity", "source", "S", "S_exact", "D", "u_D", "u_num", "u_input",
+			       "u_val", "ratio", "verdict", "cause" };
+	for (int i = 0; i < 12; i++)
 		ema_table_cell(t, "%s", hd[i]);
 	ema_table_end_row(t);
 	for (size_t i = 0; i < s->nrows; i++) {
@@ -226,19 +299,73 @@ static void doc_vv20(const uq_study *s, ema_doc *d)
 		ema_table_cell(t, "%s", r->quantity);
 		ema_table_cell(t, "%s", r->source);
 		ema_table_cell(t, "%s", g(r->S, b[0]));
-		ema_table_cell(t, "%s", g(r->D, b[1]));
-		ema_table_cell(t, "%s", g(r->E, b[2]));
-		ema_table_cell(t, "%s", g(r->u_num, b[3]));
-		ema_table_cell(t, "%s", g(r->u_input, b[4]));
-		ema_table_cell(t, "%s", g(r->u_D, b[5]));
+		ema_table_cell(t, "%s", g(r->S_exact, b[1]));
+		ema_table_cell(t, "%s", g(r->D, b[2]));
+		ema_table_cell(t, "%s", g(r->u_D, b[3]));
+		ema_table_cell(t, "%s", g(r->u_num, b[4]));
+		ema_table_cell(t, "%s", g(r->u_input, b[5]));
 		ema_table_cell(t, "%s", g(r->u_val, b[6]));
+		ema_table_cell(t, "%s", g(r->ratio, b[7]));
 		ema_table_cell(t, "%s", r->verdict);
+		ema_table_cell(t, "%s", r->cause);
 		ema_table_end_row(t);
 	}
-	ema_table_note(t, "u_num: %s. u_input: the standard deviation over the propagation's %zu points "
-		       "(rig rows: with the rig speed's share). u_D: the printed precision (half a unit of "
-		       "the last digit) and, for the rig, half the spread between the two Table 2 readings.",
-		       s->u_num_source, s->nmc);
+	ema_table_note(t, "u_num: %s; for S the processed records' |S(rtol) - S(rtol/100)| (and for "
+		       "the paper's FC at least the verification report's FFT u_num). u_input: the "
+		       "standard deviation of the exact value over the propagation's %zu points (rig "
+		       "rows: with the speed calibration's share). u_D: the model of "
+		       "experimental_data/data-uncertainty.json, per row below.", s->u_num_source, s->nmc);
+	ema_doc_h3(d, "Processing and data uncertainty per row");
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		ema_doc_li(d, "%s, %s: S by %s; under S_exact %s%s%s. u_D: %s.", r->quantity, r->source,
+			   r->processing, r->verdict_exact, r->verdict_alt ? ", under the other window " : "",
+			   r->verdict_alt ? r->verdict_alt : "", r->u_D_model);
+	}
+	{
+		const char *n = json_string_value(json_object_get(json_object_get(json_object_get(
+			s->dunc, "data"), "rig.table2"), "location_s"));
+		if (n)
+			ema_doc_p(d, "Sensor location: %s", n);
+	}
+}
+
+static void doc_numerics(const uq_study *s, ema_doc *d)
+{
+	const uq_numerics *N = &s->num;
+	char b[4][32];
+	ema_doc_h2(d, "The study's numerical uncertainty");
+	ema_doc_p(d, "Measured at the study's settings (%s, rtol %g, steady-state tolerance %g%s): %zu "
+		  "points (the nominal point, the rig's nominal and points spread over the ranges) "
+		  "rerun at rtol %g and steady-state tolerance %g; the largest difference per quantity "
+		  "is the study's u_num. %s",
+		  s->base.method, N->rtol, N->steady_tol,
+		  N->tightened ? ", tightened from the default because u_num exceeded 0.1 of the "
+				 "points' spread" : "",
+		  N->npoints, N->rtol_fine, N->steady_tol_fine,
+		  N->verif ? "The nominal point against the verification report:" : "No verification "
+		  "report: every row uses the study's own u_num.");
+	if (N->verif)
+		ema_doc_p(d, "largest |S_exact - verified| / combined u_num %s at %s (difference %s, "
+			  "combined u_num %s): %s.", g(N->verif_worst, b[0]), N->verif_worst_q,
+			  g(N->verif_diff, b[1]), g(N->verif_u, b[2]),
+			  N->verif_ok ? "within" : "NOT within (the study fails)");
+	ema_table *t = ema_doc_table(d, 5, "u_num of each compared quantity against its other "
+				     "uncertainties (criterion <= 0.1)");
+	const char *hd[5] = { "quantity", "source", "u_num (study)", "sqrt(u_input^2 + u_D^2)", "ratio" };
+	for (int i = 0; i < 5; i++)
+		ema_table_cell(t, "%s", hd[i]);
+	ema_table_end_row(t);
+	for (size_t i = 0; i < s->nrows; i++) {
+		const vv_row *r = &s->rows[i];
+		double den = hypot(isfinite(r->u_input) ? r->u_input : 0, r->u_D);
+		ema_table_cell(t, "%s", r->quantity);
+		ema_table_cell(t, "%s", r->source);
+		ema_table_cell(t, "%s", g(r->u_num_exact, b[0]));
+		ema_table_cell(t, "%s", g(den, b[1]));
+		ema_table_cell(t, "%s", g(den > 0 ? r->u_num_exact / den : NAN, b[2]));
+		ema_table_end_row(t);
+	}
 }
 
 static void doc_ranges(const uq_study *s, ema_doc *d)
@@ -277,10 +404,12 @@ static void doc_local(const uq_study *s, ema_doc *d)
 	char b[32];
 	ema_doc_h2(d, "Local sensitivities");
 	ema_doc_p(d, "Normalised dQ/dp s/Q (s = |p|, or the half range where p = 0) by central differences "
-		  "at steps h and 2h; h is chosen from u_num (a difference of u_num is a 1e-3 part of the "
-		  "change over h, bounded to 1e-4..5e-2 of the range). The second-order term 1/2 d2Q/dp2 "
-		  "s^2/Q is reported beside it; a parameter whose second-order term exceeds its first-order "
-		  "one on an FC is flagged curvature-dominated: there the global methods carry the verdict.");
+		  "at steps h and 2h; h is chosen from the study's measured u_num (a difference of u_num is "
+		  "a 1e-3 part of the change over h, bounded to 1e-4..5e-2 of the range); uq.json gives "
+		  "each derivative's error estimate (the noise u_num/(sqrt 2 h) and the truncation "
+		  "|d(h) - d(2h)|/3). The second-order term 1/2 d2Q/dp2 s^2/Q is reported beside it; a "
+		  "parameter whose second-order change over half its range exceeds the first-order one on "
+		  "an FC is flagged curvature-dominated: there the global methods carry the verdict.");
 	ema_table *t = ema_doc_table(d, 2 + 2 * (int)NKEY + 1, "Normalised local sensitivities of FC (first order / second order)");
 	ema_table_cell(t, "parameter");
 	ema_table_cell(t, "step h");
@@ -492,7 +621,13 @@ int ema_uq_write(uq_study *s)
 	const ema_uq_opts *o = s->o;
 	char path[4200], fig[4200], date[64], mach[512];
 	int rc;
-	ema_uq_when_where(date, sizeof date, mach, sizeof mach);
+	ema_runinfo prov;
+	{
+		ema_runinfo_get(&prov, o->command);
+		snprintf(date, sizeof date, "%s", prov.date);
+		snprintf(mach, sizeof mach, "%s", prov.machine);
+		snprintf(s->revision, sizeof s->revision, "%s", prov.revision);
+	}
 	if ((rc = ema_mkdir_p(o->out_dir)) ||
 	    (rc = ema_path_join(fig, sizeof fig, o->out_dir, "figures")) || (rc = ema_mkdir_p(fig)))
 		return rc;
@@ -519,16 +654,18 @@ int ema_uq_write(uq_study *s)
 
 	ema_doc *d = ema_doc_new("emaref: uncertainty, sensitivity and V&V 20 validation");
 	char b[32];
-	ema_doc_p(d, "Command: `%s`. Date %s on %s, %d MPI rank%s. %zu model evaluations (each the normal "
+	ema_doc_p(d, "Command: `%s`. Revision %s. Date %s on %s, %d MPI rank%s. %zu model evaluations (each the normal "
 		  "and the faulty case to its detected periodic steady state, %s at rtol %g), %s s of "
 		  "integration per point, %.1f s in all%s.",
-		  o->command ? o->command : "emaref uq", date, mach, ema_exec_size(),
+		  o->command ? o->command : "emaref uq", prov.revision, date, mach, ema_exec_size(),
 		  ema_exec_size() == 1 ? "" : "s", s->evals, s->base.method, s->base.rtol,
 		  g(s->evals ? s->eval_s / s->evals : NAN, b), s->wall_s,
 		  s->failed ? "" : ", none failed");
 	if (s->failed)
 		ema_doc_p(d, "%zu points failed and are left out; the first: %s", s->failed, s->fail_msg[0]);
+	doc_verdict(s, d);
 	doc_vv20(s, d);
+	doc_numerics(s, d);
 	if (s->has_local)
 		ema_doc_figure(d, "figures/tornado.svg", "Normalised local sensitivities of FC y_n and FC theta_m.");
 	doc_ranges(s, d);
