@@ -269,7 +269,7 @@ $(BUILD)/perf-sweep: scripts/bench/perf-sweep.c $(LIB) Makefile
 
 # (into $(BUILD)/report: the committed reports of record are make reports')
 report: $(PROG)
-	$(PROG) report --out $(BUILD)/report
+	$(PROG) report --out $(BUILD)/report --uq reports/uncertainty/uq.json
 
 # the reports of record (reports/README.md); scripts/reports/reports.sh says what
 reports: $(PROG)

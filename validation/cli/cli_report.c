@@ -19,6 +19,8 @@ static int option(void *ctx, int id, const cli_value *v)
 
 	if (id == REP_QUICK)
 		o->quick = 1;
+	else if (id == REP_UQ)
+		o->uq = v->text;
 	else	/* REP_EXPDATA */
 		o->expdata = v->text;
 	return 0;

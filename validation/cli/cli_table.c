@@ -69,13 +69,15 @@ CLI_TEXT(spectrum,
 
 CLI_TEXT(report,
 	"usage: emaref report [--config F] [--set section.key=value]... [--out DIR]\n"
-	"                     [--quick] [--expdata DIR] [--quiet]\n",
+	"                     [--quick] [--expdata DIR] [--uq FILE] [--quiet]\n",
 	"Runs the paper case normal and faulty (simulation.t_end, 10 s by default;\n"
 	"--quick: 2 s, for CI), the errata variants (profiles paper, consistent,\n"
 	"literal) and the rk45/radau5 agreement check, and writes\n"
 	"  DIR/report.html  DIR/report.md  DIR/results.json  DIR/figures/\n"
 	"The paper's numbers are read from experimental_data/ (--expdata, or\n"
-	"$EMAREF_EXPDATA).\n",
+	"$EMAREF_EXPDATA).  Its verdicts are the V&V 20 rows of the uncertainty\n"
+	"report (--uq, default DIR/../uncertainty/uq.json, as `make reports` lays\n"
+	"them out); without one the report says so and decides no verdict.\n",
 	"Exit: 0 success, 1 a computation failed, 2 usage or configuration error.\n")
 
 CLI_TEXT(reference,

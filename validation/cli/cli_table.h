@@ -120,7 +120,9 @@
 #define CLI_OPTS_report(X) \
 	X(REP_QUICK, "quick", FLAG, 0, NULL, "2 s instead of simulation.t_end (for CI)") \
 	X(REP_EXPDATA, "expdata", PATH, 0, "DIR", \
-	  "the paper's numbers (default experimental_data/ or\n$EMAREF_EXPDATA)")
+	  "the paper's numbers (default experimental_data/ or\n$EMAREF_EXPDATA)") \
+	X(REP_UQ, "uq", PATH, 0, "FILE", \
+	  "the uncertainty report whose V&V 20 rows are the verdicts\n(default DIR/../uncertainty/uq.json)")
 
 #define CLI_OPTS_reference(X) \
 	X(REF_CASE, "case", STRING, 0, "normal|faulty", "the case (default normal)") \
