@@ -6,12 +6,22 @@
  *   - Morris on a linear function: mu* = |coefficient| x range, sigma 0;
  *   - QMC mean and variance of a linear function;
  *   - identifiability of a model with two collinear parameters;
- *   - the box-constrained minimiser on a shifted quadratic and at an edge.
+ *   - the box-constrained minimiser on a shifted quadratic and at an edge;
+ *   - centred Sobol estimates of an Ishigami function shifted by 1e3 (the
+ *     uncentred first-order estimator misses by far more than 0.02 there),
+ *     and the sample-size loop that doubles N until the rule is met;
+ *   - Morris levels that reach every value of a 5-value discrete input;
+ *   - the adaptive refinement on a function with known sign changes and a
+ *     known pattern region (every change found to the step);
+ *   - the global calibration (scan, then bounded simplex from its best
+ *     points) on a multi-modal target with a known optimum.
  */
 #include "ema_calib.h"
 #include "ema_error.h"
 #include "ema_gsa.h"
 #include "ema_ident.h"
+#include "ema_ranges.h"
+#include "ema_refine.h"
 #include "ema_test.h"
 
 #include <string.h>
@@ -160,6 +170,234 @@ START_TEST(calib_box)
 }
 END_TEST
 
+
+static double ishigami_shifted(const double *u)
+{
+	return 1e3 + ishigami(u);
+}
+
+/* the analytic Ishigami indices (a = 7, b = 0.1) */
+static void ishigami_indices(double *S1, double *ST)
+{
+	double a = 7, b = 0.1, pi4 = pow(M_PI, 4);
+	double V = a * a / 8 + b * pi4 / 5 + b * b * pi4 * pi4 / 18 + 0.5;
+	double V1 = 0.5 * pow(1 + b * pi4 / 5, 2), V2 = a * a / 8;
+	double V13 = b * b * pi4 * pi4 * (1.0 / 18 - 1.0 / 50);
+	S1[0] = V1 / V;
+	S1[1] = V2 / V;
+	S1[2] = 0;
+	ST[0] = (V1 + V13) / V;
+	ST[1] = V2 / V;
+	ST[2] = V13 / V;
+}
+
+START_TEST(sobol_centred)
+{
+	const size_t k = 3, N = 4096, rows = N * (k + 2);
+	double *X = malloc(rows * k * sizeof *X), *Y = malloc(rows * sizeof *Y), var;
+	double S1[3], ST[3];
+	ema_sobol_index idx[3];
+	ema_sobol_sum sum;
+	ishigami_indices(S1, ST);
+	ck_assert_int_eq(ema_gsa_saltelli_design(k, N, X), 0);
+	for (size_t r = 0; r < rows; r++)
+		Y[r] = ishigami_shifted(X + r * k);
+	ck_assert_int_eq(ema_gsa_sobol_sum(k, N, 1, Y, 200, 1, idx, &var, &sum), 0);
+	for (int i = 0; i < 3; i++) {
+		ck_assert_msg(fabs(idx[i].S1 - S1[i]) < 0.02, "S1[%d] = %.17g, analytic %.17g",
+			      i, idx[i].S1, S1[i]);
+		ck_assert_abs(idx[i].ST, ST[i], 0.02);
+	}
+	ck_assert_abs(sum.S1, S1[0] + S1[1], 0.03);
+	ck_assert(sum.lo <= sum.S1 && sum.S1 <= sum.hi && sum.hi - sum.lo < 0.2);
+	free(X);
+	free(Y);
+}
+END_TEST
+
+START_TEST(sobol_resolve_loop)
+{
+	/* N doubles from 64 until every ST >= 0.1 is within +-0.05 and the
+	 * first-order sum's interval meets [0, 1] within +-0.1 */
+	const size_t k = 3;
+	ema_sobol_rule rule = { 0 };
+	char why[200] = "";
+	size_t N;
+	int resolved = 0, was_unresolved = 0;
+	for (N = 64; N <= 8192 && !resolved; N *= 2) {
+		size_t rows = N * (k + 2);
+		double *X = malloc(rows * k * sizeof *X), *Y = malloc(rows * sizeof *Y), var;
+		ema_sobol_index idx[3];
+		ema_sobol_sum sum;
+		ck_assert_int_eq(ema_gsa_saltelli_design(k, N, X), 0);
+		for (size_t r = 0; r < rows; r++)
+			Y[r] = ishigami_shifted(X + r * k);
+		ck_assert_int_eq(ema_gsa_sobol_sum(k, N, 1, Y, 200, 3, idx, &var, &sum), 0);
+		resolved = ema_gsa_sobol_resolved(idx, &sum, k, &rule, why, sizeof why);
+		if (!resolved)
+			was_unresolved = 1;
+		else
+			for (size_t i = 0; i < k; i++)
+				if (idx[i].ST >= 0.1)
+					ck_assert((idx[i].ST_hi - idx[i].ST_lo) / 2 <= 0.05);
+		free(X);
+		free(Y);
+	}
+	ck_assert_msg(resolved, "not resolved by N = 8192: %s", why);
+	ck_assert_msg(was_unresolved, "resolved already at N = 64: the rule tests nothing");
+}
+END_TEST
+
+START_TEST(morris_discrete_levels)
+{
+	/* spall.crossing's 0..4: 4 levels miss the nominal 2, the chosen
+	 * number reaches every value in the design */
+	ema_range cr = { .dist = EMA_DIST_DISCRETE, .nvalues = 5,
+			 .values = { 0, 1, 2, 3, 4 } };
+	size_t nv[3] = { 0, 5, 0 };
+	int p = ema_gsa_morris_levels(3, nv, 4, 16);
+	ck_assert_int_eq(p, 6);
+	int seen4[5] = { 0 };
+	for (int j = 0; j < 4; j++)
+		seen4[(int)ema_range_value(&cr, (double)j / 3)] = 1;
+	ck_assert(!seen4[2]);
+	const size_t k = 3, r = 30, rows = r * (k + 1);
+	double *X = malloc(rows * k * sizeof *X);
+	int *step = malloc(r * k * sizeof *step), *sign = malloc(r * k * sizeof *sign);
+	ck_assert_int_eq(ema_gsa_morris_design(k, r, p, 5, X, step, sign), 0);
+	int seen[5] = { 0 };
+	for (size_t q = 0; q < rows; q++) {
+		double v = ema_range_value(&cr, X[q * k + 1]);
+		ck_assert(v >= 0 && v <= 4 && v == floor(v));
+		seen[(int)v] = 1;
+	}
+	for (int v = 0; v < 5; v++)
+		ck_assert_msg(seen[v], "crossing %d never sampled at %d levels", v, p);
+	/* no even count in range reaches 3 values at p <= 2 */
+	size_t three = 3;
+	ck_assert_int_eq(ema_gsa_morris_levels(1, &three, 2, 2), EMA_ECONFIG);
+	free(X);
+	free(step);
+	free(sign);
+}
+END_TEST
+
+/* features of g(x) = sin(3x) + 0.3 sin(7x) per slice (slice 1 shifted):
+ * its sign, and the pattern 0.2 < g < 0.6 */
+static double refine_g(size_t slice, double x)
+{
+	x += 0.37 * (double)slice;
+	return sin(3 * x) + 0.3 * sin(7 * x);
+}
+
+static int refine_eval(void *ctx, const size_t *slice, const double *x, size_t n, int *feat)
+{
+	size_t *calls = ctx;
+	(*calls) += n;
+	for (size_t i = 0; i < n; i++) {
+		double g = refine_g(slice[i], x[i]);
+		feat[2 * i] = g > 0 ? 1 : -1;
+		feat[2 * i + 1] = g > 0.2 && g < 0.6;
+	}
+	return 0;
+}
+
+START_TEST(refine_sign_changes)
+{
+	const double step = 0.25 * M_PI / 180;	/* 0.25 degrees */
+	enum { NB = 41 };
+	double x0[2 * NB];
+	size_t off[3] = { 0, NB, 2 * NB }, calls = 0;
+	for (int s = 0; s < 2; s++)
+		for (int i = 0; i < NB; i++)
+			x0[s * NB + i] = 4.0 * i / (NB - 1);	/* base step 0.1 */
+	ema_refine R;
+	ck_assert_int_eq(ema_refine_run(2, off, x0, 2, step, 40, refine_eval, &calls, &R), 0);
+	ck_assert(R.complete);
+	ck_assert_uint_eq(R.base_points, 2 * NB);
+	ck_assert_uint_eq(calls, 2 * NB + R.added);
+	ck_assert(R.finest <= step && R.finest > step / 2);
+	/* every crossing of g through 0, 0.2 and 0.6 on a fine reference grid
+	 * (of neighbours a base step apart, none hides two) is bracketed */
+	size_t found = 0;
+	for (size_t s = 0; s < 2; s++) {
+		const double lv[3] = { 0, 0.2, 0.6 };
+		for (int l = 0; l < 3; l++) {
+			double xa = 0, ga = refine_g(s, 0) - lv[l];
+			for (int i = 1; i <= 400000; i++) {
+				double xb = 4.0 * i / 400000, gb = refine_g(s, xb) - lv[l];
+				if ((ga > 0) != (gb > 0)) {
+					int hit = 0;
+					size_t feat = l == 0 ? 0 : 1;
+					for (size_t c = 0; c < R.nch; c++)
+						if (R.ch[c].slice == s && R.ch[c].feature == feat &&
+						    R.ch[c].lo <= xb && R.ch[c].hi >= xa)
+							hit = 1;
+					ck_assert_msg(hit, "slice %zu: crossing of %g at %.17g not found",
+						      s, lv[l], xb);
+					found++;
+				}
+				xa = xb;
+				ga = gb;
+			}
+		}
+	}
+	ck_assert_uint_eq(found, R.nch);
+	for (size_t c = 0; c < R.nch; c++) {
+		ck_assert(R.ch[c].resolved && R.ch[c].hi - R.ch[c].lo <= step);
+		ck_assert_int_ne(R.ch[c].from, R.ch[c].to);
+	}
+	/* an unsorted base grid is a configuration error */
+	x0[3] = x0[2];
+	ck_assert_int_eq(ema_refine_run(2, off, x0, 2, step, 40, refine_eval, &calls, &R),
+			 EMA_ECONFIG);
+	ema_refine_free(&R);
+}
+END_TEST
+
+/* Rastrigin-type in the unit box, global minimum 0 at u = (0.62, 0.27),
+ * local minima about every 0.1 */
+static double rastrigin(void *ctx, const double *u)
+{
+	size_t *evals = ctx;
+	(*evals)++;
+	const double t[2] = { 0.62, 0.27 };
+	double f = 0;
+	for (int i = 0; i < 2; i++) {
+		double x = 4 * (u[i] - t[i]) * M_PI / M_PI;
+		f += x * x - 3 * cos(2 * M_PI * 2.5 * x) + 3;
+	}
+	return f;
+}
+
+START_TEST(calib_global_multimodal)
+{
+	/* the scan: an 11 x 11 grid; the 4 best points start the simplex */
+	enum { G = 11 };
+	double grid[G * G * 2];
+	for (int i = 0; i < G; i++)
+		for (int j = 0; j < G; j++) {
+			grid[2 * (i * G + j)] = i / (G - 1.0);
+			grid[2 * (i * G + j) + 1] = j / (G - 1.0);
+		}
+	size_t evals = 0;
+	ema_calib_opts o = { .refine = 4, .max_iter = 500, .size_tol = 1e-7, .step = 0.05 };
+	ema_calib_result res;
+	double u[2];
+	ck_assert_int_eq(ema_calib_minimise_from(2, rastrigin, &evals, &o, grid, G * G, u, &res), 0);
+	ck_assert_msg(fabs(u[0] - 0.62) < 1e-6 && fabs(u[1] - 0.27) < 1e-6,
+		      "found (%.17g, %.17g), f %.17g", u[0], u[1], res.f);
+	ck_assert_msg(res.converged && res.size < 1e-7 && res.refined == 4, "conv %d size %g refined %zu iters %zu", res.converged, res.size, res.refined, res.iters);
+	ck_assert(res.n_agree >= 1 && res.n_agree <= res.refined);
+	ck_assert_uint_eq(res.evals, evals);
+	/* a plain local simplex from the box centre ends in a local minimum */
+	double centre[2] = { 0.5, 0.5 }, ul[2];
+	o.refine = 1;
+	ck_assert_int_eq(ema_calib_minimise_from(2, rastrigin, &evals, &o, centre, 1, ul, &res), 0);
+	ck_assert(res.f > 0.5);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("gsa");
@@ -168,6 +406,11 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "qmc_linear", 1, 30), qmc_linear);
 	tcase_add_test(ema_tcase(s, "ident_collinear", 1, 30), ident_collinear);
 	tcase_add_test(ema_tcase(s, "calib_box", 1, 30), calib_box);
+	tcase_add_test(ema_tcase(s, "sobol_centred", 0, 60), sobol_centred);
+	tcase_add_test(ema_tcase(s, "sobol_resolve_loop", 0, 60), sobol_resolve_loop);
+	tcase_add_test(ema_tcase(s, "morris_discrete_levels", 1, 30), morris_discrete_levels);
+	tcase_add_test(ema_tcase(s, "refine_sign_changes", 1, 30), refine_sign_changes);
+	tcase_add_test(ema_tcase(s, "calib_global_multimodal", 1, 30), calib_global_multimodal);
 	return s;
 }
 

@@ -20,6 +20,8 @@ typedef struct ema_calib_opts {
 	size_t max_iter;	/* simplex iterations per refinement */
 	double size_tol;	/* stop when the simplex size is below (in z) */
 	double step;		/* initial simplex step in z (e.g. 0.3) */
+	double f_tol;		/* relative objective agreement of two refinements
+				 * counted as the same minimum (0: 1e-6) */
 } ema_calib_opts;
 
 typedef struct ema_calib_result {
@@ -27,6 +29,10 @@ typedef struct ema_calib_result {
 	size_t evals;		/* objective evaluations */
 	size_t iters;		/* simplex iterations, all refinements */
 	int converged;		/* the best refinement met size_tol */
+	double size;		/* the best refinement's final simplex size (z) */
+	size_t refined;		/* refinements run */
+	size_t n_converged;	/* of them, those that met size_tol */
+	size_t n_agree;		/* those that ended at the best minimum (f_tol) */
 } ema_calib_result;
 
 /* k inputs; u_best gets the best point.  Errors: EMA_ECONFIG (sizes),
@@ -34,5 +40,15 @@ typedef struct ema_calib_result {
 int ema_calib_minimise(size_t k, ema_calib_fn f, void *ctx,
 		       const ema_calib_opts *o, double *u_best,
 		       ema_calib_result *res);
+
+/* The global calibration: the objective at the given start points (rows of
+ * k, e.g. a scan's best points), then Nelder-Mead from the o->refine best
+ * of them (0: every one).  The convergence criterion is the simplex size
+ * (gsl_multimin_test_size, mean vertex distance from the centroid in z)
+ * below size_tol; res says whether the best refinement met it and how many
+ * refinements ended at the same minimum.  Errors as ema_calib_minimise. */
+int ema_calib_minimise_from(size_t k, ema_calib_fn f, void *ctx,
+			    const ema_calib_opts *o, const double *starts,
+			    size_t nstarts, double *u_best, ema_calib_result *res);
 
 #endif

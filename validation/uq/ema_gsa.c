@@ -9,6 +9,7 @@
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -68,13 +69,23 @@ static void sobol_estimate(size_t k, size_t N, size_t m, const double *Y,
 		sum2 += a * a + b * b;
 	}
 	double mean = sum / (2.0 * nr);
-	double V = sum2 / (2.0 * nr) - mean * mean;
+	/* the variance and the first-order products of the centred outputs
+	 * f - mean: the estimator's value is unchanged by the shift in
+	 * expectation, its variance is not (a mean large against the spread
+	 * inflates it by about (mean/sd)^2) */
+	double V = 0;
+	for (size_t n = 0; n < nr; n++) {
+		double a = Y[rows[n] * m + j] - mean, b = Y[(N + rows[n]) * m + j] - mean;
+		V += a * a + b * b;
+	}
+	V /= 2.0 * nr;
+	(void)sum2;
 	*var = V;
 	for (size_t i = 0; i < k; i++) {
 		double v1 = 0, vt = 0;
 		for (size_t n = 0; n < nr; n++) {
-			double a = Y[rows[n] * m + j], b = Y[(N + rows[n]) * m + j];
-			double e = Y[((2 + i) * N + rows[n]) * m + j];
+			double a = Y[rows[n] * m + j] - mean, b = Y[(N + rows[n]) * m + j] - mean;
+			double e = Y[((2 + i) * N + rows[n]) * m + j] - mean;
 			v1 += b * (e - a);
 			vt += (a - e) * (a - e);
 		}
@@ -93,6 +104,21 @@ static double percentile(double *v, size_t n, double f)
 int ema_gsa_sobol(size_t k, size_t N, size_t m, const double *Y,
 		  size_t nboot, unsigned long seed, ema_sobol_index *idx,
 		  double *var)
+{
+	return ema_gsa_sobol_sum(k, N, m, Y, nboot, seed, idx, var, NULL);
+}
+
+static double sum_of(const double *v, size_t k)
+{
+	double t = 0;
+	for (size_t i = 0; i < k; i++)
+		t += v[i];
+	return t;
+}
+
+int ema_gsa_sobol_sum(size_t k, size_t N, size_t m, const double *Y,
+		      size_t nboot, unsigned long seed, ema_sobol_index *idx,
+		      double *var, ema_sobol_sum *sum)
 {
 	if (k < 1 || N < 2 || m < 1)
 		return EMA_ERROR(EMA_ECONFIG, "Sobol indices of %zu outputs, %zu inputs, N = %zu", m, k, N);
@@ -125,6 +151,22 @@ int ema_gsa_sobol(size_t k, size_t N, size_t m, const double *Y,
 			for (size_t n = 0; n < nv; n++)
 				rows[n] = valid[gsl_rng_uniform_int(rng, nv)];
 			sobol_estimate(k, N, m, Y, j, rows, nv, b1 + b * k, bt + b * k, &v);
+		}
+		if (sum) {
+			ema_sobol_sum *x = &sum[j];
+			x->S1 = sum_of(S1, k);
+			x->lo = x->hi = NAN;
+			x->n = nv;
+			size_t nb = 0;
+			for (size_t b = 0; b < nboot && nv > 1; b++) {
+				double t = sum_of(b1 + b * k, k);
+				if (isfinite(t))
+					col[nb++] = t;
+			}
+			if (nb > 1) {
+				x->lo = percentile(col, nb, 0.025);
+				x->hi = percentile(col, nb, 0.975);
+			}
 		}
 		for (size_t i = 0; i < k; i++) {
 			ema_sobol_index *x = &idx[j * k + i];
@@ -166,11 +208,10 @@ out:
 int ema_gsa_morris_design(size_t k, size_t r, int levels, unsigned long seed,
 			  double *X, int *step, int *sign)
 {
-	if (k < 1 || r < 2 || levels < 2 || levels % 2)
+	if (k < 1 || k > 20 || r < 2 || levels < 2 || levels % 2)
 		return EMA_ERROR(EMA_ECONFIG,
-				 "Morris screening needs k >= 1, r >= 2 and an even number of levels "
+				 "Morris screening needs 1..20 inputs, r >= 2 and an even number of levels "
 				 "(k = %zu, r = %zu, levels = %d)", k, r, levels);
-	double delta = levels / (2.0 * (levels - 1));
 	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
 	if (!rng)
 		return EMA_ERROR(EMA_ENOMEM, "Morris design");
@@ -189,19 +230,25 @@ int ema_gsa_morris_design(size_t k, size_t r, int levels, unsigned long seed,
 		}
 		/* base point on the grid with room for one step up; a
 		 * downward step starts one step higher */
+		/* levels are held as integers and mapped by j / (p - 1), so
+		 * that each row lies exactly on a level (ema_gsa_morris_levels
+		 * relies on it) */
+		int lv[20 + 1];
 		for (size_t i = 0; i < k; i++) {
-			unsigned long lv = gsl_rng_uniform_int(rng, (unsigned long)levels / 2);
+			lv[i] = (int)gsl_rng_uniform_int(rng, (unsigned long)levels / 2);
 			int up = gsl_rng_uniform_int(rng, 2) == 1;
 			sg[i] = up ? 1 : -1;
-			x[i] = (double)lv / (levels - 1);
 		}
 		for (size_t s = 0; s < k; s++)
 			if (sg[s] < 0)
-				x[st[s]] += delta;
+				lv[st[s]] += levels / 2;
+		for (size_t i = 0; i < k; i++)
+			x[i] = (double)lv[i] / (levels - 1);
 		for (size_t s = 0; s < k; s++) {
 			double *nx = x + (s + 1) * k;
 			memcpy(nx, x + s * k, k * sizeof *nx);
-			nx[st[s]] += sg[s] * delta;
+			lv[st[s]] += sg[s] * levels / 2;
+			nx[st[s]] = (double)lv[st[s]] / (levels - 1);
 		}
 	}
 	gsl_rng_free(rng);
@@ -270,4 +317,72 @@ int ema_gsa_moments(const double *Y, size_t n, size_t m, size_t j,
 	out->max = v[c - 1];
 	free(v);
 	return 0;
+}
+
+/* the value index of level j of p for an input of n discrete values, by
+ * the mapping of the ranges (values[min(floor(u n), n - 1)]) */
+static size_t level_value(int j, int p, size_t n)
+{
+	double u = (double)j / (p - 1);
+	double f = floor(u * (double)n);
+	return f >= (double)n ? n - 1 : (size_t)f;
+}
+
+int ema_gsa_morris_levels(size_t k, const size_t *nvalues, int pmin, int pmax)
+{
+	if (pmin < 2)
+		pmin = 2;
+	for (int p = pmin + (pmin % 2); p <= pmax; p += 2) {
+		int ok = 1;
+		for (size_t i = 0; i < k && ok; i++) {
+			size_t n = nvalues[i];
+			if (n < 2)
+				continue;
+			if (n > 64)
+				return EMA_ERROR(EMA_ECONFIG, "Morris input %zu has %zu discrete values (<= 64)",
+						 i, n);
+			unsigned long long seen = 0;
+			for (int j = 0; j < p; j++)
+				seen |= 1ULL << level_value(j, p, n);
+			ok = seen == (n == 64 ? ~0ULL : (1ULL << n) - 1);
+		}
+		if (ok)
+			return p;
+	}
+	return EMA_ERROR(EMA_ECONFIG, "no even number of Morris levels in [%d, %d] reaches every "
+			 "discrete value of the inputs", pmin, pmax);
+}
+
+int ema_gsa_sobol_resolved(const ema_sobol_index *idx, const ema_sobol_sum *sum,
+			   size_t k, const ema_sobol_rule *rule, char *why, size_t nwhy)
+{
+	double st_min = rule->st_min > 0 ? rule->st_min : 0.1;
+	double st_hw = rule->st_halfwidth > 0 ? rule->st_halfwidth : 0.05;
+	double s1_hw = rule->sum_halfwidth > 0 ? rule->sum_halfwidth : 0.1;
+	if (!(isfinite(sum->lo) && isfinite(sum->hi))) {
+		snprintf(why, nwhy, "no bootstrap interval of the first-order sum");
+		return 0;
+	}
+	if (sum->hi < 0 || sum->lo > 1) {
+		snprintf(why, nwhy, "the first-order sum's 95 %% interval [%.3g, %.3g] misses [0, 1]",
+			 sum->lo, sum->hi);
+		return 0;
+	}
+	if ((sum->hi - sum->lo) / 2 > s1_hw) {
+		snprintf(why, nwhy, "the first-order sum's 95 %% interval [%.3g, %.3g] is wider than "
+			 "+-%g", sum->lo, sum->hi, s1_hw);
+		return 0;
+	}
+	for (size_t i = 0; i < k; i++) {
+		const ema_sobol_index *x = &idx[i];
+		if (!(x->ST >= st_min))
+			continue;
+		if (!(isfinite(x->ST_lo) && isfinite(x->ST_hi)) || (x->ST_hi - x->ST_lo) / 2 > st_hw) {
+			snprintf(why, nwhy, "input %zu: total index %.3g, 95 %% interval [%.3g, %.3g] "
+				 "wider than +-%g", i, x->ST, x->ST_lo, x->ST_hi, st_hw);
+			return 0;
+		}
+	}
+	snprintf(why, nwhy, "resolved");
+	return 1;
 }

@@ -14,14 +14,19 @@
  *   A with column i taken from B.  The design's rows are A, B, E_1..E_k
  *   (N (k + 2) rows, the layout of OpenTURNS' SobolIndicesExperiment, so
  *   the same rows can be fed to both).  First order by Saltelli 2010,
- *   V_i = 1/N sum f(B)(f(E_i) - f(A)); total by Jansen 1999,
+ *   V_i = 1/N sum f(B)(f(E_i) - f(A)) on outputs centred by the mean of
+ *   A and B (the estimator's variance grows with the mean otherwise);
+ *   total by Jansen 1999,
  *   VT_i = 1/(2N) sum (f(A) - f(E_i))^2; both over the variance V of the
  *   2N outputs of A and B.  95 % intervals: percentile bootstrap over the
  *   N row indices (the same resampled rows for A, B and every E_i).
  * - Morris screening (Morris 1991; mu* of Campolongo et al. 2007): r
  *   random one-at-a-time trajectories on a p-level grid with step
  *   Delta = p / (2 (p - 1)); elementary effects in unit-cube coordinates,
- *   so mu* of a linear function is |coefficient| x range.
+ *   so mu* of a linear function is |coefficient| x range.  The number of
+ *   levels is chosen so that every value of a discrete input is visited
+ *   (ema_gsa_morris_levels: with 5 values, 6 levels reach all of them,
+ *   while 4 levels reach values 0, 1, 3, 4 and never the middle one).
  * - Quasi-Monte-Carlo propagation: the first n points of a Sobol sequence
  *   of dimension k (origin skipped); mean, standard deviation, quantiles.
  * Errors: EMA_ECONFIG for sizes out of range (gsl_qrng_sobol supports up to
@@ -48,11 +53,44 @@ int ema_gsa_sobol(size_t k, size_t N, size_t m, const double *Y,
 		  size_t nboot, unsigned long seed, ema_sobol_index *idx,
 		  double *var);
 
+/* The first-order sum of one output and its 95 % bootstrap interval. */
+typedef struct ema_sobol_sum {
+	double S1, lo, hi;
+	size_t n;		/* base rows used */
+} ema_sobol_sum;
+
+/* ema_gsa_sobol with the first-order sums of the m outputs (sum[j], or
+ * NULL: none). */
+int ema_gsa_sobol_sum(size_t k, size_t N, size_t m, const double *Y,
+		      size_t nboot, unsigned long seed, ema_sobol_index *idx,
+		      double *var, ema_sobol_sum *sum);
+
+/* The rule by which one output's indices are resolved (0 fields: the
+ * defaults): every total index >= st_min has a 95 % interval no wider than
+ * +-st_halfwidth, and the first-order sum's interval meets [0, 1] with a
+ * half-width <= sum_halfwidth. */
+typedef struct ema_sobol_rule {
+	double st_min;		/* 0.1 */
+	double st_halfwidth;	/* 0.05 */
+	double sum_halfwidth;	/* 0.1 */
+} ema_sobol_rule;
+
+/* 1 when idx[0..k) and sum of one output meet the rule, else 0 with the
+ * first reason in why. */
+int ema_gsa_sobol_resolved(const ema_sobol_index *idx, const ema_sobol_sum *sum,
+			   size_t k, const ema_sobol_rule *rule, char *why, size_t nwhy);
+
 /* Morris design: r trajectories of k + 1 rows (X: r (k + 1) rows of k);
  * step[t * k + s] is the input changed between rows s and s + 1 of
  * trajectory t, and sign[t * k + s] its direction (+1, -1). */
 int ema_gsa_morris_design(size_t k, size_t r, int levels, unsigned long seed,
 			  double *X, int *step, int *sign);
+
+/* The smallest even number of levels in [pmin, pmax] at which every value
+ * of every discrete input (nvalues[i] values; 0 or 1 for a continuous
+ * input) is the image of some level j / (p - 1) under the ranges' mapping
+ * values[min(floor(u n), n - 1)]; EMA_ECONFIG when none is. */
+int ema_gsa_morris_levels(size_t k, const size_t *nvalues, int pmin, int pmax);
 
 typedef struct ema_morris_index {
 	double mu, mu_star, sigma;	/* of the elementary effects */

@@ -343,11 +343,24 @@ static int run_morris(uq_study *s)
 		rc = EMA_ERROR(EMA_ENOMEM, "Morris design of %zu points", n);
 		goto out;
 	}
-	if ((rc = ema_gsa_morris_design(k, r, 4, s->o->seed, U, step, sign)))
+	/* at least 4 levels, and as many as every discrete value needs (5
+	 * crossings: 6 levels, so that the nominal middle one is sampled) */
+	size_t nv[EMA_RANGES_MAX];
+	for (size_t i = 0; i < k; i++) {
+		const ema_range *ri = &s->R.r[s->idx[i]];
+		nv[i] = ri->dist == EMA_DIST_DISCRETE ? ri->nvalues : 0;
+	}
+	int levels = ema_gsa_morris_levels(k, nv, 4, 64);
+	if (levels < 0) {
+		rc = levels;
 		goto out;
-	ema_uq_say(s, "Morris: %zu trajectories, %zu points", r, n);
+	}
+	s->morris_levels = levels;
+	if ((rc = ema_gsa_morris_design(k, r, levels, s->o->seed, U, step, sign)))
+		goto out;
+	ema_uq_say(s, "Morris: %zu trajectories, %d levels, %zu points", r, levels, n);
 	eval_design(s, "Morris", U, n, Q);
-	rc = ema_gsa_morris(k, r, 4, UQ_NQ, Q, step, sign, s->mor);
+	rc = ema_gsa_morris(k, r, levels, UQ_NQ, Q, step, sign, s->mor);
 out:
 	free(U);
 	free(Q);

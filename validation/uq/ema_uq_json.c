@@ -90,7 +90,7 @@ static json_t *local_json(const uq_study *s)
 static json_t *morris_json(const uq_study *s)
 {
 	json_t *o = json_pack("{s:I,s:i,s:I}", "trajectories", (json_int_t)s->morris_r,
-			      "levels", 4, "points", (json_int_t)(s->morris_r * (s->k + 1)));
+			      "levels", s->morris_levels, "points", (json_int_t)(s->morris_r * (s->k + 1)));
 	json_t *a = json_array();
 	for (size_t i = 0; i < s->k; i++) {
 		json_t *p = json_pack("{s:s}", "parameter", ema_uq_pkey(s, s->idx[i]));

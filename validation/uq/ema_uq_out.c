@@ -320,8 +320,8 @@ static void doc_global(const uq_study *s, ema_doc *d)
 	char b[6][32];
 	if (s->mor) {
 		ema_doc_h2(d, "Morris screening");
-		ema_doc_p(d, "%zu trajectories on a 4-level grid (%zu points); mu* and sigma of the elementary "
-			  "effects, per unit of the parameter's range.", s->morris_r, s->morris_r * (s->k + 1));
+		ema_doc_p(d, "%zu trajectories on a %d-level grid (%zu points; every discrete value is a level); mu* and sigma of the elementary "
+			  "effects, per unit of the parameter's range.", s->morris_r, s->morris_levels, s->morris_r * (s->k + 1));
 		ema_table *t = ema_doc_table(d, 1 + 2 * (int)NKEY, "Morris mu* and sigma of FC");
 		ema_table_cell(t, "parameter");
 		for (size_t c = 0; c < NKEY; c++) {

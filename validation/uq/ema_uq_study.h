@@ -77,6 +77,7 @@ typedef struct uq_study {
 	int has_local;
 	ema_morris_index *mor;		/* [q * k + i] */
 	size_t morris_r;
+	int morris_levels;		/* every discrete value reached */
 	ema_sobol_index *sob;		/* [q * k + i] */
 	double *sob_var;
 	size_t N;
