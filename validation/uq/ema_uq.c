@@ -146,7 +146,7 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		s->eval_s = bk.eval_s;
 		s->rhs = bk.rhs;
 	}
-	for (size_t r = 0; r < n; r++)
+	for (size_t r = 0; r < n; r++) {
 		for (size_t i = 0; i < UQ_NQ; i++) {
 			double v = Q[r * UQ_NQ + i];
 			if (isfinite(v)) {
@@ -154,6 +154,8 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 				s->qmax[i] = fmax(s->qmax[i], v);
 			}
 		}
+		ema_uq_identity_add(s, Q + r * UQ_NQ);
+	}
 	return 0;
 }
 
@@ -472,7 +474,8 @@ int ema_uq_methods(const char *text, unsigned *flags)
 {
 	static const struct { const char *n; unsigned f; } m[] = {
 		{ "local", EMA_UQ_LOCAL }, { "morris", EMA_UQ_MORRIS }, { "sobol", EMA_UQ_SOBOL },
-		{ "mc", EMA_UQ_MC }, { "calibrate", EMA_UQ_CALIBRATE }, { "all", EMA_UQ_ALL },
+		{ "mc", EMA_UQ_MC }, { "calibrate", EMA_UQ_CALIBRATE }, { "scan", EMA_UQ_SCAN },
+		{ "all", EMA_UQ_ALL },
 	};
 	char buf[256], *save = NULL;
 	if (strlen(text) >= sizeof buf)
@@ -486,7 +489,7 @@ int ema_uq_methods(const char *text, unsigned *flags)
 				break;
 		if (i == sizeof m / sizeof m[0])
 			return EMA_ERROR(EMA_ECONFIG, "--method %s: unknown method '%s' (allowed: local, "
-					 "morris, sobol, mc, calibrate, all, comma-separated)", text, t);
+					 "morris, sobol, mc, calibrate, scan, all, comma-separated)", text, t);
 		*flags |= m[i].f;
 	}
 	if (!*flags)
@@ -505,6 +508,7 @@ static void study_free(uq_study *s)
 	free(s->mor);
 	ema_ident_free(&s->id);
 	ema_expdata_free(s->ed);
+	uq_scan_free(&s->scan);
 }
 
 int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
@@ -584,6 +588,8 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 		s->has_local = 1;
 		run_ident(s);
 	}
+	if ((o->methods & EMA_UQ_SCAN) && (rc = ema_uq_scan(s, &s->scan)))
+		goto out;
 	if ((o->methods & EMA_UQ_MORRIS) && (rc = run_morris(s)))
 		goto out;
 	if ((o->methods & EMA_UQ_SOBOL) && (rc = run_sobol(s)))

@@ -16,6 +16,9 @@
  *            a parameter whose second-order term exceeds its first-order
  *            one is flagged "curvature-dominated" (e.g. the spall angle,
  *            around which FC is even);
+ *   scan     the spall's position s_f over its whole valid range x the
+ *            return tube's angle, adaptively refined at every change of
+ *            an FC sign or of the paper's pattern (ema_scan.h);
  *   morris   r trajectories, mu* and sigma;
  *   sobol    first and total indices with bootstrap intervals;
  *   mc       QMC propagation (the Sobol base rows A and B when sobol ran,
@@ -56,7 +59,8 @@ enum {
 	EMA_UQ_SOBOL = 1 << 2,
 	EMA_UQ_MC = 1 << 3,
 	EMA_UQ_CALIBRATE = 1 << 4,
-	EMA_UQ_ALL = 0x1f
+	EMA_UQ_SCAN = 1 << 5,
+	EMA_UQ_ALL = 0x3f
 };
 
 typedef struct ema_uq_opts {
@@ -71,6 +75,10 @@ typedef struct ema_uq_opts {
 	size_t calib_starts;
 	unsigned long seed;
 	int quick;
+	double scan_step;		/* the scan's base step in s_f, rad (0: 1 deg;
+					 * quick 8 deg) */
+	double scan_refine;		/* its refinement step (0: 0.25 deg; quick 2) */
+	size_t scan_slices;		/* theta_pr slices (0: 5; quick 2) */
 	const char *command;		/* recorded in the outputs */
 	int quiet;
 } ema_uq_opts;

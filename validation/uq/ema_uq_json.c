@@ -2,6 +2,7 @@
  * README "Uncertainty and validation") and sobol-design.csv, and the
  * date and machine both reports record.  Writers only. */
 #include "ema_uq_study.h"
+#include "ema_uq_out_scan.h"
 
 #include "ema_error.h"
 #include "ema_io.h"
@@ -293,6 +294,9 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 		json_object_set_new(j, "propagation", mc_json(s));
 	if (s->has_ident)
 		json_object_set_new(j, "identifiability", ident_json(s));
+	if (s->scan.done)
+		json_object_set_new(j, "spall_scan", ema_uq_scan_json(s));
+	json_object_set_new(j, "identities", ema_uq_identities_json(s));
 	json_object_set_new(j, "calibration", calib_json(s));
 	json_object_set_new(j, "vv20", vv20_json(s));
 	int rc = ema_json_write(j, path);

@@ -7,6 +7,7 @@
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_plot.h"
+#include "ema_uq_out_scan.h"
 #include "ema_results.h"
 #include "ema_sweep_exec.h"
 
@@ -514,6 +515,8 @@ int ema_uq_write(uq_study *s)
 		frc = fig_dist(s, fig);
 	if (!frc)
 		frc = fig_calib(s, fig);
+	if (s->scan.done && !frc)
+		frc = ema_uq_scan_figures(s, fig);
 	if (frc)
 		return frc;
 
@@ -531,6 +534,9 @@ int ema_uq_write(uq_study *s)
 	doc_vv20(s, d);
 	if (s->has_local)
 		ema_doc_figure(d, "figures/tornado.svg", "Normalised local sensitivities of FC y_n and FC theta_m.");
+	if (s->scan.done)
+		ema_uq_scan_doc(s, d);
+	ema_uq_identities_doc(s, d);
 	doc_ranges(s, d);
 	if (s->has_local)
 		doc_local(s, d);

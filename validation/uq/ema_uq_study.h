@@ -8,6 +8,7 @@
 #include "ema_gsa.h"
 #include "ema_ident.h"
 #include "ema_ranges.h"
+#include "ema_scan.h"
 #include "ema_uq.h"
 #include "ema_uq_model.h"
 
@@ -97,6 +98,12 @@ typedef struct uq_study {
 	double wall_s, eval_s;
 	unsigned long rhs;
 	ema_sweep_settings set;	/* every point: both cases to their steady state */
+	/* the structural identities over every evaluated point (ema_scan.c):
+	 * the largest |FC y_s - FC y_n| and spread of FC z_s, z_n, theta_s,
+	 * theta_m, absolute and relative to the value */
+	double ident_y, ident_y_rel, ident_z, ident_z_rel;
+	size_t ident_n;
+	uq_scan scan;
 } uq_study;
 
 /* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
@@ -118,6 +125,11 @@ void ema_uq_vv20(uq_study *s);
 double ema_uq_row_value(const vv_row *r, const double *q);
 
 int ema_uq_write(uq_study *s);
+
+/* ema_scan.c: the global scan of the spall's position (ema_scan.h); the
+ * identities of one quantity vector added to the study's maxima */
+int ema_uq_scan(uq_study *s, uq_scan *sc);
+void ema_uq_identity_add(uq_study *s, const double *q);
 
 /* ema_uq_json.c: a range's key; the date and machine; uq.json; the Sobol
  * rows as CSV */
