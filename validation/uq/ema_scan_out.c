@@ -104,14 +104,18 @@ static int fig_scan_channel(const uq_study *s, ema_plot *f, int panel, int ch, s
 			const uq_scan_point *p = &sc->pt[i];
 			if (p->slice != sl || p->k_f != k)
 				continue;
-			/* a break where phi_f wraps from pi to -pi */
-			if (n && p->phi_f < x[n - 1] * M_PI / 180) {
-				x[n] = NAN;
-				y[n++] = NAN;
-			}
 			x[n] = p->phi_f * 180 / M_PI;
 			y[n++] = p->fc[ch];
 		}
+		/* by phi_f (the arc order wraps from 180 to -180 deg) */
+		for (size_t a = 1; a < n; a++)
+			for (size_t b = a; b > 0 && x[b] < x[b - 1]; b--) {
+				double tx = x[b], ty = y[b];
+				x[b] = x[b - 1];
+				y[b] = y[b - 1];
+				x[b - 1] = tx;
+				y[b - 1] = ty;
+			}
 		if (!n)
 			continue;
 		char lab[32];
@@ -146,8 +150,8 @@ int ema_uq_scan_figures(const uq_study *s, const char *dir)
 	int rc = 0;
 	for (int c = 0; c < 2 && !rc; c++) {
 		char title[160];
-		snprintf(title, sizeof title, "FC %s over the spall position, theta_pr = %.4g pi "
-			 "(pattern regions on the zero line)", c ? "z n" : "y n", sc->theta[sl] / M_PI);
+		snprintf(title, sizeof title, "FC %s over the spall position, return tube at %.4g pi "
+			 "(pattern regions: bars on the zero line)", c ? "z n" : "y n", sc->theta[sl] / M_PI);
 		ema_plot *f;
 		if ((rc = ema_plot_create(&f, title, "phi_f (deg, from +y)", "FC", 900, 450)))
 			return rc;
