@@ -51,6 +51,18 @@ START_TEST(shipped_ranges)
 		ck_assert_msg(i < R.n, "%s has no range", want[w]);
 		ck_assert_msg(strlen(R.r[i].source) > 20, "%s: no source", want[w]);
 		const ema_range *r = &R.r[i];
+		/* what the paper says, and why the range (issue 22) */
+		ck_assert_msg(strlen(r->quote) > 5, "%s: no quote", want[w]);
+		ck_assert_msg(strlen(r->reason) > 10, "%s: no reason", want[w]);
+		if (!strcmp(r->key, "spall.depth")) {
+			/* the range reaches below delta_p, where the depth acts */
+			ema_derived d;
+			ema_params q = p;
+			ck_assert_int_eq(ema_params_derive(&q, &d), 0);
+			ck_assert_msg(r->lo < d.delta_p && r->hi > d.delta_p,
+				      "spall.depth [%.17g, %.17g] misses delta_p %.17g", r->lo, r->hi,
+				      d.delta_p);
+		}
 		if (!strcmp(r->key, "stiffness.bearing") || !strcmp(r->key, "stiffness.coupling")) {
 			/* log-uniform over a decade each side */
 			ck_assert_int_eq(r->dist, EMA_DIST_LOGUNIFORM);

@@ -37,19 +37,24 @@ static const char usage_text[] =
 	"  --verification F   take u_num from a verification report's summary\n"
 	"                     (default: reports/verification/verification.json if\n"
 	"                     present, else tolerance refinement)\n"
-	"  --quick            a reduced study for CI (minutes)\n"
+	"  --scan-step DEG    the spall scan's base step in phi_f (default 2; quick 8)\n"
+	"  --scan-slices N    return-tube angles of the scan (default 5; quick 2)\n"
+	"  --quick            a reduced study for CI (minutes); it says it is not\n"
+	"                     the study of record\n"
 	"Parallel: mpirun -np N emaref uq ... (every rank computes the study's\n"
 	"points through the sweep engine; rank 0 writes).\n"
 	"Exit: 0 success, 1 the nominal point failed, 2 usage or configuration\n"
 	"error (the ranges file's errors name file:line).\n";
 
-enum { O_RANGES = CLI_OPT_OWN, O_METHOD, O_SAMPLES, O_TRAJ, O_SEED, O_QUICK, O_VERIF, O_EXPDATA };
+enum { O_RANGES = CLI_OPT_OWN, O_METHOD, O_SAMPLES, O_TRAJ, O_SEED, O_QUICK, O_VERIF, O_EXPDATA,
+       O_SCAN_STEP, O_SCAN_SLICES };
 
 static const cli_option own[] = {
 	{ "ranges", O_RANGES, "a file" }, { "method", O_METHOD, "a method list" },
 	{ "samples", O_SAMPLES, "a count" }, { "trajectories", O_TRAJ, "a count" },
 	{ "seed", O_SEED, "an integer" }, { "quick", O_QUICK, NULL },
 	{ "verification", O_VERIF, "a file" }, { "expdata", O_EXPDATA, "a directory" },
+	{ "scan-step", O_SCAN_STEP, "degrees" }, { "scan-slices", O_SCAN_SLICES, "a count" },
 	{ NULL, 0, NULL },
 };
 
@@ -86,6 +91,15 @@ static int on_option(void *ctx, int id, const char *val)
 	case O_QUICK: a->o.quick = 1; return 0;
 	case O_VERIF: a->verification = val; return 0;
 	case O_EXPDATA: a->o.expdata_dir = val; return 0;
+	case O_SCAN_STEP: {
+		char *end;
+		double d = strtod(val, &end);
+		if (end == val || *end || !(d >= 0.01 && d <= 45))
+			return cli_usage_error("uq", "--scan-step %s: expected degrees in [0.01, 45]", val);
+		a->o.scan_step = d * 3.14159265358979323846 / 180;
+		return 0;
+	}
+	case O_SCAN_SLICES: return count("scan-slices", val, 1, 16, &a->o.scan_slices);
 	}
 	return cli_usage_error("uq", "unhandled option");
 }

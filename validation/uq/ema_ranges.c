@@ -205,9 +205,14 @@ static int handler(void *user, const char *section, const char *name,
 		}
 	} else if (!strcmp(name, "source")) {
 		snprintf(r->source, sizeof r->source, "%s", value);
+	} else if (!strcmp(name, "quote")) {
+		snprintf(r->quote, sizeof r->quote, "%s", value);
+	} else if (!strcmp(name, "reason")) {
+		snprintf(r->reason, sizeof r->reason, "%s", value);
 	} else {
 		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: unknown field (known: distribution, "
-			  "low, high, values, scope, source)", R->path, c->line, section, name, value);
+			  "low, high, values, scope, source, quote, reason)", R->path, c->line, section,
+			  name, value);
 		bad = 1;
 	}
 	if (bad)

@@ -35,6 +35,8 @@ typedef struct ema_range {
 	int rig_only;		/* scope = rig */
 	double nominal;		/* the base parameters' value */
 	char source[400];
+	char quote[400];	/* what the paper says (or that it says nothing) */
+	char reason[400];	/* why this range */
 	char where[4160];	/* "file:line" of the section */
 } ema_range;
 

@@ -273,7 +273,7 @@ int ema_uq_scan(uq_study *s, uq_scan *sc)
 	if (rc)
 		return rc;
 	const double deg = M_PI / 180;
-	sc->base_step = o->scan_step > 0 ? o->scan_step : (o->quick ? 8 : 1) * deg;
+	sc->base_step = o->scan_step > 0 ? o->scan_step : (o->quick ? 8 : 2) * deg;
 	sc->refine_step = o->scan_refine > 0 ? o->scan_refine : (o->quick ? 2 : 0.25) * deg;
 	size_t nth = o->scan_slices ? o->scan_slices : (o->quick ? 2 : 5);
 	if (nth > UQ_SCAN_MAXSLICE)

@@ -5,6 +5,7 @@
 #include "ema_error.h"
 #include "ema_calib.h"
 #include "ema_sweep_exec.h"
+#include "ema_uq_out_gcal.h"
 
 #include <mpi.h>
 
@@ -597,7 +598,10 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	if ((o->methods & (EMA_UQ_MC | EMA_UQ_SOBOL)) && (rc = run_mc(s)))
 		goto out;
 	ema_uq_calib_targets(s);
-	if (o->methods & EMA_UQ_CALIBRATE)
+	if ((o->methods & EMA_UQ_CALIBRATE) && s->scan.done) {
+		if ((rc = ema_uq_gcal_run(s, &s->gcal)))
+			goto out;
+	} else if (o->methods & EMA_UQ_CALIBRATE)
 		for (int c = 0; c < 3; c++)
 			if (s->cal[c].nt && (rc = ema_uq_calibrate(s, &s->cal[c])))
 				goto out;

@@ -3,6 +3,7 @@
  * date and machine both reports record.  Writers only. */
 #include "ema_uq_study.h"
 #include "ema_uq_out_scan.h"
+#include "ema_uq_out_gcal.h"
 
 #include "ema_error.h"
 #include "ema_io.h"
@@ -37,6 +38,8 @@ static json_t *ranges_json(const uq_study *s)
 				      "scope", r->rig_only ? "rig" : "paper", "source", r->source,
 				      "where", r->where);
 		json_object_set_new(o, "nominal", num(r->nominal));
+		json_object_set_new(o, "quote", json_string(r->quote));
+		json_object_set_new(o, "reason", json_string(r->reason));
 		if (r->dist == EMA_DIST_DISCRETE) {
 			json_t *v = json_array();
 			for (size_t j = 0; j < r->nvalues; j++)
@@ -297,7 +300,8 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 	if (s->scan.done)
 		json_object_set_new(j, "spall_scan", ema_uq_scan_json(s));
 	json_object_set_new(j, "identities", ema_uq_identities_json(s));
-	json_object_set_new(j, "calibration", calib_json(s));
+	json_object_set_new(j, "calibration", s->gcal.done ? ema_uq_gcal_json(s, &s->gcal)
+							   : calib_json(s));
 	json_object_set_new(j, "vv20", vv20_json(s));
 	int rc = ema_json_write(j, path);
 	json_decref(j);

@@ -8,6 +8,7 @@
 #include "ema_io.h"
 #include "ema_plot.h"
 #include "ema_uq_out_scan.h"
+#include "ema_uq_out_gcal.h"
 #include "ema_results.h"
 #include "ema_sweep_exec.h"
 
@@ -545,6 +546,8 @@ int ema_uq_write(uq_study *s)
 		doc_ident(s, d);
 	if (s->cal[0].done || s->cal[1].done || s->cal[2].done)
 		doc_calib(s, d);
+	if (s->gcal.done)
+		ema_uq_gcal_doc(s, &s->gcal, d);
 	rc = ema_doc_failed(d) ? EMA_ERROR(EMA_ENOMEM, "uncertainty report") : 0;
 	if (!rc && !(rc = ema_path_join(path, sizeof path, o->out_dir, "uq.md")))
 		rc = ema_doc_write_md(d, path);

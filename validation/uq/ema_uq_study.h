@@ -9,6 +9,7 @@
 #include "ema_ident.h"
 #include "ema_ranges.h"
 #include "ema_scan.h"
+#include "ema_uq_gcal.h"
 #include "ema_uq.h"
 #include "ema_uq_model.h"
 
@@ -104,6 +105,7 @@ typedef struct uq_study {
 	double ident_y, ident_y_rel, ident_z, ident_z_rel;
 	size_t ident_n;
 	uq_scan scan;
+	uq_gcal gcal;		/* the global calibration (ema_uq_gcal.c) */
 } uq_study;
 
 /* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
