@@ -37,6 +37,8 @@ static const char usage_text[] =
 	"  --verification F   take u_num from a verification report's summary\n"
 	"                     (default: reports/verification/verification.json if\n"
 	"                     present, else tolerance refinement)\n"
+	"  --sobol-max N      Sobol N doubles up to N while an FC's indices are\n"
+	"                     unresolved (default: no growth; say unresolved)\n"
 	"  --scan-step DEG    the spall scan's base step in phi_f (default 2; quick 8)\n"
 	"  --scan-slices N    return-tube angles of the scan (default 5; quick 2)\n"
 	"  --quick            a reduced study for CI (minutes); it says it is not\n"
@@ -47,7 +49,7 @@ static const char usage_text[] =
 	"error (the ranges file's errors name file:line).\n";
 
 enum { O_RANGES = CLI_OPT_OWN, O_METHOD, O_SAMPLES, O_TRAJ, O_SEED, O_QUICK, O_VERIF, O_EXPDATA,
-       O_SCAN_STEP, O_SCAN_SLICES };
+       O_SCAN_STEP, O_SCAN_SLICES, O_SOBOL_MAX };
 
 static const cli_option own[] = {
 	{ "ranges", O_RANGES, "a file" }, { "method", O_METHOD, "a method list" },
@@ -55,6 +57,7 @@ static const cli_option own[] = {
 	{ "seed", O_SEED, "an integer" }, { "quick", O_QUICK, NULL },
 	{ "verification", O_VERIF, "a file" }, { "expdata", O_EXPDATA, "a directory" },
 	{ "scan-step", O_SCAN_STEP, "degrees" }, { "scan-slices", O_SCAN_SLICES, "a count" },
+	{ "sobol-max", O_SOBOL_MAX, "a count" },
 	{ NULL, 0, NULL },
 };
 
@@ -100,6 +103,7 @@ static int on_option(void *ctx, int id, const char *val)
 		return 0;
 	}
 	case O_SCAN_SLICES: return count("scan-slices", val, 1, 16, &a->o.scan_slices);
+	case O_SOBOL_MAX: return count("sobol-max", val, 2, 1u << 20, &a->o.sobol_max);
 	}
 	return cli_usage_error("uq", "unhandled option");
 }

@@ -6,6 +6,7 @@
 #include "ema_calib.h"
 #include "ema_sweep_exec.h"
 #include "ema_uq_out_gcal.h"
+#include "ema_uq_out_hyp.h"
 
 #include <mpi.h>
 
@@ -372,22 +373,87 @@ out:
 	return rc;
 }
 
+/* the Sobol design at N rows, its quantities: rows evaluated at N_old
+ * (each block's first N_old rows, the Sobol sequence's prefix) are kept,
+ * the others evaluated */
+static int sobol_grow(uq_study *s, size_t N_old, size_t N)
+{
+	size_t k = s->k, n = N * (k + 2), nb = k + 2;
+	double *U = malloc(n * k * sizeof *U), *Q = malloc(n * UQ_NQ * sizeof *Q);
+	double *NU = malloc(n * k * sizeof *NU), *NQ = malloc(n * UQ_NQ * sizeof *NQ);
+	int rc = 0;
+	if (!U || !Q || !NU || !NQ) {
+		rc = EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
+		goto out;
+	}
+	if ((rc = ema_gsa_saltelli_design(k, N, U)))
+		goto out;
+	size_t nn = 0;
+	for (size_t bl = 0; bl < nb; bl++)
+		for (size_t r = 0; r < N; r++) {
+			size_t row = bl * N + r;
+			if (r < N_old) {
+				memcpy(Q + row * UQ_NQ, s->sob_Q + (bl * N_old + r) * UQ_NQ,
+				       UQ_NQ * sizeof *Q);
+			} else {
+				memcpy(NU + nn * k, U + row * k, k * sizeof *U);
+				nn++;
+			}
+		}
+	ema_uq_say(s, "Sobol: N = %zu, %zu new points", N, nn);
+	if ((rc = eval_design(s, "Sobol", NU, nn, NQ)))
+		goto out;
+	nn = 0;
+	for (size_t bl = 0; bl < nb; bl++)
+		for (size_t r = N_old; r < N; r++, nn++)
+			memcpy(Q + (bl * N + r) * UQ_NQ, NQ + nn * UQ_NQ, UQ_NQ * sizeof *Q);
+	free(s->sob_U);
+	free(s->sob_Q);
+	s->sob_U = U;
+	s->sob_Q = Q;
+	U = Q = NULL;
+	s->N = N;
+out:
+	free(U);
+	free(Q);
+	free(NU);
+	free(NQ);
+	return rc;
+}
+
+/* Sobol indices at the growing N: doubled until every FC's indices meet
+ * the rule of ema_gsa_sobol_resolved, or N would pass the cap */
 static int run_sobol(uq_study *s)
 {
-	size_t k = s->k, N = s->N, n = N * (k + 2);
-	s->sob_U = malloc(n * k * sizeof *s->sob_U);
-	s->sob_Q = malloc(n * UQ_NQ * sizeof *s->sob_Q);
+	size_t k = s->k;
+	size_t cap = s->o->sobol_max > s->N ? s->o->sobol_max : s->N;
 	s->sob = malloc(UQ_NQ * k * sizeof *s->sob);
 	s->sob_var = malloc(UQ_NQ * sizeof *s->sob_var);
-	if (!s->sob_U || !s->sob_Q || !s->sob || !s->sob_var)
-		return EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
-	int rc = ema_gsa_saltelli_design(k, N, s->sob_U);
-	if (rc)
-		return rc;
-	ema_uq_say(s, "Sobol: N = %zu, %zu points", N, n);
-	eval_design(s, "Sobol", s->sob_U, n, s->sob_Q);
-	return ema_gsa_sobol(k, N, UQ_NQ, s->sob_Q, s->o->quick ? 200 : 1000,
-			     s->o->seed, s->sob, s->sob_var);
+	if (!s->sob || !s->sob_var)
+		return EMA_ERROR(EMA_ENOMEM, "Sobol indices of %zu inputs", k);
+	size_t N = s->N, N_old = 0;
+	s->N = 0;
+	for (;;) {
+		int rc = sobol_grow(s, N_old, N);
+		if (rc)
+			return rc;
+		if ((rc = ema_gsa_sobol_sum(k, N, UQ_NQ, s->sob_Q, s->o->quick ? 200 : 1000,
+					    s->o->seed, s->sob, s->sob_var, s->sob_sum)))
+			return rc;
+		int all = 1;
+		ema_sobol_rule rule = { 0 };
+		for (int ch = 0; ch < EMA_NDOF; ch++) {
+			int q = EMA_UQ_Q_FC(ch);
+			s->sob_resolved[ch] = ema_gsa_sobol_resolved(s->sob + (size_t)q * k, &s->sob_sum[q], k,
+								     &rule, s->sob_why[ch], sizeof s->sob_why[ch]);
+			all &= s->sob_resolved[ch];
+		}
+		if (all || 2 * N > cap)
+			break;
+		N_old = N;
+		N *= 2;
+	}
+	return 0;
 }
 
 static int run_mc(uq_study *s)
@@ -509,6 +575,7 @@ static void study_free(uq_study *s)
 	free(s->mor);
 	ema_ident_free(&s->id);
 	ema_expdata_free(s->ed);
+	ema_uq_hypotheses_free(s);
 	uq_scan_free(&s->scan);
 }
 
@@ -605,6 +672,8 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 		for (int c = 0; c < 3; c++)
 			if (s->cal[c].nt && (rc = ema_uq_calibrate(s, &s->cal[c])))
 				goto out;
+	if (s->scan.done && (rc = ema_uq_hypotheses(s)))
+		goto out;
 	ema_uq_vv20(s);
 	s->wall_s = now() - t0;
 	rc = ema_uq_write(s);

@@ -70,6 +70,8 @@ typedef struct ema_uq_opts {
 	const char *verification;	/* verification.json or NULL (none) */
 	unsigned methods;		/* EMA_UQ_* */
 	size_t samples;			/* Sobol base N / QMC points */
+	size_t sobol_max;		/* Sobol N doubles up to this while an FC's
+					 * indices are unresolved (0: no growth) */
 	size_t morris_r;		/* trajectories */
 	size_t calib_params;		/* parameters calibrated */
 	size_t calib_starts;

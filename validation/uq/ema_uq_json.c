@@ -4,6 +4,7 @@
 #include "ema_uq_study.h"
 #include "ema_uq_out_scan.h"
 #include "ema_uq_out_gcal.h"
+#include "ema_uq_out_hyp.h"
 
 #include "ema_error.h"
 #include "ema_io.h"
@@ -114,9 +115,13 @@ static json_t *morris_json(const uq_study *s)
 
 static json_t *sobol_json(const uq_study *s)
 {
-	json_t *o = json_pack("{s:I,s:I,s:s,s:s}", "N", (json_int_t)s->N,
+	json_t *o = json_pack("{s:I,s:I,s:s,s:s,s:I,s:s}", "N", (json_int_t)s->N,
 			      "points", (json_int_t)(s->N * (s->k + 2)),
-			      "first_order", "Saltelli 2010", "total", "Jansen 1999");
+			      "first_order", "Saltelli 2010 on outputs centred by their mean",
+			      "total", "Jansen 1999", "N_max", (json_int_t)s->o->sobol_max,
+			      "rule", "every ST >= 0.1 with a 95 % bootstrap interval within +-0.05, "
+			      "and the first-order sum's interval meets [0, 1] within +-0.1; N doubles "
+			      "until every FC meets it or N_max is reached (else unresolved at N)");
 	json_t *a = json_array();
 	for (size_t k = 0; k < UQ_NQ; k++) {
 		json_t *q = json_pack("{s:s}", "quantity", ema_uq_qname(k));
@@ -131,6 +136,15 @@ static json_t *sobol_json(const uq_study *s)
 							    "ST_lo", num(x->ST_lo), "ST_hi", num(x->ST_hi)));
 		}
 		json_object_set_new(q, "parameters", ps);
+		json_object_set_new(q, "first_order_sum",
+				    json_pack("{s:o,s:o,s:o}", "S1", num(s->sob_sum[k].S1),
+					      "lo", num(s->sob_sum[k].lo), "hi", num(s->sob_sum[k].hi)));
+		if (k >= (size_t)EMA_UQ_Q_FC(0)) {
+			int ch = (int)k - EMA_UQ_Q_FC(0);
+			json_object_set_new(q, "resolved", json_boolean(s->sob_resolved[ch]));
+			json_object_set_new(q, "resolution", json_string(s->sob_resolved[ch]
+				? "resolved" : s->sob_why[ch]));
+		}
 		json_array_append_new(a, q);
 	}
 	json_object_set_new(o, "indices", a);
@@ -300,6 +314,8 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 	if (s->scan.done)
 		json_object_set_new(j, "spall_scan", ema_uq_scan_json(s));
 	json_object_set_new(j, "identities", ema_uq_identities_json(s));
+	if (s->nhyp)
+		json_object_set_new(j, "hypotheses", ema_uq_hypotheses_json(s));
 	json_object_set_new(j, "calibration", s->gcal.done ? ema_uq_gcal_json(s, &s->gcal)
 							   : calib_json(s));
 	json_object_set_new(j, "vv20", vv20_json(s));

@@ -9,6 +9,7 @@
 #include "ema_plot.h"
 #include "ema_uq_out_scan.h"
 #include "ema_uq_out_gcal.h"
+#include "ema_uq_out_hyp.h"
 #include "ema_results.h"
 #include "ema_sweep_exec.h"
 
@@ -367,6 +368,13 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			}
 		}
 		ema_doc_figure(d, "figures/sobol.svg", "First and total Sobol indices of FC y_n and FC theta_m.");
+		for (int ch = 0; ch < EMA_NDOF; ch++) {
+			const ema_sobol_sum *m = &s->sob_sum[EMA_UQ_Q_FC(ch)];
+			ema_doc_li(d, "FC %s at N = %zu: %s (first-order sum %s [%s, %s])",
+				   ema_channel_names[ch], s->N,
+				   s->sob_resolved[ch] ? "resolved" : s->sob_why[ch],
+				   g(m->S1, b[0]), g(m->lo, b[1]), g(m->hi, b[2]));
+		}
 	}
 	if (s->nmc) {
 		ema_doc_h2(d, "Propagation of the input uncertainty");
@@ -548,6 +556,8 @@ int ema_uq_write(uq_study *s)
 		doc_calib(s, d);
 	if (s->gcal.done)
 		ema_uq_gcal_doc(s, &s->gcal, d);
+	if (s->nhyp)
+		ema_uq_hypotheses_doc(s, d);
 	rc = ema_doc_failed(d) ? EMA_ERROR(EMA_ENOMEM, "uncertainty report") : 0;
 	if (!rc && !(rc = ema_path_join(path, sizeof path, o->out_dir, "uq.md")))
 		rc = ema_doc_write_md(d, path);

@@ -10,6 +10,7 @@
 #include "ema_ranges.h"
 #include "ema_scan.h"
 #include "ema_uq_gcal.h"
+#include "ema_hyp.h"
 #include "ema_uq.h"
 #include "ema_uq_model.h"
 
@@ -83,6 +84,9 @@ typedef struct uq_study {
 	ema_sobol_index *sob;		/* [q * k + i] */
 	double *sob_var;
 	size_t N;
+	ema_sobol_sum sob_sum[UQ_NQ];	/* first-order sums */
+	int sob_resolved[EMA_NDOF];	/* FC of each channel meets the rule */
+	char sob_why[EMA_NDOF][160];
 	double *sob_U, *sob_Q;		/* the Sobol rows: units and quantities */
 	double *mc_Q;			/* propagation rows */
 	size_t nmc;
@@ -106,6 +110,8 @@ typedef struct uq_study {
 	size_t ident_n;
 	uq_scan scan;
 	uq_gcal gcal;		/* the global calibration (ema_uq_gcal.c) */
+	uq_hyp hyp[UQ_HYP_MAX];	/* the model-form hypotheses (ema_hyp.c) */
+	size_t nhyp;
 } uq_study;
 
 /* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
