@@ -8,7 +8,9 @@
  *     conformity) from FC targets the model itself produced there, within
  *     1 %;
  *   - `uq --quick` runs every method and its uq.json has the schema of the
- *     README (every section, the vv20 objects with all their fields).
+ *     README (every section, the vv20 objects with all their fields; the
+ *     scan, the global calibration, the hypotheses and the identities);
+ *   - a killed study resumed by --resume writes the same uq.json.
  */
 #include "ema_calib.h"
 #include "ema_error.h"
@@ -221,11 +223,44 @@ START_TEST(quick_study_schema)
 	json_t *sob = json_array_get(need(need(j, "sobol"), "indices"), 0);
 	const char *p0 = json_string_value(need(json_array_get(need(sob, "parameters"), 0), "parameter"));
 	ck_assert(p0 && strchr(p0, '.'));
-	ck_assert_uint_ge(json_array_size(need(j, "calibration")), 1);
+	/* issue 22: the scan, the global calibration per group, the
+	 * hypotheses with one primary, the identities; quick says so */
+	ck_assert(json_is_false(need(j, "study_of_record")));
+	json_t *scan = need(j, "spall_scan");
+	ck_assert(json_number_value(need(need(scan, "grid"), "base_step_rad")) > 0);
+	json_t *ref = need(scan, "refinement");
+	ck_assert(json_number_value(need(ref, "finest_step_rad")) <=
+		  json_number_value(need(ref, "target_step_rad")));
+	need(ref, "points_added");
+	need(scan, "pattern_regions");
+	need(need(need(scan, "extremes"), "y_n"), "at");
+	json_t *cal = need(need(j, "calibration"), "groups");
+	ck_assert_uint_ge(json_array_size(cal), 2);
+	json_t *fitted = need(need(j, "calibration"), "parameters");
+	ck_assert(strstr(json_string_value(need(json_array_get(fitted, 0), "parameter")),
+			 "spall.crossing") != NULL);
+	json_array_foreach(cal, i, row) {
+		ck_assert(json_is_boolean(need(row, "converged")));
+		ck_assert(json_is_boolean(need(row, "reachable")));
+	}
+	json_t *hyp = need(j, "hypotheses");
+	size_t nprim = 0;
+	json_array_foreach(hyp, i, row) {
+		nprim += json_is_true(need(row, "primary"));
+		need(row, "propagation");
+		need(row, "calibration");
+		need(row, "reason");
+	}
+	ck_assert_uint_ge(json_array_size(hyp), 2);
+	ck_assert_uint_eq(nprim, 1);
+	json_t *idn = need(j, "identities");
+	ck_assert(json_number_value(need(idn, "max_abs_fc_y_s_minus_y_n")) >= 0);
+	need(idn, "max_spread_fc_z_s_z_n_theta_s_theta_m");
 	/* the report and its figures */
 	const char *files[] = { "uq.html", "uq.md", "sobol-design.csv", "figures/tornado.gp",
 				"figures/morris.dat", "figures/sobol.gp", "figures/fc-distribution.dat",
-				"figures/calibration.gp" };
+				"figures/calibration.gp", "figures/scan-fc-y_n.gp",
+				"figures/scan-fc-z_n.dat" };
 	for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
 		snprintf(path, sizeof path, "%s/uq/%s", dir, files[k]);
 		char *t = ema_test_slurp(path);
@@ -344,6 +379,47 @@ START_TEST(mpi_identical)
 }
 END_TEST
 
+
+/* a killed study resumed: the journal cut to its first 20 points and a
+ * torn line gives the same uq.json as the whole run (wall times aside) */
+static json_t *strip_times(json_t *j)
+{
+	const char *drop[] = { "wall_time_s", "point_cost_s", "date", "machine", "command" };
+	for (size_t i = 0; i < sizeof drop / sizeof drop[0]; i++)
+		json_object_del(j, drop[i]);
+	return j;
+}
+
+START_TEST(resume_same)
+{
+	char *dir = ema_test_tmpdir(), cmd[8192], out[16384], a[4200], b[4200];
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local --out %s/a 2>&1 && "
+		 "mkdir -p %s/b && head -n 20 %s/a/uq.journal > %s/b/uq.journal && "
+		 "printf '{\"k\": \"00ab' >> %s/b/uq.journal && "
+		 "%s uq --quick --method local --out %s/b --resume 2>&1",
+		 ema_test_src(), ema_test_bin(), dir, dir, dir, dir, dir, ema_test_bin(), dir);
+	int st = ema_test_run(cmd, out, sizeof out);
+	ck_assert_msg(st == 0, "uq --resume exit %d: %s", st, out);
+	/* the 20 whole lines are taken, the torn one is not */
+	ck_assert_msg(strstr(out, "resuming: 20 points"), "%s", out);
+	snprintf(a, sizeof a, "%s/a/uq.json", dir);
+	snprintf(b, sizeof b, "%s/b/uq.json", dir);
+	json_error_t e;
+	json_t *ja = json_load_file(a, 0, &e), *jb = json_load_file(b, 0, &e);
+	ck_assert(ja && jb);
+	strip_times(ja);
+	strip_times(jb);
+	char *ta = json_dumps(ja, JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+	char *tb = json_dumps(jb, JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+	ck_assert_msg(ta && tb && !strcmp(ta, tb), "resumed uq.json differs");
+	free(ta);
+	free(tb);
+	json_decref(ja);
+	json_decref(jb);
+	ema_test_rmdir(dir);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("uq");
@@ -353,6 +429,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);
 	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
 	tcase_add_test(ema_tcase(s, "mpi_identical", 0, 300), mpi_identical);
+	tcase_add_test(ema_tcase(s, "resume_same", 0, 120), resume_same);
 	return s;
 }
 

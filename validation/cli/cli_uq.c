@@ -37,6 +37,8 @@ static const char usage_text[] =
 	"  --verification F   take u_num from a verification report's summary\n"
 	"                     (default: reports/verification/verification.json if\n"
 	"                     present, else tolerance refinement)\n"
+	"  --resume           continue a killed study: the points journalled in\n"
+	"                     DIR/uq.journal are taken from it (same uq.json)\n"
 	"  --sobol-max N      Sobol N doubles up to N while an FC's indices are\n"
 	"                     unresolved (default: no growth; say unresolved)\n"
 	"  --scan-step DEG    the spall scan's base step in phi_f (default 2; quick 8)\n"
@@ -49,7 +51,7 @@ static const char usage_text[] =
 	"error (the ranges file's errors name file:line).\n";
 
 enum { O_RANGES = CLI_OPT_OWN, O_METHOD, O_SAMPLES, O_TRAJ, O_SEED, O_QUICK, O_VERIF, O_EXPDATA,
-       O_SCAN_STEP, O_SCAN_SLICES, O_SOBOL_MAX };
+       O_SCAN_STEP, O_SCAN_SLICES, O_SOBOL_MAX, O_RESUME };
 
 static const cli_option own[] = {
 	{ "ranges", O_RANGES, "a file" }, { "method", O_METHOD, "a method list" },
@@ -57,7 +59,7 @@ static const cli_option own[] = {
 	{ "seed", O_SEED, "an integer" }, { "quick", O_QUICK, NULL },
 	{ "verification", O_VERIF, "a file" }, { "expdata", O_EXPDATA, "a directory" },
 	{ "scan-step", O_SCAN_STEP, "degrees" }, { "scan-slices", O_SCAN_SLICES, "a count" },
-	{ "sobol-max", O_SOBOL_MAX, "a count" },
+	{ "sobol-max", O_SOBOL_MAX, "a count" }, { "resume", O_RESUME, NULL },
 	{ NULL, 0, NULL },
 };
 
@@ -92,6 +94,7 @@ static int on_option(void *ctx, int id, const char *val)
 	case O_TRAJ: return count("trajectories", val, 2, 10000, &a->traj);
 	case O_SEED: return count("seed", val, 0, ULONG_MAX, &a->seed);
 	case O_QUICK: a->o.quick = 1; return 0;
+	case O_RESUME: a->o.resume = 1; return 0;
 	case O_VERIF: a->verification = val; return 0;
 	case O_EXPDATA: a->o.expdata_dir = val; return 0;
 	case O_SCAN_STEP: {

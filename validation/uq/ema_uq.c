@@ -5,12 +5,14 @@
 #include "ema_error.h"
 #include "ema_calib.h"
 #include "ema_sweep_exec.h"
+#include "ema_io.h"
 #include "ema_uq_out_gcal.h"
 #include "ema_uq_out_hyp.h"
 
 #include <mpi.h>
 
 #include <jansson.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +56,7 @@ typedef struct batch_ctx {
 	size_t n, done;
 	const char *what;
 	double t0;
+	uint64_t *keys;		/* journal keys (0: none) */
 } batch_ctx;
 
 /* the bookkeeping rank 0 broadcasts after a batch */
@@ -100,6 +103,9 @@ static void batch_record(void *ctx, const ema_sweep_result *r)
 	ema_uq_from_result(r, b->Q + (size_t)r->point * UQ_NQ);
 	if (b->status)
 		b->status[r->point] = r->status;
+	ema_uq_journal_append(&s->journal, b->keys ? b->keys[r->point] : 0, r->status,
+			      b->Q + (size_t)r->point * UQ_NQ, r->cs[0].rhs_evals + r->cs[1].rhs_evals,
+			      r->wall_s, r->status ? r->message : "");
 	s->evals++;
 	s->eval_s += r->wall_s;
 	for (int c = 0; c < 2; c++)
@@ -125,14 +131,46 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 	batch_ctx b = { .s = s, .P = P, .U = U, .Q = Q, .status = status, .n = n,
 			.what = what, .t0 = now() };
 	long *todo = malloc((n ? n : 1) * sizeof *todo);
-	if (!todo)
+	b.keys = calloc(n ? n : 1, sizeof *b.keys);
+	if (!todo || !b.keys) {
+		free(todo);
+		free(b.keys);
 		return EMA_ERROR(EMA_ENOMEM, "a batch of %zu points", n);
-	for (size_t i = 0; i < n; i++)
-		todo[i] = (long)i;
+	}
 	for (size_t i = 0; i < n * UQ_NQ; i++)
 		Q[i] = NAN;
-	int rc = ema_sweep_exec(todo, (long)n, batch_run, &b, batch_record, &b);
+	/* the points the journal holds (--resume) are taken from it, on
+	 * every rank alike; the others run */
+	long ntodo = 0;
+	for (size_t i = 0; i < n; i++) {
+		ema_params p;
+		int ok;
+		batch_point(&b, (long)i, &p, &ok);
+		ema_error_clear();
+		b.keys[i] = ok ? ema_uq_point_key(&p, &s->set) : 0;
+		const uq_journal_entry *e = b.keys[i] ? ema_uq_journal_find(&s->journal, b.keys[i])
+						      : NULL;
+		if (!e) {
+			todo[ntodo++] = (long)i;
+			continue;
+		}
+		memcpy(Q + i * UQ_NQ, e->q, UQ_NQ * sizeof *Q);
+		if (status)
+			status[i] = e->status;
+		s->evals++;
+		s->eval_s += e->wall_s;
+		s->rhs += e->rhs;
+		if (e->status) {
+			if (s->failed < 3)
+				snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%.500s", e->message);
+			s->failed++;
+		}
+		s->journal.reused++;
+	}
+	int rc = ntodo ? ema_sweep_exec(todo, ntodo, batch_run, &b, batch_record, &b) : 0;
+	ema_uq_journal_flush(&s->journal);
 	free(todo);
+	free(b.keys);
 	if (rc)
 		return rc;
 	if (ema_exec_size() > 1) {
@@ -576,6 +614,7 @@ static void study_free(uq_study *s)
 	ema_ident_free(&s->id);
 	ema_expdata_free(s->ed);
 	ema_uq_hypotheses_free(s);
+	ema_uq_journal_close(&s->journal);
 	uq_scan_free(&s->scan);
 }
 
@@ -601,6 +640,11 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	}
 	if ((rc = ema_ranges_load(&s->R, o->ranges, base)))
 		goto out;
+	if ((rc = ema_mkdir_p(o->out_dir)) ||
+	    (rc = ema_uq_journal_open(&s->journal, o->out_dir, o->resume)))
+		goto out;
+	if (o->resume)
+		ema_uq_say(s, "resuming: %zu points in %s", s->journal.resumed, s->journal.path);
 	for (size_t i = 0; i < s->R.n; i++) {
 		if (!s->R.r[i].rig_only)
 			s->idx[s->k++] = (int)i;

@@ -77,6 +77,7 @@ typedef struct ema_uq_opts {
 	size_t calib_starts;
 	unsigned long seed;
 	int quick;
+	int resume;			/* take the points of OUT/uq.journal */
 	double scan_step;		/* the scan's base step in s_f, rad (0: 2 deg;
 					 * quick 8 deg) */
 	double scan_refine;		/* its refinement step (0: 0.25 deg; quick 2) */

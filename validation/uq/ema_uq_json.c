@@ -275,6 +275,10 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 	json_t *j = json_pack("{s:s,s:s,s:s,s:s}", "schema", "emaref-uq/1",
 			      "command", o->command ? o->command : "emaref uq",
 			      "date", date, "machine", mach);
+	json_object_set_new(j, "study_of_record", json_boolean(!o->quick));
+	if (o->quick)
+		json_object_set_new(j, "note", json_string("uq --quick: a small version of every part "
+							   "for CI; not the study of record"));
 	json_object_set_new(j, "wall_time_s", json_real(s->wall_s));
 	json_object_set_new(j, "evaluations", json_integer((json_int_t)s->evals));
 	json_object_set_new(j, "point_cost_s", num(s->evals ? s->eval_s / s->evals : NAN));

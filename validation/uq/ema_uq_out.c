@@ -538,6 +538,9 @@ int ema_uq_write(uq_study *s)
 		  ema_exec_size() == 1 ? "" : "s", s->evals, s->base.method, s->base.rtol,
 		  g(s->evals ? s->eval_s / s->evals : NAN, b), s->wall_s,
 		  s->failed ? "" : ", none failed");
+	if (o->quick)
+		ema_doc_p(d, "This is `uq --quick`: a small version of every part for CI. It is not the "
+			  "study of record.");
 	if (s->failed)
 		ema_doc_p(d, "%zu points failed and are left out; the first: %s", s->failed, s->fail_msg[0]);
 	doc_vv20(s, d);

@@ -11,6 +11,7 @@
 #include "ema_scan.h"
 #include "ema_uq_gcal.h"
 #include "ema_hyp.h"
+#include "ema_uq_journal.h"
 #include "ema_uq.h"
 #include "ema_uq_model.h"
 
@@ -112,6 +113,7 @@ typedef struct uq_study {
 	uq_gcal gcal;		/* the global calibration (ema_uq_gcal.c) */
 	uq_hyp hyp[UQ_HYP_MAX];	/* the model-form hypotheses (ema_hyp.c) */
 	size_t nhyp;
+	uq_journal journal;	/* every evaluated point (--resume) */
 } uq_study;
 
 /* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
