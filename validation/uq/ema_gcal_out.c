@@ -2,6 +2,8 @@
  * in the report.  Writers only. */
 #include "ema_uq_out_gcal.h"
 
+#include "ema_plot.h"
+
 #include <math.h>
 #include <stdio.h>
 
@@ -101,4 +103,39 @@ void ema_uq_gcal_doc(const uq_study *s, const uq_gcal *G, ema_doc *d)
 		ema_table_cell(t, "%s", g->done && g->reachable_all ? "reachable" : "not reachable");
 		ema_table_end_row(t);
 	}
+	ema_doc_figure(d, "figures/calibration.svg", "The globally calibrated FC beside the published "
+		       "and the nominal ones.");
+}
+
+int ema_uq_gcal_figure(const uq_study *s, const uq_gcal *G, const char *dir)
+{
+	const char *cats[UQ_GCAL_MAXG * UQ_GCAL_MAXD];
+	const char *groups[3] = { "published", "model, nominal", "model, calibrated" };
+	char names[UQ_GCAL_MAXG * UQ_GCAL_MAXD][48];
+	double v[3 * UQ_GCAL_MAXG * UQ_GCAL_MAXD];
+	size_t n = 0;
+	for (size_t k = 0; k < G->ng; k++) {
+		const uq_gcal_group *g = &G->g[k];
+		for (size_t d = 0; d < g->nd && g->done; d++, n++) {
+			snprintf(names[n], sizeof names[0], "%s %s", g->source,
+				 ema_channel_names[g->ch[d]]);
+			cats[n] = names[n];
+			v[3 * n] = g->D[d];
+			v[3 * n + 1] = (g->rig ? s->q0_rig : s->q0)[EMA_UQ_Q_FC(g->ch[d])];
+			v[3 * n + 2] = g->S[d];
+		}
+	}
+	if (!n)
+		return 0;
+	ema_plot *f;
+	int rc = ema_plot_create(&f, "Global calibration: the best FC beside the published ones",
+				 NULL, "FC", 1000, 450);
+	if (!rc)
+		rc = ema_plot_set_bars(f, 0, cats, n, groups, 3, v);
+	if (!rc)
+		rc = ema_plot_add_command(f, 0, "set xtics rotate by -30 noenhanced");
+	if (!rc)
+		rc = ema_plot_write(f, dir, "calibration");
+	ema_plot_free(f);
+	return rc;
 }

@@ -127,9 +127,11 @@ int ema_uq_hypotheses(uq_study *s)
 				h->q0_fc[ch] = NAN;
 		uq_scan keep = s->scan;
 		uq_gcal keepg = s->gcal;
+		s->alt_hyp = 1;
 		rc = ema_uq_scan(s, &s->scan);
 		if (!rc && (s->o->methods & EMA_UQ_CALIBRATE))
 			rc = ema_uq_gcal_run(s, &s->gcal);
+		s->alt_hyp = 0;
 		h->scan = s->scan;
 		h->gcal = s->gcal;
 		s->scan = keep;
@@ -174,11 +176,13 @@ json_t *ema_uq_hypotheses_json(const uq_study *s)
 			json_object_set_new(win, c, w);
 		}
 		size_t nreg = sc->nreg;
-		json_t *prop = json_pack("{s:s,s:o,s:o,s:o,s:o,s:I,s:I}", "over",
+		json_t *prop = json_pack("{s:s,s:o,s:o,s:o,s:o,s:I,s:I,s:f,s:f,s:I}", "over",
 					 "the spall's whole valid arc x theta_pr (the scan), other "
 					 "parameters at the base", "nominal_fc", nom, "fc_range", ext,
 					 "cut_windows_15deg", win, "pattern_fraction", pf,
-					 "pattern_regions", (json_int_t)nreg, "points", (json_int_t)sc->npt);
+					 "pattern_regions", (json_int_t)nreg, "points", (json_int_t)sc->npt,
+					 "base_step_rad", sc->base_step, "refine_step_rad", sc->refine_step,
+					 "theta_pr_slices", (json_int_t)sc->nslice);
 		json_t *o = json_pack("{s:s,s:s,s:b,s:s,s:o}", "name", h->name, "choice", h->choice,
 				      "primary", h->primary, "reason", h->reason, "propagation", prop);
 		json_object_set_new(o, "calibration", h->gcal.done ? ema_uq_gcal_json(s, &h->gcal)

@@ -13,6 +13,9 @@
  *   rig's cut        "in the y direction" is +y (φ_f = 0) and −y (φ_f = π)
  *                    alike: per hypothesis, FC over a ±15° window about each
  *                    (from the scan's points), beside the whole arc's range.
+ * An alternative hypothesis is scanned at twice the base step, refined to
+ * 1 deg, on three theta_pr slices, and calibrated from 2 starts of at most
+ * 60 iterations (the study of record's cost; --quick alike for all).
  * The primary hypothesis is the study's configuration as given (by default
  * the `paper` profile without a depth cap: the paper's printed equations),
  * its scan and calibration being the study's `spall_scan` and

@@ -276,6 +276,13 @@ int ema_uq_scan(uq_study *s, uq_scan *sc)
 	sc->base_step = o->scan_step > 0 ? o->scan_step : (o->quick ? 8 : 2) * deg;
 	sc->refine_step = o->scan_refine > 0 ? o->scan_refine : (o->quick ? 2 : 0.25) * deg;
 	size_t nth = o->scan_slices ? o->scan_slices : (o->quick ? 2 : 5);
+	if (s->alt_hyp && !o->quick) {
+		/* an alternative hypothesis: twice the base step, the changes to
+		 * 1 deg, three theta_pr slices (the cost of the study of record) */
+		sc->base_step *= 2;
+		sc->refine_step = fmax(sc->refine_step, 1 * deg);
+		nth = nth < 3 ? nth : 3;
+	}
 	if (nth > UQ_SCAN_MAXSLICE)
 		return EMA_ERROR(EMA_ECONFIG, "uq scan: %zu return-tube slices (at most %d)", nth,
 				 UQ_SCAN_MAXSLICE);

@@ -287,8 +287,8 @@ int ema_uq_gcal_run(uq_study *s, uq_gcal *G)
 	build_groups(s, G);
 	choose_params(s, G);
 	G->size_tol = 1e-3;
-	G->max_iter = s->o->quick ? 20 : 120;
-	size_t want = s->o->quick ? 1 : 3;
+	G->max_iter = s->o->quick ? 20 : s->alt_hyp ? 60 : 120;
+	size_t want = s->o->quick ? 1 : s->alt_hyp ? 2 : 3;
 	for (size_t gi = 0; gi < G->ng; gi++) {
 		uq_gcal_group *g = &G->g[gi];
 		double U[16 * UQ_GCAL_MAXP];

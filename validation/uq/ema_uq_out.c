@@ -523,7 +523,7 @@ int ema_uq_write(uq_study *s)
 	if (s->nmc && !frc)
 		frc = fig_dist(s, fig);
 	if (!frc)
-		frc = fig_calib(s, fig);
+		frc = s->gcal.done ? ema_uq_gcal_figure(s, &s->gcal, fig) : fig_calib(s, fig);
 	if (s->scan.done && !frc)
 		frc = ema_uq_scan_figures(s, fig);
 	if (frc)

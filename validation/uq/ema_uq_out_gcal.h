@@ -12,6 +12,7 @@
  * of the optimiser). */
 int ema_uq_gcal_run(uq_study *s, uq_gcal *G);
 json_t *ema_uq_gcal_json(const uq_study *s, const uq_gcal *G);
+int ema_uq_gcal_figure(const uq_study *s, const uq_gcal *G, const char *dir);
 void ema_uq_gcal_doc(const uq_study *s, const uq_gcal *G, ema_doc *d);
 
 #endif

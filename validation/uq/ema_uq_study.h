@@ -114,6 +114,8 @@ typedef struct uq_study {
 	uq_hyp hyp[UQ_HYP_MAX];	/* the model-form hypotheses (ema_hyp.c) */
 	size_t nhyp;
 	uq_journal journal;	/* every evaluated point (--resume) */
+	int alt_hyp;		/* running an alternative hypothesis: the coarser
+				 * scan and calibration settings (ema_hyp.h) */
 } uq_study;
 
 /* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
