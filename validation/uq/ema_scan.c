@@ -282,6 +282,8 @@ int ema_uq_scan(uq_study *s, uq_scan *sc)
 		sc->base_step *= 2;
 		sc->refine_step = fmax(sc->refine_step, 1 * deg);
 		nth = nth < 3 ? nth : 3;
+	} else if (s->alt_hyp) {
+		nth = 1;	/* quick: the first slice only */
 	}
 	if (nth > UQ_SCAN_MAXSLICE)
 		return EMA_ERROR(EMA_ECONFIG, "uq scan: %zu return-tube slices (at most %d)", nth,
