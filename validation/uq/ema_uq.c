@@ -363,6 +363,19 @@ static int run_local(uq_study *s)
 			    fabs(c2 * h * h) > 10 * s->u_num[q])
 				L->curvature = 1;
 		}
+		for (size_t q = 0; q < UQ_NQ; q++) {
+			double sr = (q2[q] - s->q0[q]) / h, sl = (s->q0[q] - q1[q]) / h;
+			double big = fmax(fabs(sr), fabs(sl)), un = isfinite(s->u_num[q]) ? s->u_num[q] : 0;
+			L->slope_right[q] = sr;
+			L->slope_left[q] = sl;
+			/* above the noise: 10 u_num, and a relative 1e-6 (the
+			 * study's steady-state noise is far above u_num) */
+			double noise = fmax(10 * un, 1e-6 * fabs(s->q0[q]));
+			L->symmetric[q] = sr * sl < 0 && fabs(sr + sl) / 2 < 0.1 * big && big * h > noise;
+			/* the channels with published FC (y, z, theta) */
+			if (q >= EMA_UQ_Q_FC(2) && L->symmetric[q])
+				L->symmetry_point = 1;
+		}
 		L->done = 1;
 	}
 out:

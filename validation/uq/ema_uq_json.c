@@ -87,6 +87,13 @@ static json_t *local_json(const uq_study *s)
 						      "dQdp_h", num(L->d1[k]), "dQdp_2h", num(L->d2[k]),
 						      "agreement", num(L->agree[k])));
 		json_object_set_new(o, "quantities", q);
+		json_object_set_new(o, "symmetry_point", json_boolean(L->symmetry_point));
+		for (size_t k = 0; k < UQ_NQ; k++) {
+			json_t *x = json_object_get(q, ema_uq_qname(k));
+			json_object_set_new(x, "slope_left", num(L->slope_left[k]));
+			json_object_set_new(x, "slope_right", num(L->slope_right[k]));
+			json_object_set_new(x, "symmetric", json_boolean(L->symmetric[k]));
+		}
 		json_array_append_new(a, o);
 	}
 	return a;

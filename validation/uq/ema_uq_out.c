@@ -312,9 +312,23 @@ static void doc_local(const uq_study *s, ema_doc *d)
 			ema_table_cell(t, "%s", g(L->e2[q], b));
 			worst = fmax(worst, L->agree[q]);
 		}
-		ema_table_cell(t, "%s%s (h vs 2h: %.2g)", L->curvature ? "curvature-dominated" : "",
-			       L->curvature ? ";" : "", worst);
+		ema_table_cell(t, "%s%s%s (h vs 2h: %.2g)", L->curvature ? "curvature-dominated" : "",
+			       L->symmetry_point ? " symmetry point" : "",
+			       L->curvature || L->symmetry_point ? ";" : "", worst);
 		ema_table_end_row(t);
+	}
+	/* the symmetry points: the first derivative is zero there by
+	 * symmetry, and the one-sided slopes tell the effect */
+	for (size_t i = 0; i < s->R.n; i++) {
+		const uq_local *L = &s->loc[i];
+		if (!L->done || !L->symmetry_point)
+			continue;
+		int q = EMA_UQ_Q_FC(3);	/* y_n */
+		char bl[32], br[32];
+		ema_doc_p(d, "`%s` = %s is a symmetry point of FC: its central derivative is zero by "
+			  "symmetry, not for want of an effect; one-sided slopes of FC y_n there: left %s, "
+			  "right %s per unit of the parameter.", ema_uq_pkey(s, (int)i), g(L->p0, b),
+			  g(L->slope_left[q], bl), g(L->slope_right[q], br));
 	}
 }
 

@@ -45,6 +45,13 @@ typedef struct uq_local {
 	double e[UQ_NQ], e2[UQ_NQ];	/* normalised first, second order */
 	double agree[UQ_NQ];	/* |d1 - d2| / max |d| */
 	int curvature;		/* flagged */
+	/* one-sided slopes (Q(p0 + h) - Q(p0))/h and (Q(p0) - Q(p0 - h))/h,
+	 * and whether p0 is a symmetry point of an FC: the one-sided slopes
+	 * above noise, of opposite signs, the central one under a tenth of
+	 * them (the first derivative zero by symmetry, not for want of an
+	 * effect) */
+	double slope_right[UQ_NQ], slope_left[UQ_NQ];
+	int symmetric[UQ_NQ], symmetry_point;
 } uq_local;
 
 typedef struct uq_calib {
