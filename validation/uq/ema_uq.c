@@ -553,7 +553,7 @@ static void run_ident(uq_study *s)
 {
 	/* rows: the quantities with a finite nominal value; columns: the
 	 * ranges with a local derivative, scaled by their range */
-	static double S[UQ_NQ * EMA_RANGES_MAX];
+	static double S[(UQ_NQ + EMA_NDOF * EMA_NHARM) * EMA_RANGES_MAX];
 	int cols[EMA_RANGES_MAX];
 	size_t nc = 0, nq = 0;
 	for (size_t i = 0; i < s->R.n; i++)
@@ -561,18 +561,55 @@ static void run_ident(uq_study *s)
 			cols[nc++] = (int)i;
 	if (nc < 2)
 		return;
-	for (size_t q = 0; q < UQ_NQ; q++) {
-		if (!(fabs(s->q0[q]) > 0) || !isfinite(s->q0[q]))
+	/* only the published quantities: f_b, FC of a channel with a
+	 * published FC, and the harmonic changes (P_f - P_n)/P_n of Table 2's
+	 * channels (the sign pattern); not the unpublished absolute amplitudes */
+	int pub[EMA_NDOF] = { 0 }, rate[EMA_NDOF] = { 0 };
+	for (int ch = 0; ch < EMA_NDOF; ch++) {
+		double v;
+		if (ema_expdata_sim_has_fc(s->ed, ema_channel_names[ch]) &&
+		    !ema_expdata_sim_fc(s->ed, ema_channel_names[ch], &v, NULL))
+			pub[ch] = 1;
+	}
+	for (size_t i = 0; i < ema_expdata_table2_nrows(s->ed); i++) {
+		int ch = ema_expdata_channel_index(ema_expdata_table2_row_name(s->ed, i));
+		if (ch >= 0)
+			pub[ch] = rate[ch] = 1;
+	}
+	s->ident_rows = 0;
+	for (size_t q = 0; q < UQ_NQ + EMA_NDOF * EMA_NHARM; q++) {
+		double y0, dq[EMA_RANGES_MAX];
+		if (q < UQ_NQ) {
+			int is_fc = q >= (size_t)EMA_UQ_Q_FC(0);
+			if (q != EMA_UQ_Q_FB && !(is_fc && pub[q - EMA_UQ_Q_FC(0)]))
+				continue;
+			y0 = s->q0[q];
+			for (size_t c = 0; c < nc; c++)
+				dq[c] = s->loc[cols[c]].d1[q];
+		} else {
+			int ch = (int)((q - UQ_NQ) / EMA_NHARM), h = (int)((q - UQ_NQ) % EMA_NHARM);
+			if (!rate[ch])
+				continue;
+			double pn = s->q0[EMA_UQ_Q_P(0, ch, h)], pf = s->q0[EMA_UQ_Q_P(1, ch, h)];
+			y0 = (pf - pn) / pn;
+			for (size_t c = 0; c < nc; c++) {
+				const uq_local *L = &s->loc[cols[c]];
+				dq[c] = (L->d1[EMA_UQ_Q_P(1, ch, h)] * pn - pf * L->d1[EMA_UQ_Q_P(0, ch, h)]) /
+					(pn * pn);
+			}
+		}
+		if (!(fabs(y0) > 0) || !isfinite(y0))
 			continue;
 		for (size_t c = 0; c < nc; c++) {
 			const ema_range *r = &s->R.r[cols[c]];
 			double width = r->dist == EMA_DIST_LOGUNIFORM ? r->nominal * log(r->hi / r->lo)
 								     : r->hi - r->lo;
-			double v = s->loc[cols[c]].d1[q] * width / fabs(s->q0[q]);
+			double v = dq[c] * width / fabs(y0);
 			S[nq * nc + c] = isfinite(v) ? v : 0;
 		}
 		nq++;
 	}
+	s->ident_rows = nq;
 	if (ema_ident_analyse(S, nq, nc, nc < 4 ? nc : 4, 0.01, &s->id) == 0) {
 		s->has_ident = 1;
 		/* map the column indices back to range indices */

@@ -181,7 +181,10 @@ static json_t *mc_json(const uq_study *s)
 static json_t *ident_json(const uq_study *s)
 {
 	const ema_ident *id = &s->id;
-	json_t *o = json_pack("{s:f}", "gamma_threshold", EMA_IDENT_GAMMA_MAX);
+	json_t *o = json_pack("{s:f,s:I,s:s}", "gamma_threshold", EMA_IDENT_GAMMA_MAX,
+			      "quantities", (json_int_t)s->ident_rows, "rows",
+			      "published only: f_b, FC of channels with a published FC, the harmonic "
+			      "changes (P_f - P_n)/P_n of Table 2's channels; local, at the nominal point");
 	json_t *ps = json_array(), *d = json_object(), *sv = json_array(), *pairs = json_array();
 	int cols[EMA_RANGES_MAX];
 	size_t nc = 0;

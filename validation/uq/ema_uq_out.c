@@ -428,26 +428,37 @@ static void doc_ident(const uq_study *s, ema_doc *d)
 	char b[2][32];
 	const ema_ident *id = &s->id;
 	ema_doc_h2(d, "Identifiability");
-	ema_doc_p(d, "The normalised sensitivity matrix of the %d published quantities (f_b, P1..P3 of the "
-		  "eight channels normal and faulty, FC) against the parameters with a local derivative "
-		  "(Brun et al. 2001): importance delta, the singular values of the column-normalised "
-		  "matrix, and collinearity indices gamma (a set with gamma > %.0f cannot be determined "
-		  "jointly).", UQ_NQ, EMA_IDENT_GAMMA_MAX);
+	ema_doc_p(d, "The normalised sensitivity matrix of the %zu published quantities (f_b, FC of the "
+		  "channels with a published FC, and the harmonic changes (P_f - P_n)/P_n of Table 2's "
+		  "channels; not the unpublished absolute amplitudes) against the parameters with a local "
+		  "derivative at the nominal point (Brun et al. 2001): importance delta, the singular "
+		  "values of the column-normalised matrix, and collinearity indices gamma (a set with "
+		  "gamma > %.0f cannot be determined jointly). Linearised at the nominal point only, which "
+		  "is a symmetry point of the spall's position (see the local table).",
+		  s->ident_rows, EMA_IDENT_GAMMA_MAX);
 	int cols[EMA_RANGES_MAX];
 	size_t nc = 0;
 	for (size_t i = 0; i < s->R.n; i++)
 		if (s->loc[i].done)
 			cols[nc++] = (int)i;
-	ema_table *t = ema_doc_table(d, 3, "Importance and singular values");
+	ema_table *t = ema_doc_table(d, 2, "Importance");
 	ema_table_cell(t, "parameter");
 	ema_table_cell(t, "importance delta");
-	ema_table_cell(t, "singular value (descending)");
 	ema_table_end_row(t);
 	for (size_t j = 0; j < id->k; j++) {
 		ema_table_cell(t, "`%s`", ema_uq_pkey(s, cols[j]));
 		ema_table_cell(t, "%s", g(id->delta[j], b[0]));
-		ema_table_cell(t, "%s", g(id->sv[j], b[1]));
 		ema_table_end_row(t);
+	}
+	/* the singular values belong to directions, not to parameters */
+	ema_table *sv = ema_doc_table(d, 2, "Singular values of the column-normalised matrix");
+	ema_table_cell(sv, "index");
+	ema_table_cell(sv, "singular value (descending)");
+	ema_table_end_row(sv);
+	for (size_t j = 0; j < id->k; j++) {
+		ema_table_cell(sv, "%zu", j + 1);
+		ema_table_cell(sv, "%s", g(id->sv[j], b[1]));
+		ema_table_end_row(sv);
 	}
 	for (size_t n = 2; n <= id->kmax; n++) {
 		char set[512];

@@ -101,6 +101,7 @@ typedef struct uq_study {
 	ema_moments mc[UQ_NQ];
 	double pattern[EMA_NDOF];	/* fraction where P1, P2 fall, P3 rises */
 	int has_ident;
+	size_t ident_rows;		/* published quantities used */
 	ema_ident id;
 	uq_calib cal[3];
 	double qmin[UQ_NQ], qmax[UQ_NQ];
