@@ -26,10 +26,16 @@
  *            quantiles, range, and the fraction of the space where the
  *            paper's pattern (P1, P2 fall, P3 rises) holds per channel;
  *   ident    Brun et al.'s identifiability from the local sensitivities;
- *   calibrate  the continuous parameters most influential on the target
- *            FC (Morris mu*, else |local|) fitted by multi-start
- *            Nelder-Mead to the paper's three simulated FC, to the rig's
- *            four FC (default reading) and to the other reading;
+ *   calibrate  with the scan: the global calibration (ema_uq_gcal.h) over
+ *            the spall's whole arc, theta_pr and the most influential
+ *            ranges, per target group (one direction of one source), from
+ *            the scan's best points, converged and reachable reported;
+ *            without the scan: the continuous parameters most influential
+ *            on the target FC (Morris mu*, else |local|) fitted by
+ *            multi-start Nelder-Mead to the paper's three simulated FC, to
+ *            the rig's four FC (default reading) and to the other reading;
+ *   hypotheses (with the scan) the model-form readings of the text, each
+ *            with its scan and calibration (ema_hyp.h);
  *   vv20     one row per published quantity: S, D, E = S - D, u_num,
  *            u_input, u_D, u_val = sqrt(u_num^2 + u_input^2 + u_D^2), and
  *            the verdict (|E| <= 2 u_val "consistent"; else "model-form or
