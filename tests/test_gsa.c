@@ -347,6 +347,7 @@ START_TEST(refine_sign_changes)
 		ck_assert(R.ch[c].resolved && R.ch[c].hi - R.ch[c].lo <= step);
 		ck_assert_int_ne(R.ch[c].from, R.ch[c].to);
 	}
+	ema_refine_free(&R);
 	/* an unsorted base grid is a configuration error */
 	x0[3] = x0[2];
 	ck_assert_int_eq(ema_refine_run(2, off, x0, 2, step, 40, refine_eval, &calls, &R),
