@@ -236,6 +236,22 @@ void ema_uq_scan_doc(const uq_study *s, ema_doc *d)
 			ema_table_end_row(r);
 		}
 	}
+	/* the conclusion: where the pattern holds in y_n, the largest FC y_n */
+	double ext_deg = 0;
+	size_t nyn = 0;
+	for (size_t i = 0; i < sc->nreg; i++)
+		if (sc->reg[i].ch == 3) {
+			ext_deg += (sc->reg[i].phi_hi - sc->reg[i].phi_lo) / deg;
+			nyn++;
+		}
+	const uq_scan_extreme *ey = &sc->ext[3];
+	if (isfinite(ey->max)) {
+		const uq_scan_point *b = &sc->pt[ey->at_max];
+		ema_doc_p(d, "Conclusion of the scan: the paper's pattern holds in y_n in %zu regions "
+			  "(%.1f deg of phi_f in all, over every slice and crossing); the largest FC y_n "
+			  "found is %.4g at phi_f = %.2f deg, k_f = %d, theta_pr = %.4g pi, the smallest %.4g.",
+			  nyn, ext_deg, ey->max, b->phi_f / deg, b->k_f, sc->theta[b->slice] / M_PI, ey->min);
+	}
 	ema_doc_figure(d, "figures/scan-fc-y_n.svg", "FC y_n over the spall's angle, one curve per "
 		       "crossing, at the theta_pr slice nearest the base value.");
 	ema_doc_figure(d, "figures/scan-fc-z_n.svg", "FC z_n over the spall's angle, one curve per "
