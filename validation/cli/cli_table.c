@@ -195,7 +195,8 @@ CLI_TEXT(uq,
 	"usage: emaref uq [--config F] [--set section.key=value]... [--ranges FILE]\n"
 	"                 [--method local|morris|sobol|mc|calibrate|all[,...]]\n"
 	"                 [--samples N] [--trajectories R] [--seed S] [--quick]\n"
-	"                 [--verification FILE] [--expdata DIR] [--out DIR] [--quiet]\n",
+	"                 [--verification FILE] [--expdata DIR] [--resume] [--sobol-max N]\n"
+	"                 [--scan-step DEG] [--scan-slices N] [--out DIR] [--quiet]\n",
 	"The uncertainty study of the assumed parameters (experimental_data/\n"
 	"assumed-ranges.ini by default): local sensitivities of every published\n"
 	"quantity (f_b, P1..P3 of the eight channels normal and faulty, FC),\n"

@@ -215,7 +215,16 @@
 	  "Sobol base rows, 2..1048576 (default 256; quick 8), or\nQMC points when only mc runs") \
 	X(UQ_TRAJ, "trajectories", INT, 0, "R", "Morris trajectories, 2..10000 (default 20; quick 4)") \
 	X(UQ_SEED, "seed", INT, 0, "S", "Morris and bootstrap seed, >= 0 (default 1)") \
-	X(UQ_QUICK, "quick", FLAG, 0, NULL, "a reduced study for CI (minutes)") \
+	X(UQ_QUICK, "quick", FLAG, 0, NULL, \
+	  "a reduced study for CI (minutes); it says it is not\nthe study of record") \
+	X(UQ_RESUME, "resume", FLAG, 0, NULL, \
+	  "continue a killed study: the points journalled in\nDIR/uq.journal are taken from it (same uq.json)") \
+	X(UQ_SOBOL_MAX, "sobol-max", INT, 0, "N", \
+	  "Sobol N doubles up to N while an FC's indices are\nunresolved (default: no growth; say unresolved)") \
+	X(UQ_SCAN_STEP, "scan-step", NUMBER, 0, "DEG", \
+	  "the spall scan's base step in phi_f, 0.01..45 (default 2;\nquick 8)") \
+	X(UQ_SCAN_SLICES, "scan-slices", INT, 0, "N", \
+	  "return-tube angles of the scan, 1..16 (default 5; quick 2)") \
 	X(UQ_VERIF, "verification", PATH, 0, "FILE", \
 	  "take u_num from a verification report's summary\n(default: " \
 	  "reports/verification/verification.json if\npresent, else tolerance refinement)") \

@@ -67,6 +67,14 @@ static int on_option(void *ctx, int id, const cli_value *v)
 	case UQ_QUICK: a->o.quick = 1; return 0;
 	case UQ_VERIF: a->verification = v->text; return 0;
 	case UQ_EXPDATA: a->o.expdata_dir = v->text; return 0;
+	case UQ_RESUME: a->o.resume = 1; return 0;
+	case UQ_SCAN_STEP:
+		if (!(v->num >= 0.01 && v->num <= 45))
+			return cli_bad_value(v, "degrees in [0.01, 45]");
+		a->o.scan_step = v->num * 3.14159265358979323846 / 180;
+		return 0;
+	case UQ_SCAN_SLICES: return count(v, 1, 16, &a->o.scan_slices);
+	case UQ_SOBOL_MAX: return count(v, 2, 1u << 20, &a->o.sobol_max);
 	}
 	return cli_usage_error("uq", "unhandled option");
 }

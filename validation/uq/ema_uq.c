@@ -5,8 +5,12 @@
 #include "ema_error.h"
 #include "ema_calib.h"
 #include "ema_sweep_exec.h"
+#include "ema_io.h"
+#include "ema_uq_out_gcal.h"
+#include "ema_uq_out_hyp.h"
 
 #include <jansson.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,6 +72,7 @@ typedef struct batch_ctx {
 	size_t n, done;
 	const char *what;
 	double t0;
+	uint64_t *keys;		/* journal keys (0: none) */
 } batch_ctx;
 
 /* the bookkeeping rank 0 broadcasts after a batch */
@@ -114,6 +119,9 @@ static void batch_record(void *ctx, const ema_sweep_result *r)
 	ema_uq_from_result(r, b->Q + (size_t)r->point * UQ_NQ);
 	if (b->status)
 		b->status[r->point] = r->status;
+	ema_uq_journal_append(&s->journal, b->keys ? b->keys[r->point] : 0, r->status,
+			      b->Q + (size_t)r->point * UQ_NQ, r->cs[0].rhs_evals + r->cs[1].rhs_evals,
+			      r->wall_s, r->status ? r->message : "");
 	s->evals++;
 	s->eval_s += r->wall_s;
 	for (int c = 0; c < 2; c++)
@@ -138,14 +146,46 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 	batch_ctx b = { .s = s, .P = P, .U = U, .Q = Q, .status = status, .n = n,
 			.what = what, .t0 = now() };
 	long *todo = malloc((n ? n : 1) * sizeof *todo);
-	if (!todo)
+	b.keys = calloc(n ? n : 1, sizeof *b.keys);
+	if (!todo || !b.keys) {
+		free(todo);
+		free(b.keys);
 		return EMA_ERROR(EMA_ENOMEM, "a batch of %zu points", n);
-	for (size_t i = 0; i < n; i++)
-		todo[i] = (long)i;
+	}
 	for (size_t i = 0; i < n * UQ_NQ; i++)
 		Q[i] = NAN;
-	int rc = ema_sweep_exec(todo, (long)n, batch_run, &b, batch_record, &b);
+	/* the points the journal holds (--resume) are taken from it, on
+	 * every rank alike; the others run */
+	long ntodo = 0;
+	for (size_t i = 0; i < n; i++) {
+		ema_params p;
+		int ok;
+		batch_point(&b, (long)i, &p, &ok);
+		ema_error_clear();
+		b.keys[i] = ok ? ema_uq_point_key(&p, &s->set) : 0;
+		const uq_journal_entry *e = b.keys[i] ? ema_uq_journal_find(&s->journal, b.keys[i])
+						      : NULL;
+		if (!e) {
+			todo[ntodo++] = (long)i;
+			continue;
+		}
+		memcpy(Q + i * UQ_NQ, e->q, UQ_NQ * sizeof *Q);
+		if (status)
+			status[i] = e->status;
+		s->evals++;
+		s->eval_s += e->wall_s;
+		s->rhs += e->rhs;
+		if (e->status) {
+			if (s->failed < 3)
+				snprintf(s->fail_msg[s->failed], sizeof s->fail_msg[0], "%.500s", e->message);
+			s->failed++;
+		}
+		s->journal.reused++;
+	}
+	int rc = ntodo ? ema_sweep_exec(todo, ntodo, batch_run, &b, batch_record, &b) : 0;
+	ema_uq_journal_flush(&s->journal);
 	free(todo);
+	free(b.keys);
 	if (rc)
 		return rc;
 	if (ema_exec_size() > 1) {
@@ -161,7 +201,7 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		s->eval_s = bk.eval_s;
 		s->rhs = bk.rhs;
 	}
-	for (size_t r = 0; r < n; r++)
+	for (size_t r = 0; r < n; r++) {
 		for (size_t i = 0; i < UQ_NQ; i++) {
 			double v = Q[r * UQ_NQ + i];
 			if (isfinite(v)) {
@@ -169,6 +209,8 @@ int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 				s->qmax[i] = fmax(s->qmax[i], v);
 			}
 		}
+		ema_uq_identity_add(s, Q + r * UQ_NQ);
+	}
 	return 0;
 }
 
@@ -283,6 +325,19 @@ static int run_local(uq_study *s)
 			    fabs(c2 * h * h) > 10 * s->u_num[q])
 				L->curvature = 1;
 		}
+		for (size_t q = 0; q < UQ_NQ; q++) {
+			double sr = (q2[q] - s->q0[q]) / h, sl = (s->q0[q] - q1[q]) / h;
+			double big = fmax(fabs(sr), fabs(sl)), un = isfinite(s->u_num[q]) ? s->u_num[q] : 0;
+			L->slope_right[q] = sr;
+			L->slope_left[q] = sl;
+			/* above the noise: 10 u_num, and a relative 1e-6 (the
+			 * study's steady-state noise is far above u_num) */
+			double noise = fmax(10 * un, 1e-6 * fabs(s->q0[q]));
+			L->symmetric[q] = sr * sl < 0 && fabs(sr + sl) / 2 < 0.1 * big && big * h > noise;
+			/* the channels with published FC (y, z, theta) */
+			if (q >= EMA_UQ_Q_FC(2) && L->symmetric[q])
+				L->symmetry_point = 1;
+		}
 		L->done = 1;
 	}
 out:
@@ -305,11 +360,24 @@ static int run_morris(uq_study *s)
 		rc = EMA_ERROR(EMA_ENOMEM, "Morris design of %zu points", n);
 		goto out;
 	}
-	if ((rc = ema_gsa_morris_design(k, r, 4, s->o->seed, U, step, sign)))
+	/* at least 4 levels, and as many as every discrete value needs (5
+	 * crossings: 6 levels, so that the nominal middle one is sampled) */
+	size_t nv[EMA_RANGES_MAX];
+	for (size_t i = 0; i < k; i++) {
+		const ema_range *ri = &s->R.r[s->idx[i]];
+		nv[i] = ri->dist == EMA_DIST_DISCRETE ? ri->nvalues : 0;
+	}
+	int levels = ema_gsa_morris_levels(k, nv, 4, 64);
+	if (levels < 0) {
+		rc = levels;
 		goto out;
-	ema_uq_say(s, "Morris: %zu trajectories, %zu points", r, n);
+	}
+	s->morris_levels = levels;
+	if ((rc = ema_gsa_morris_design(k, r, levels, s->o->seed, U, step, sign)))
+		goto out;
+	ema_uq_say(s, "Morris: %zu trajectories, %d levels, %zu points", r, levels, n);
 	eval_design(s, "Morris", U, n, Q);
-	rc = ema_gsa_morris(k, r, 4, UQ_NQ, Q, step, sign, s->mor);
+	rc = ema_gsa_morris(k, r, levels, UQ_NQ, Q, step, sign, s->mor);
 out:
 	free(U);
 	free(Q);
@@ -318,22 +386,87 @@ out:
 	return rc;
 }
 
+/* the Sobol design at N rows, its quantities: rows evaluated at N_old
+ * (each block's first N_old rows, the Sobol sequence's prefix) are kept,
+ * the others evaluated */
+static int sobol_grow(uq_study *s, size_t N_old, size_t N)
+{
+	size_t k = s->k, n = N * (k + 2), nb = k + 2;
+	double *U = malloc(n * k * sizeof *U), *Q = malloc(n * UQ_NQ * sizeof *Q);
+	double *NU = malloc(n * k * sizeof *NU), *NQ = malloc(n * UQ_NQ * sizeof *NQ);
+	int rc = 0;
+	if (!U || !Q || !NU || !NQ) {
+		rc = EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
+		goto out;
+	}
+	if ((rc = ema_gsa_saltelli_design(k, N, U)))
+		goto out;
+	size_t nn = 0;
+	for (size_t bl = 0; bl < nb; bl++)
+		for (size_t r = 0; r < N; r++) {
+			size_t row = bl * N + r;
+			if (r < N_old) {
+				memcpy(Q + row * UQ_NQ, s->sob_Q + (bl * N_old + r) * UQ_NQ,
+				       UQ_NQ * sizeof *Q);
+			} else {
+				memcpy(NU + nn * k, U + row * k, k * sizeof *U);
+				nn++;
+			}
+		}
+	ema_uq_say(s, "Sobol: N = %zu, %zu new points", N, nn);
+	if ((rc = eval_design(s, "Sobol", NU, nn, NQ)))
+		goto out;
+	nn = 0;
+	for (size_t bl = 0; bl < nb; bl++)
+		for (size_t r = N_old; r < N; r++, nn++)
+			memcpy(Q + (bl * N + r) * UQ_NQ, NQ + nn * UQ_NQ, UQ_NQ * sizeof *Q);
+	free(s->sob_U);
+	free(s->sob_Q);
+	s->sob_U = U;
+	s->sob_Q = Q;
+	U = Q = NULL;
+	s->N = N;
+out:
+	free(U);
+	free(Q);
+	free(NU);
+	free(NQ);
+	return rc;
+}
+
+/* Sobol indices at the growing N: doubled until every FC's indices meet
+ * the rule of ema_gsa_sobol_resolved, or N would pass the cap */
 static int run_sobol(uq_study *s)
 {
-	size_t k = s->k, N = s->N, n = N * (k + 2);
-	s->sob_U = malloc(n * k * sizeof *s->sob_U);
-	s->sob_Q = malloc(n * UQ_NQ * sizeof *s->sob_Q);
+	size_t k = s->k;
+	size_t cap = s->o->sobol_max > s->N ? s->o->sobol_max : s->N;
 	s->sob = malloc(UQ_NQ * k * sizeof *s->sob);
 	s->sob_var = malloc(UQ_NQ * sizeof *s->sob_var);
-	if (!s->sob_U || !s->sob_Q || !s->sob || !s->sob_var)
-		return EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
-	int rc = ema_gsa_saltelli_design(k, N, s->sob_U);
-	if (rc)
-		return rc;
-	ema_uq_say(s, "Sobol: N = %zu, %zu points", N, n);
-	eval_design(s, "Sobol", s->sob_U, n, s->sob_Q);
-	return ema_gsa_sobol(k, N, UQ_NQ, s->sob_Q, s->o->quick ? 200 : 1000,
-			     s->o->seed, s->sob, s->sob_var);
+	if (!s->sob || !s->sob_var)
+		return EMA_ERROR(EMA_ENOMEM, "Sobol indices of %zu inputs", k);
+	size_t N = s->N, N_old = 0;
+	s->N = 0;
+	for (;;) {
+		int rc = sobol_grow(s, N_old, N);
+		if (rc)
+			return rc;
+		if ((rc = ema_gsa_sobol_sum(k, N, UQ_NQ, s->sob_Q, s->o->quick ? 200 : 1000,
+					    s->o->seed, s->sob, s->sob_var, s->sob_sum)))
+			return rc;
+		int all = 1;
+		ema_sobol_rule rule = { 0 };
+		for (int ch = 0; ch < EMA_NDOF; ch++) {
+			int q = EMA_UQ_Q_FC(ch);
+			s->sob_resolved[ch] = ema_gsa_sobol_resolved(s->sob + (size_t)q * k, &s->sob_sum[q], k,
+								     &rule, s->sob_why[ch], sizeof s->sob_why[ch]);
+			all &= s->sob_resolved[ch];
+		}
+		if (all || 2 * N > cap)
+			break;
+		N_old = N;
+		N *= 2;
+	}
+	return 0;
 }
 
 static int run_mc(uq_study *s)
@@ -382,7 +515,7 @@ static void run_ident(uq_study *s)
 {
 	/* rows: the quantities with a finite nominal value; columns: the
 	 * ranges with a local derivative, scaled by their range */
-	static double S[UQ_NQ * EMA_RANGES_MAX];
+	static double S[(UQ_NQ + EMA_NDOF * EMA_NHARM) * EMA_RANGES_MAX];
 	int cols[EMA_RANGES_MAX];
 	size_t nc = 0, nq = 0;
 	for (size_t i = 0; i < s->R.n; i++)
@@ -390,18 +523,55 @@ static void run_ident(uq_study *s)
 			cols[nc++] = (int)i;
 	if (nc < 2)
 		return;
-	for (size_t q = 0; q < UQ_NQ; q++) {
-		if (!(fabs(s->q0[q]) > 0) || !isfinite(s->q0[q]))
+	/* only the published quantities: f_b, FC of a channel with a
+	 * published FC, and the harmonic changes (P_f - P_n)/P_n of Table 2's
+	 * channels (the sign pattern); not the unpublished absolute amplitudes */
+	int pub[EMA_NDOF] = { 0 }, rate[EMA_NDOF] = { 0 };
+	for (int ch = 0; ch < EMA_NDOF; ch++) {
+		double v;
+		if (ema_expdata_sim_has_fc(s->ed, ema_channel_names[ch]) &&
+		    !ema_expdata_sim_fc(s->ed, ema_channel_names[ch], &v, NULL))
+			pub[ch] = 1;
+	}
+	for (size_t i = 0; i < ema_expdata_table2_nrows(s->ed); i++) {
+		int ch = ema_expdata_channel_index(ema_expdata_table2_row_name(s->ed, i));
+		if (ch >= 0)
+			pub[ch] = rate[ch] = 1;
+	}
+	s->ident_rows = 0;
+	for (size_t q = 0; q < UQ_NQ + EMA_NDOF * EMA_NHARM; q++) {
+		double y0, dq[EMA_RANGES_MAX];
+		if (q < UQ_NQ) {
+			int is_fc = q >= (size_t)EMA_UQ_Q_FC(0);
+			if (q != EMA_UQ_Q_FB && !(is_fc && pub[q - EMA_UQ_Q_FC(0)]))
+				continue;
+			y0 = s->q0[q];
+			for (size_t c = 0; c < nc; c++)
+				dq[c] = s->loc[cols[c]].d1[q];
+		} else {
+			int ch = (int)((q - UQ_NQ) / EMA_NHARM), h = (int)((q - UQ_NQ) % EMA_NHARM);
+			if (!rate[ch])
+				continue;
+			double pn = s->q0[EMA_UQ_Q_P(0, ch, h)], pf = s->q0[EMA_UQ_Q_P(1, ch, h)];
+			y0 = (pf - pn) / pn;
+			for (size_t c = 0; c < nc; c++) {
+				const uq_local *L = &s->loc[cols[c]];
+				dq[c] = (L->d1[EMA_UQ_Q_P(1, ch, h)] * pn - pf * L->d1[EMA_UQ_Q_P(0, ch, h)]) /
+					(pn * pn);
+			}
+		}
+		if (!(fabs(y0) > 0) || !isfinite(y0))
 			continue;
 		for (size_t c = 0; c < nc; c++) {
 			const ema_range *r = &s->R.r[cols[c]];
 			double width = r->dist == EMA_DIST_LOGUNIFORM ? r->nominal * log(r->hi / r->lo)
 								     : r->hi - r->lo;
-			double v = s->loc[cols[c]].d1[q] * width / fabs(s->q0[q]);
+			double v = dq[c] * width / fabs(y0);
 			S[nq * nc + c] = isfinite(v) ? v : 0;
 		}
 		nq++;
 	}
+	s->ident_rows = nq;
 	if (ema_ident_analyse(S, nq, nc, nc < 4 ? nc : 4, 0.01, &s->id) == 0) {
 		s->has_ident = 1;
 		/* map the column indices back to range indices */
@@ -421,7 +591,8 @@ int ema_uq_methods(const char *text, unsigned *flags)
 {
 	static const struct { const char *n; unsigned f; } m[] = {
 		{ "local", EMA_UQ_LOCAL }, { "morris", EMA_UQ_MORRIS }, { "sobol", EMA_UQ_SOBOL },
-		{ "mc", EMA_UQ_MC }, { "calibrate", EMA_UQ_CALIBRATE }, { "all", EMA_UQ_ALL },
+		{ "mc", EMA_UQ_MC }, { "calibrate", EMA_UQ_CALIBRATE }, { "scan", EMA_UQ_SCAN },
+		{ "all", EMA_UQ_ALL },
 	};
 	char buf[256], *save = NULL;
 	if (strlen(text) >= sizeof buf)
@@ -435,7 +606,7 @@ int ema_uq_methods(const char *text, unsigned *flags)
 				break;
 		if (i == sizeof m / sizeof m[0])
 			return EMA_ERROR(EMA_ECONFIG, "--method %s: unknown method '%s' (allowed: local, "
-					 "morris, sobol, mc, calibrate, all, comma-separated)", text, t);
+					 "morris, sobol, mc, calibrate, scan, all, comma-separated)", text, t);
 		*flags |= m[i].f;
 	}
 	if (!*flags)
@@ -456,6 +627,9 @@ static void study_free(uq_study *s)
 	ema_expdata_free(s->ed);
 	json_decref(s->proc);
 	json_decref(s->dunc);
+	ema_uq_hypotheses_free(s);
+	ema_uq_journal_close(&s->journal);
+	uq_scan_free(&s->scan);
 }
 
 int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
@@ -481,6 +655,11 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	}
 	if ((rc = ema_ranges_load(&s->R, o->ranges, base)))
 		goto out;
+	if ((rc = ema_mkdir_p(o->out_dir)) ||
+	    (rc = ema_uq_journal_open(&s->journal, o->out_dir, o->resume)))
+		goto out;
+	if (o->resume)
+		ema_uq_say(s, "resuming: %zu points in %s", s->journal.resumed, s->journal.path);
 	for (size_t i = 0; i < s->R.n; i++) {
 		if (!s->R.r[i].rig_only)
 			s->idx[s->k++] = (int)i;
@@ -501,13 +680,17 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 		if ((rc = ema_expdata_load(ed, &s->ed)) || (rc = ema_uq_data_load(s)))
 			goto out;
 	}
-	snprintf(s->hypothesis, sizeof s->hypothesis, "%s-profile, spall at %s (phi_f = %g, k_f = %d)",
-		 ema_profile_name(base->profile), base->phi_f == 0 ? "+y" : "the configured angle",
-		 base->phi_f, base->k_f);
+	/* the rows' hypothesis: the primary one of ema_hyp.c (its name first),
+	 * at the configured spall position, where S is evaluated */
+	snprintf(s->hypothesis, sizeof s->hypothesis, "%s; spall at %s (phi_f = %g, k_f = %d)",
+		 base->profile == EMA_PROFILE_PAPER && !(base->h_f < INFINITY)
+		 ? "paper errata profile, no depth cap" : "the configuration as given",
+		 base->phi_f == 0 ? "+y" : "the configured angle", base->phi_f, base->k_f);
 	snprintf(s->hypothesis_reason, sizeof s->hypothesis_reason,
-		 "the configuration given: MODEL_SPEC's profile and spall location (the paper states "
+		 "the primary hypothesis (the paper's equations and Eq. (30) as printed: the reading "
+		 "that adds nothing to the text) at MODEL_SPEC's spall location (the paper states "
 		 "the rig's cut is in the y direction and nothing of the simulated spall's location); "
-		 "the other readings are the companion study's hypotheses");
+		 "the other readings and the spall's whole arc are in 'hypotheses' and 'spall_scan'");
 	if (o->verification && (rc = ema_uq_read_verification(s, o->verification)))
 		goto out;
 	/* the nominal point, at the paper's speed and at the rig's */
@@ -556,6 +739,8 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 		s->has_local = 1;
 		run_ident(s);
 	}
+	if ((o->methods & EMA_UQ_SCAN) && (rc = ema_uq_scan(s, &s->scan)))
+		goto out;
 	if ((o->methods & EMA_UQ_MORRIS) && (rc = run_morris(s)))
 		goto out;
 	if ((o->methods & EMA_UQ_SOBOL) && (rc = run_sobol(s)))
@@ -563,10 +748,15 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	if ((o->methods & (EMA_UQ_MC | EMA_UQ_SOBOL)) && (rc = run_mc(s)))
 		goto out;
 	ema_uq_calib_targets(s);
-	if (o->methods & EMA_UQ_CALIBRATE)
+	if ((o->methods & EMA_UQ_CALIBRATE) && s->scan.done) {
+		if ((rc = ema_uq_gcal_run(s, &s->gcal)))
+			goto out;
+	} else if (o->methods & EMA_UQ_CALIBRATE)
 		for (int c = 0; c < 3; c++)
 			if (s->cal[c].nt && (rc = ema_uq_calibrate(s, &s->cal[c])))
 				goto out;
+	if (s->scan.done && (rc = ema_uq_hypotheses(s)))
+		goto out;
 	ema_uq_vv20(s);
 	s->wall_s = now() - t0;
 	rc = ema_uq_write(s);

@@ -23,6 +23,9 @@
  *            second-order term 1/2 d2Q/dp2 s^2/Q; a parameter whose
  *            second-order term exceeds its first-order one over the
  *            parameter's half range is flagged "curvature-dominated";
+ *   scan     the spall's position s_f over its whole valid range x the
+ *            return tube's angle, adaptively refined at every change of
+ *            an FC sign or of the paper's pattern (ema_scan.h);
  *   morris   r trajectories, mu* and sigma;
  *   sobol    first and total indices with bootstrap intervals;
  *   mc       QMC propagation (the Sobol base rows A and B when sobol ran,
@@ -30,10 +33,16 @@
  *            quantiles, range, and the fraction of the space where the
  *            paper's pattern (P1, P2 fall, P3 rises) holds per channel;
  *   ident    Brun et al.'s identifiability from the local sensitivities;
- *   calibrate  the continuous parameters most influential on the target
- *            FC (Morris mu*, else |local|) fitted by multi-start
- *            Nelder-Mead to the paper's three simulated FC, to the rig's
- *            four FC (default reading) and to the other reading;
+ *   calibrate  with the scan: the global calibration (ema_uq_gcal.h) over
+ *            the spall's whole arc, theta_pr and the most influential
+ *            ranges, per target group (one direction of one source), from
+ *            the scan's best points, converged and reachable reported;
+ *            without the scan: the continuous parameters most influential
+ *            on the target FC (Morris mu*, else |local|) fitted by
+ *            multi-start Nelder-Mead to the paper's three simulated FC, to
+ *            the rig's four FC (default reading) and to the other reading;
+ *   hypotheses (with the scan) the model-form readings of the text, each
+ *            with its scan and calibration (ema_hyp.h);
  *   vv20     one row per comparison (Table 2's two readings are two rows;
  *            the rig's f_b is the speed calibration, not a row): S (the
  *            datum's processing), S_exact, D, u_D (data-uncertainty.json),
@@ -64,7 +73,8 @@ enum {
 	EMA_UQ_SOBOL = 1 << 2,
 	EMA_UQ_MC = 1 << 3,
 	EMA_UQ_CALIBRATE = 1 << 4,
-	EMA_UQ_ALL = 0x1f
+	EMA_UQ_SCAN = 1 << 5,
+	EMA_UQ_ALL = 0x3f
 };
 
 /* What the study tells its caller while it runs: library code prints
@@ -88,11 +98,18 @@ typedef struct ema_uq_opts {
 	const char *verification;	/* verification.json or NULL (none) */
 	unsigned methods;		/* EMA_UQ_* */
 	size_t samples;			/* Sobol base N / QMC points */
+	size_t sobol_max;		/* Sobol N doubles up to this while an FC's
+					 * indices are unresolved (0: no growth) */
 	size_t morris_r;		/* trajectories */
 	size_t calib_params;		/* parameters calibrated */
 	size_t calib_starts;
 	unsigned long seed;
 	int quick;
+	int resume;			/* take the points of OUT/uq.journal */
+	double scan_step;		/* the scan's base step in s_f, rad (0: 2 deg;
+					 * quick 8 deg) */
+	double scan_refine;		/* its refinement step (0: 0.25 deg; quick 2) */
+	size_t scan_slices;		/* theta_pr slices (0: 5; quick 2) */
 	const char *command;		/* recorded in the outputs */
 	int quiet;			/* no messages */
 	ema_uq_msg_fn *message;		/* the messages (rank 0); NULL: none */

@@ -2,6 +2,9 @@
  * README "Uncertainty and validation") and sobol-design.csv (date,
  * machine, revision: ema_runinfo.h).  Writers only. */
 #include "ema_uq_study.h"
+#include "ema_uq_out_scan.h"
+#include "ema_uq_out_gcal.h"
+#include "ema_uq_out_hyp.h"
 
 #include "ema_error.h"
 #include "ema_io.h"
@@ -33,6 +36,8 @@ static json_t *ranges_json(const uq_study *s)
 				      "scope", r->rig_only ? "rig" : "paper", "source", r->source,
 				      "where", r->where);
 		json_object_set_new(o, "nominal", num(r->nominal));
+		json_object_set_new(o, "quote", json_string(r->quote));
+		json_object_set_new(o, "reason", json_string(r->reason));
 		if (r->dist == EMA_DIST_DISCRETE) {
 			json_t *v = json_array();
 			for (size_t j = 0; j < r->nvalues; j++)
@@ -80,6 +85,13 @@ static json_t *local_json(const uq_study *s)
 						      "agreement", num(L->agree[k]),
 						      "dQdp_error", num(L->derr[k])));
 		json_object_set_new(o, "quantities", q);
+		json_object_set_new(o, "symmetry_point", json_boolean(L->symmetry_point));
+		for (size_t k = 0; k < UQ_NQ; k++) {
+			json_t *x = json_object_get(q, ema_uq_qname(k));
+			json_object_set_new(x, "slope_left", num(L->slope_left[k]));
+			json_object_set_new(x, "slope_right", num(L->slope_right[k]));
+			json_object_set_new(x, "symmetric", json_boolean(L->symmetric[k]));
+		}
 		json_array_append_new(a, o);
 	}
 	return a;
@@ -88,7 +100,7 @@ static json_t *local_json(const uq_study *s)
 static json_t *morris_json(const uq_study *s)
 {
 	json_t *o = json_pack("{s:I,s:i,s:I}", "trajectories", (json_int_t)s->morris_r,
-			      "levels", 4, "points", (json_int_t)(s->morris_r * (s->k + 1)));
+			      "levels", s->morris_levels, "points", (json_int_t)(s->morris_r * (s->k + 1)));
 	json_t *a = json_array();
 	for (size_t i = 0; i < s->k; i++) {
 		json_t *p = json_pack("{s:s}", "parameter", ema_uq_pkey(s, s->idx[i]));
@@ -108,9 +120,13 @@ static json_t *morris_json(const uq_study *s)
 
 static json_t *sobol_json(const uq_study *s)
 {
-	json_t *o = json_pack("{s:I,s:I,s:s,s:s}", "N", (json_int_t)s->N,
+	json_t *o = json_pack("{s:I,s:I,s:s,s:s,s:I,s:s}", "N", (json_int_t)s->N,
 			      "points", (json_int_t)(s->N * (s->k + 2)),
-			      "first_order", "Saltelli 2010", "total", "Jansen 1999");
+			      "first_order", "Saltelli 2010 on outputs centred by their mean",
+			      "total", "Jansen 1999", "N_max", (json_int_t)s->o->sobol_max,
+			      "rule", "every ST >= 0.1 with a 95 % bootstrap interval within +-0.05, "
+			      "and the first-order sum's interval meets [0, 1] within +-0.1; N doubles "
+			      "until every FC meets it or N_max is reached (else unresolved at N)");
 	json_t *a = json_array();
 	for (size_t k = 0; k < UQ_NQ; k++) {
 		json_t *q = json_pack("{s:s}", "quantity", ema_uq_qname(k));
@@ -125,6 +141,15 @@ static json_t *sobol_json(const uq_study *s)
 							    "ST_lo", num(x->ST_lo), "ST_hi", num(x->ST_hi)));
 		}
 		json_object_set_new(q, "parameters", ps);
+		json_object_set_new(q, "first_order_sum",
+				    json_pack("{s:o,s:o,s:o}", "S1", num(s->sob_sum[k].S1),
+					      "lo", num(s->sob_sum[k].lo), "hi", num(s->sob_sum[k].hi)));
+		if (k >= (size_t)EMA_UQ_Q_FC(0)) {
+			int ch = (int)k - EMA_UQ_Q_FC(0);
+			json_object_set_new(q, "resolved", json_boolean(s->sob_resolved[ch]));
+			json_object_set_new(q, "resolution", json_string(s->sob_resolved[ch]
+				? "resolved" : s->sob_why[ch]));
+		}
 		json_array_append_new(a, q);
 	}
 	json_object_set_new(o, "indices", a);
@@ -154,7 +179,10 @@ static json_t *mc_json(const uq_study *s)
 static json_t *ident_json(const uq_study *s)
 {
 	const ema_ident *id = &s->id;
-	json_t *o = json_pack("{s:f}", "gamma_threshold", EMA_IDENT_GAMMA_MAX);
+	json_t *o = json_pack("{s:f,s:I,s:s}", "gamma_threshold", EMA_IDENT_GAMMA_MAX,
+			      "quantities", (json_int_t)s->ident_rows, "rows",
+			      "published only: f_b, FC of channels with a published FC, the harmonic "
+			      "changes (P_f - P_n)/P_n of Table 2's channels; local, at the nominal point");
 	json_t *ps = json_array(), *d = json_object(), *sv = json_array(), *pairs = json_array();
 	int cols[EMA_RANGES_MAX];
 	size_t nc = 0;
@@ -343,6 +371,10 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 	json_t *j = json_pack("{s:s,s:s,s:s,s:s,s:s}", "schema", "emaref-uq/1",
 			      "command", o->command ? o->command : "emaref uq",
 			      "revision", s->revision, "date", date, "machine", mach);
+	json_object_set_new(j, "study_of_record", json_boolean(!o->quick));
+	if (o->quick)
+		json_object_set_new(j, "note", json_string("uq --quick: a small version of every part "
+							   "for CI; not the study of record"));
 	json_object_set_new(j, "wall_time_s", json_real(s->wall_s));
 	json_object_set_new(j, "evaluations", json_integer((json_int_t)s->evals));
 	json_object_set_new(j, "point_cost_s", num(s->evals ? s->eval_s / s->evals : NAN));
@@ -379,7 +411,13 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 		json_object_set_new(j, "propagation", mc_json(s));
 	if (s->has_ident)
 		json_object_set_new(j, "identifiability", ident_json(s));
-	json_object_set_new(j, "calibration", calib_json(s));
+	if (s->scan.done)
+		json_object_set_new(j, "spall_scan", ema_uq_scan_json(s));
+	json_object_set_new(j, "identities", ema_uq_identities_json(s));
+	if (s->nhyp)
+		json_object_set_new(j, "hypotheses", ema_uq_hypotheses_json(s));
+	json_object_set_new(j, "calibration", s->gcal.done ? ema_uq_gcal_json(s, &s->gcal)
+							   : calib_json(s));
 	json_object_set_new(j, "numerics", numerics_json(s));
 	json_object_set_new(j, "speed_calibration", speed_json(s));
 	json_object_set_new(j, "records", records_json(s));

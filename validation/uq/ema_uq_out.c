@@ -7,6 +7,9 @@
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_plot.h"
+#include "ema_uq_out_scan.h"
+#include "ema_uq_out_gcal.h"
+#include "ema_uq_out_hyp.h"
 #include "ema_results.h"
 #include "ema_runinfo.h"
 #include "ema_vv20.h"
@@ -438,9 +441,23 @@ static void doc_local(const uq_study *s, ema_doc *d)
 			ema_table_cell(t, "%s", g(L->e2[q], b));
 			worst = fmax(worst, L->agree[q]);
 		}
-		ema_table_cell(t, "%s%s (h vs 2h: %.2g)", L->curvature ? "curvature-dominated" : "",
-			       L->curvature ? ";" : "", worst);
+		ema_table_cell(t, "%s%s%s (h vs 2h: %.2g)", L->curvature ? "curvature-dominated" : "",
+			       L->symmetry_point ? " symmetry point" : "",
+			       L->curvature || L->symmetry_point ? ";" : "", worst);
 		ema_table_end_row(t);
+	}
+	/* the symmetry points: the first derivative is zero there by
+	 * symmetry, and the one-sided slopes tell the effect */
+	for (size_t i = 0; i < s->R.n; i++) {
+		const uq_local *L = &s->loc[i];
+		if (!L->done || !L->symmetry_point)
+			continue;
+		int q = EMA_UQ_Q_FC(3);	/* y_n */
+		char bl[32], br[32];
+		ema_doc_p(d, "`%s` = %s is a symmetry point of FC: its central derivative is zero by "
+			  "symmetry, not for want of an effect; one-sided slopes of FC y_n there: left %s, "
+			  "right %s per unit of the parameter.", ema_uq_pkey(s, (int)i), g(L->p0, b),
+			  g(L->slope_left[q], bl), g(L->slope_right[q], br));
 	}
 }
 
@@ -449,8 +466,8 @@ static void doc_global(const uq_study *s, ema_doc *d)
 	char b[6][32];
 	if (s->mor) {
 		ema_doc_h2(d, "Morris screening");
-		ema_doc_p(d, "%zu trajectories on a 4-level grid (%zu points); mu* and sigma of the elementary "
-			  "effects, per unit of the parameter's range.", s->morris_r, s->morris_r * (s->k + 1));
+		ema_doc_p(d, "%zu trajectories on a %d-level grid (%zu points; every discrete value is a level); mu* and sigma of the elementary "
+			  "effects, per unit of the parameter's range.", s->morris_r, s->morris_levels, s->morris_r * (s->k + 1));
 		ema_table *t = ema_doc_table(d, 1 + 2 * (int)NKEY, "Morris mu* and sigma of FC");
 		ema_table_cell(t, "parameter");
 		for (size_t c = 0; c < NKEY; c++) {
@@ -494,6 +511,13 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			}
 		}
 		ema_doc_figure(d, "figures/sobol.svg", "First and total Sobol indices of FC y_n and FC theta_m.");
+		for (int ch = 0; ch < EMA_NDOF; ch++) {
+			const ema_sobol_sum *m = &s->sob_sum[EMA_UQ_Q_FC(ch)];
+			ema_doc_li(d, "FC %s at N = %zu: %s (first-order sum %s [%s, %s])",
+				   ema_channel_names[ch], s->N,
+				   s->sob_resolved[ch] ? "resolved" : s->sob_why[ch],
+				   g(m->S1, b[0]), g(m->lo, b[1]), g(m->hi, b[2]));
+		}
 	}
 	if (s->nmc) {
 		ema_doc_h2(d, "Propagation of the input uncertainty");
@@ -533,26 +557,37 @@ static void doc_ident(const uq_study *s, ema_doc *d)
 	char b[2][32];
 	const ema_ident *id = &s->id;
 	ema_doc_h2(d, "Identifiability");
-	ema_doc_p(d, "The normalised sensitivity matrix of the %d published quantities (f_b, P1..P3 of the "
-		  "eight channels normal and faulty, FC) against the parameters with a local derivative "
-		  "(Brun et al. 2001): importance delta, the singular values of the column-normalised "
-		  "matrix, and collinearity indices gamma (a set with gamma > %.0f cannot be determined "
-		  "jointly).", UQ_NQ, EMA_IDENT_GAMMA_MAX);
+	ema_doc_p(d, "The normalised sensitivity matrix of the %zu published quantities (f_b, FC of the "
+		  "channels with a published FC, and the harmonic changes (P_f - P_n)/P_n of Table 2's "
+		  "channels; not the unpublished absolute amplitudes) against the parameters with a local "
+		  "derivative at the nominal point (Brun et al. 2001): importance delta, the singular "
+		  "values of the column-normalised matrix, and collinearity indices gamma (a set with "
+		  "gamma > %.0f cannot be determined jointly). Linearised at the nominal point only, which "
+		  "is a symmetry point of the spall's position (see the local table).",
+		  s->ident_rows, EMA_IDENT_GAMMA_MAX);
 	int cols[EMA_RANGES_MAX];
 	size_t nc = 0;
 	for (size_t i = 0; i < s->R.n; i++)
 		if (s->loc[i].done)
 			cols[nc++] = (int)i;
-	ema_table *t = ema_doc_table(d, 3, "Importance and singular values");
+	ema_table *t = ema_doc_table(d, 2, "Importance");
 	ema_table_cell(t, "parameter");
 	ema_table_cell(t, "importance delta");
-	ema_table_cell(t, "singular value (descending)");
 	ema_table_end_row(t);
 	for (size_t j = 0; j < id->k; j++) {
 		ema_table_cell(t, "`%s`", ema_uq_pkey(s, cols[j]));
 		ema_table_cell(t, "%s", g(id->delta[j], b[0]));
-		ema_table_cell(t, "%s", g(id->sv[j], b[1]));
 		ema_table_end_row(t);
+	}
+	/* the singular values belong to directions, not to parameters */
+	ema_table *sv = ema_doc_table(d, 2, "Singular values of the column-normalised matrix");
+	ema_table_cell(sv, "index");
+	ema_table_cell(sv, "singular value (descending)");
+	ema_table_end_row(sv);
+	for (size_t j = 0; j < id->k; j++) {
+		ema_table_cell(sv, "%zu", j + 1);
+		ema_table_cell(sv, "%s", g(id->sv[j], b[1]));
+		ema_table_end_row(sv);
 	}
 	for (size_t n = 2; n <= id->kmax; n++) {
 		char set[512];
@@ -648,7 +683,9 @@ int ema_uq_write(uq_study *s)
 	if (s->nmc && !frc)
 		frc = fig_dist(s, fig);
 	if (!frc)
-		frc = fig_calib(s, fig);
+		frc = s->gcal.done ? ema_uq_gcal_figure(s, &s->gcal, fig) : fig_calib(s, fig);
+	if (s->scan.done && !frc)
+		frc = ema_uq_scan_figures(s, fig);
 	if (frc)
 		return frc;
 
@@ -661,6 +698,9 @@ int ema_uq_write(uq_study *s)
 		  ema_exec_size() == 1 ? "" : "s", s->evals, s->base.method, s->base.rtol,
 		  g(s->evals ? s->eval_s / s->evals : NAN, b), s->wall_s,
 		  s->failed ? "" : ", none failed");
+	if (o->quick)
+		ema_doc_p(d, "This is `uq --quick`: a small version of every part for CI. It is not the "
+			  "study of record.");
 	if (s->failed)
 		ema_doc_p(d, "%zu points failed and are left out; the first: %s", s->failed, s->fail_msg[0]);
 	doc_verdict(s, d);
@@ -668,6 +708,9 @@ int ema_uq_write(uq_study *s)
 	doc_numerics(s, d);
 	if (s->has_local)
 		ema_doc_figure(d, "figures/tornado.svg", "Normalised local sensitivities of FC y_n and FC theta_m.");
+	if (s->scan.done)
+		ema_uq_scan_doc(s, d);
+	ema_uq_identities_doc(s, d);
 	doc_ranges(s, d);
 	if (s->has_local)
 		doc_local(s, d);
@@ -676,6 +719,10 @@ int ema_uq_write(uq_study *s)
 		doc_ident(s, d);
 	if (s->cal[0].done || s->cal[1].done || s->cal[2].done)
 		doc_calib(s, d);
+	if (s->gcal.done)
+		ema_uq_gcal_doc(s, &s->gcal, d);
+	if (s->nhyp)
+		ema_uq_hypotheses_doc(s, d);
 	rc = ema_doc_failed(d) ? EMA_ERROR(EMA_ENOMEM, "uncertainty report") : 0;
 	if (!rc && !(rc = ema_path_join(path, sizeof path, o->out_dir, "uq.md")))
 		rc = ema_doc_write_md(d, path);

@@ -8,6 +8,10 @@
 #include "ema_gsa.h"
 #include "ema_ident.h"
 #include "ema_ranges.h"
+#include "ema_scan.h"
+#include "ema_uq_gcal.h"
+#include "ema_hyp.h"
+#include "ema_uq_journal.h"
 #include "ema_uq.h"
 #include "ema_uq_model.h"
 
@@ -99,6 +103,13 @@ typedef struct uq_local {
 	double agree[UQ_NQ];	/* |d1 - d2| / max |d| */
 	double derr[UQ_NQ];	/* the error estimate of d1 (noise and truncation) */
 	int curvature;		/* flagged */
+	/* one-sided slopes (Q(p0 + h) - Q(p0))/h and (Q(p0) - Q(p0 - h))/h,
+	 * and whether p0 is a symmetry point of an FC: the one-sided slopes
+	 * above noise, of opposite signs, the central one under a tenth of
+	 * them (the first derivative zero by symmetry, not for want of an
+	 * effect) */
+	double slope_right[UQ_NQ], slope_left[UQ_NQ];
+	int symmetric[UQ_NQ], symmetry_point;
 } uq_local;
 
 typedef struct uq_calib {
@@ -146,15 +157,20 @@ typedef struct uq_study {
 	int has_local;
 	ema_morris_index *mor;		/* [q * k + i] */
 	size_t morris_r;
+	int morris_levels;		/* every discrete value reached */
 	ema_sobol_index *sob;		/* [q * k + i] */
 	double *sob_var;
 	size_t N;
+	ema_sobol_sum sob_sum[UQ_NQ];	/* first-order sums */
+	int sob_resolved[EMA_NDOF];	/* FC of each channel meets the rule */
+	char sob_why[EMA_NDOF][160];
 	double *sob_U, *sob_Q;		/* the Sobol rows: units and quantities */
 	double *mc_Q;			/* propagation rows */
 	size_t nmc;
 	ema_moments mc[UQ_NQ];
 	double pattern[EMA_NDOF];	/* fraction where P1, P2 fall, P3 rises */
 	int has_ident;
+	size_t ident_rows;		/* published quantities used */
 	ema_ident id;
 	uq_calib cal[3];
 	double qmin[UQ_NQ], qmax[UQ_NQ];
@@ -165,6 +181,18 @@ typedef struct uq_study {
 	double wall_s, eval_s;
 	unsigned long rhs;
 	ema_sweep_settings set;	/* every point: both cases to their steady state */
+	/* the structural identities over every evaluated point (ema_scan.c):
+	 * the largest |FC y_s - FC y_n| and spread of FC z_s, z_n, theta_s,
+	 * theta_m, absolute and relative to the value */
+	double ident_y, ident_y_rel, ident_z, ident_z_rel;
+	size_t ident_n;
+	uq_scan scan;
+	uq_gcal gcal;		/* the global calibration (ema_uq_gcal.c) */
+	uq_hyp hyp[UQ_HYP_MAX];	/* the model-form hypotheses (ema_hyp.c) */
+	size_t nhyp;
+	uq_journal journal;	/* every evaluated point (--resume) */
+	int alt_hyp;		/* running an alternative hypothesis: the coarser
+				 * scan and calibration settings (ema_hyp.h) */
 } uq_study;
 
 /* ema_uq.c: messages (rank 0, unless quiet); one point and a batch of
@@ -199,6 +227,11 @@ int ema_uq_numerics(uq_study *s);
 int ema_uq_numerics_check(uq_study *s);
 
 int ema_uq_write(uq_study *s);
+
+/* ema_scan.c: the global scan of the spall's position (ema_scan.h); the
+ * identities of one quantity vector added to the study's maxima */
+int ema_uq_scan(uq_study *s, uq_scan *sc);
+void ema_uq_identity_add(uq_study *s, const double *q);
 
 /* ema_uq_json.c: a range's key; uq.json; the Sobol rows as CSV (the date,
  * machine and revision are ema_runinfo.h's) */
