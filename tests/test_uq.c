@@ -610,19 +610,30 @@ START_TEST(messages_on_stderr)
 	char *dir = ema_test_tmpdir(), *out, *err, want[8192];
 	int st = run_apart(dir, "", &out, &err);
 	ck_assert_msg(st == 0, "uq exit %d: %s", st, err);
-	/* the notes of the nominal points, u_num and the local step, in order;
-	 * the rig's speed and rtol as the study computes them */
-	const char *rig = strstr(err, "emaref uq: nominal point at the rig's speed ");
-	ck_assert_msg(rig != NULL, "stderr:\n%s", err);
-	const char *rig_end = strchr(rig, '\n');
-	ck_assert_ptr_nonnull(rig_end);
-	snprintf(want, sizeof want,
-		 "emaref uq: nominal point (normal and faulty, each to its detected steady state, "
-		 "dop853 at rtol 1e-08)\n%.*s\n"
-		 "emaref uq: u_num: the nominal point at rtol 1e-10\n"
-		 "emaref uq: local sensitivities of 1 parameters (4 points)\n",
-		 (int)(rig_end - rig), rig);
-	ck_assert_msg(!strcmp(err, want), "stderr:\n%s\nwant:\n%s", err, want);
+	/* every line a note of the study, in the study's order: the nominal
+	 * point first, then the rig's, the measured numerics, the records and
+	 * the local step last (no progress line: stderr is not a terminal) */
+	static const char *const order[] = {
+		"emaref uq: nominal point (normal and faulty, each to its detected steady state, "
+		"dop853 at rtol 1e-08)\n",
+		"emaref uq: nominal point at the rig's speed ",
+		"emaref uq: numerics: ",
+		"emaref uq: the paper record: ",
+		"emaref uq: the rig record: ",
+		"emaref uq: local sensitivities of 1 parameters (4 points)\n",
+	};
+	const char *at = err;
+	for (size_t k = 0; k < sizeof order / sizeof order[0]; k++) {
+		const char *f = strstr(at, order[k]);
+		ck_assert_msg(f != NULL, "note %zu '%s' missing or out of order in stderr:\n%s", k,
+			      order[k], err);
+		at = f + strlen(order[k]);
+	}
+	ck_assert_msg(*at == 0, "stderr goes on after the last note:\n%s", err);
+	for (const char *l = err; *l; l = strchr(l, '\n') + 1) {
+		ck_assert_msg(!strncmp(l, "emaref uq: ", 11), "a line that is no note:\n%s", err);
+		ck_assert_ptr_nonnull(strchr(l, '\n'));
+	}
 	snprintf(want, sizeof want, "uncertainty report written: %1$s/out/uq.html, %1$s/out/uq.md, "
 		 "%1$s/out/uq.json, %1$s/out/figures/\n", dir);
 	ck_assert_msg(!strcmp(out, want), "stdout:\n%s", out);
@@ -632,6 +643,9 @@ START_TEST(messages_on_stderr)
 	ck_assert_msg(st == 0 && !*err, "uq --quiet exit %d, stderr:\n%s", st, err);
 	free(out);
 	free(err);
+	ema_test_rmdir(dir);
+}
+END_TEST
 
 /* a killed study resumed: the journal cut to its first 20 points and a
  * torn line gives the same uq.json as the whole run (wall times aside) */

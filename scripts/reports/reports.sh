@@ -8,6 +8,7 @@
 #                           shows its V&V 20 table)
 #   reports/paper-case/     emaref report
 #   reports/operating-map/  scripts/reports/operating-map.sh (full settings only)
+#   reports/conformance/    emaref through the conformance suite (full only)
 # each records the command, the git revision (EMAREF_REVISION: HEAD, with
 # "-dirty" when the source outside reports/ differs from it), the date and
 # the machine.  With Chromium installed, also report.pdf, uq.pdf and
@@ -44,6 +45,11 @@ echo "reports: uncertainty study on $np rank(s): $(( $(date +%s) - start )) s"
 "$bin" report "${quick[@]}" --quiet --out "$root/paper-case"
 if [ "${REPORTS_QUICK:-0}" != 1 ] && [ "$root" = reports ]; then
 	bash scripts/reports/operating-map.sh "$bin"
+	# the unmutated emaref (radau5, the repository's adapter) through the
+	# conformance suite; the candidate's own outputs stay uncommitted
+	EMAREF=$(realpath "$bin") "$bin" conformance --quiet --suite reference/suite \
+		--candidate-cmd 'sh reference/suite/adapters/emaref-adapter.sh {case} {out}' \
+		--out "$root/conformance" --junit "$root/conformance/junit.xml" || status=$?
 fi
 
 chromium=$(command -v chromium || command -v chromium-browser || true)

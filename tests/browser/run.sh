@@ -3,7 +3,8 @@
 #   1. the checker must reject the fixtures (fixtures/shifted-table.html is
 #      the harmonics table exactly as the old report wrote it);
 #   2. fresh quick reports (scripts/reports/reports.sh with REPORTS_QUICK=1, no PDF)
-#      and the committed reports of record pass every check.
+#      and the committed reports of record (paper case, verification,
+#      uncertainty, conformance) pass every check.
 # Screenshots: build/browser/shots/ (fresh-*, record-*, fixtures/).
 # Needs /usr/bin/chromium (or $CHROMIUM) and node; installs the pinned
 # puppeteer-core (package-lock.json) with `npm ci`, downloading no browser.
@@ -39,9 +40,10 @@ grep -q 'literal "\*\*" in the rendered text' "$out/fixtures.log" ||
 echo "== browser test: fresh quick reports"
 REPORTS_QUICK=1 REPORTS_DIR="$out/reports" REPORTS_PDF=0 bash "$root/scripts/reports/reports.sh" "$bin" >/dev/null
 node check-reports.mjs "$out/shots/fresh" "$out/reports/paper-case/report.html" \
-	"$out/reports/verification/verification.html"
+	"$out/reports/verification/verification.html" "$out/reports/uncertainty/uq.html"
 
 echo "== browser test: the committed reports of record"
 node check-reports.mjs "$out/shots/record" "$root/reports/paper-case/report.html" \
-	"$root/reports/verification/verification.html"
+	"$root/reports/verification/verification.html" "$root/reports/uncertainty/uq.html" \
+	"$root/reports/conformance/conformance.html"
 echo "browser test passed; screenshots in $out/shots/"
