@@ -92,6 +92,16 @@ static void esc(FILE *f, const char *s)
 		}
 }
 
+/* commit a written output, or abort it when a write failed */
+static int finish(ema_out *o, const char *path)
+{
+	if (ferror(o->f)) {
+		ema_out_abort(o);
+		return EMA_ERROR(EMA_EIO, "%s: write failed", path);
+	}
+	return ema_out_commit(o);
+}
+
 static int write_md(const ema_conf_result *r, const char *path)
 {
 	ema_out o;
@@ -131,11 +141,7 @@ static int write_md(const ema_conf_result *r, const char *path)
 	}
 	if (!r->failed && !r->errors)
 		fprintf(o.f, "None.\n");
-	if (ferror(o.f)) {
-		ema_out_abort(&o);
-		return EMA_ERROR(EMA_EIO, "%s: write failed", path);
-	}
-	return ema_out_commit(&o);
+	return finish(&o, path);
 }
 
 static int write_html(const ema_conf_result *r, const char *path)
@@ -185,11 +191,7 @@ static int write_html(const ema_conf_result *r, const char *path)
 	if (!r->failed && !r->errors)
 		fprintf(o.f, "<li>None.</li>\n");
 	fprintf(o.f, "</ul>\n</body></html>\n");
-	if (ferror(o.f)) {
-		ema_out_abort(&o);
-		return EMA_ERROR(EMA_EIO, "%s: write failed", path);
-	}
-	return ema_out_commit(&o);
+	return finish(&o, path);
 }
 
 static int write_junit(const ema_conf_result *r, const char *path)
@@ -235,11 +237,7 @@ static int write_junit(const ema_conf_result *r, const char *path)
 		}
 	}
 	fprintf(o.f, "</testsuite>\n</testsuites>\n");
-	if (ferror(o.f)) {
-		ema_out_abort(&o);
-		return EMA_ERROR(EMA_EIO, "%s: write failed", path);
-	}
-	return ema_out_commit(&o);
+	return finish(&o, path);
 }
 
 int ema_conf_write(const ema_conf_result *r, const char *dir, const char *junit)

@@ -19,6 +19,22 @@ typedef struct cal_ctx {
 	double q[UQ_NQ];
 } cal_ctx;
 
+
+/* w[0..n) descending, cand carried along (insertion sort: stable, so equal
+ * weights keep the ranges file's order) */
+void ema_uq_sort_desc(double *w, int *cand, size_t n)
+{
+	for (size_t a = 1; a < n; a++)
+		for (size_t b = a; b > 0 && w[b] > w[b - 1]; b--) {
+			double tw = w[b];
+			int tc = cand[b];
+			w[b] = w[b - 1];
+			cand[b] = cand[b - 1];
+			w[b - 1] = tw;
+			cand[b - 1] = tc;
+		}
+}
+
 static double cal_objective(void *ctx, const double *u)
 {
 	cal_ctx *x = ctx;
@@ -69,15 +85,7 @@ int ema_uq_calibrate(uq_study *s, uq_calib *c)
 		w[nc] = influence(s, c, ri);
 		cand[nc++] = (int)ri;
 	}
-	for (size_t a = 1; a < nc; a++)
-		for (size_t b = a; b > 0 && w[b] > w[b - 1]; b--) {
-			double tw = w[b];
-			int tc = cand[b];
-			w[b] = w[b - 1];
-			cand[b] = cand[b - 1];
-			w[b - 1] = tw;
-			cand[b - 1] = tc;
-		}
+	ema_uq_sort_desc(w, cand, nc);
 	c->np = s->o->calib_params < nc ? s->o->calib_params : nc;
 	if (c->np > UQ_CALIB_MAX)
 		c->np = UQ_CALIB_MAX;

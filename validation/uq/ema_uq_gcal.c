@@ -16,19 +16,6 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-/* half a unit of the printed value's last digit */
-static double printed_half_unit(const char *printed)
-{
-	if (!printed)
-		return 0;
-	const char *dot = strchr(printed, '.');
-	int dec = 0;
-	if (dot)
-		for (const char *p = dot + 1; *p >= '0' && *p <= '9'; p++)
-			dec++;
-	return 0.5 * pow(10, -dec);
-}
-
 /* the direction of a channel: 0 x, 1 y, 2 z and theta */
 static int direction(int ch)
 {
@@ -70,7 +57,7 @@ static void build_groups(uq_study *s, uq_gcal *G)
 		ema_expdata_prov pv;
 		if (ema_expdata_sim_has_fc(s->ed, ema_channel_names[ch]) &&
 		    !ema_expdata_sim_fc(s->ed, ema_channel_names[ch], &v, &pv))
-			add_datum(G, "paper", 0, ch, v, printed_half_unit(pv.printed),
+			add_datum(G, "paper", 0, ch, v, 0.5 * ema_uq_last_unit(pv.printed),
 				  s->u_num[EMA_UQ_Q_FC(ch)]);
 	}
 	enum ema_expdata_reading def = ema_expdata_table2_default(s->ed);
@@ -86,7 +73,7 @@ static void build_groups(uq_study *s, uq_gcal *G)
 			/* FC sums three printed percentages */
 			double up = 0;
 			for (int h = 0; h < 3; h++)
-				up += printed_half_unit(pr[h].printed) / 100;
+				up += 0.5 * ema_uq_last_unit(pr[h].printed) / 100;
 			add_datum(G, a ? "rig-alt" : "rig", 1, ch, fc, up, s->u_num[EMA_UQ_Q_FC(ch)]);
 		}
 }
@@ -133,15 +120,7 @@ static void choose_params(uq_study *s, uq_gcal *G)
 		w[nc] = v;
 		cand[nc++] = (int)ri;
 	}
-	for (size_t a = 1; a < nc; a++)
-		for (size_t b = a; b > 0 && w[b] > w[b - 1]; b--) {
-			double tw = w[b];
-			int tc = cand[b];
-			w[b] = w[b - 1];
-			cand[b] = cand[b - 1];
-			w[b - 1] = tw;
-			cand[b - 1] = tc;
-		}
+	ema_uq_sort_desc(w, cand, nc);
 	size_t extra = s->o->calib_params > G->np ? s->o->calib_params - G->np : 0;
 	for (size_t i = 0; i < nc && i < extra && G->np < UQ_GCAL_MAXP; i++) {
 		const ema_range *r = &s->R.r[cand[i]];

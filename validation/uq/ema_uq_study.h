@@ -236,6 +236,11 @@ void ema_uq_identity_add(uq_study *s, const double *q);
 /* ema_uq_json.c: a range's key; uq.json; the Sobol rows as CSV (the date,
  * machine and revision are ema_runinfo.h's) */
 const char *ema_uq_pkey(const uq_study *s, int ri);
+/* ema_uq_calib.c: w[0..n) sorted descending with cand carried along */
+void ema_uq_sort_desc(double *w, int *cand, size_t n);
+/* ema_uq_vv20.c: one unit of the last printed digit of a value ("0.9949":
+ * 1e-4; NULL: 0) */
+double ema_uq_last_unit(const char *printed);
 int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 		      const char *mach);
 int ema_uq_write_design(const uq_study *s, const char *path);

@@ -192,8 +192,8 @@ int ema_uq_records(uq_study *s)
 
 /* ---- u_D ------------------------------------------------------------------ */
 
-/* one unit of the last printed digit */
-static double last_unit(const char *printed)
+/* one unit of the last printed digit of a published value (0 for NULL) */
+double ema_uq_last_unit(const char *printed)
 {
 	if (!printed)
 		return 0;
@@ -254,7 +254,7 @@ static double reading_u(double f, double T, const char *printed, int *on_bin, ch
 			size_t nn)
 {
 	double df = 1 / T, k = f / df;
-	double tol = 0.1 * last_unit(printed) / df;
+	double tol = 0.1 * ema_uq_last_unit(printed) / df;
 	*on_bin = fabs(k - round(k)) <= tol;
 	snprintf(note, nn, "reading: bin 1/%g s = %g Hz, u = %.3g Hz%s", T, df, df / sqrt(12.0),
 		 *on_bin ? "" : "; FLAGGED: the published frequency lies on no bin of that record");
@@ -297,7 +297,7 @@ static void rig_u_D(const uq_study *s, vv_row *r, const double rate[3],
 	for (int h = 0; h < 3; h++) {
 		if (only_h >= 0 && h != only_h)
 			continue;
-		double lu = last_unit(pr[h].printed) / sqrt(12.0);	/* % */
+		double lu = ema_uq_last_unit(pr[h].printed) / sqrt(12.0);	/* % */
 		double rr = sdl * (1 + rate[h] / 100) * 100;		/* % */
 		up += lu * lu;
 		ur += rr * rr;
@@ -335,7 +335,7 @@ static void build_rows(uq_study *s)
 			vv_row *r = add_row(s, q, "paper (simulated)", "paper.fc", VV_FC, ch, 0, 0, v);
 			if (r) {
 				r->calib = 0;
-				r->u_D = last_unit(pv.printed) / sqrt(12.0);
+				r->u_D = ema_uq_last_unit(pv.printed) / sqrt(12.0);
 				snprintf(r->u_D_model, sizeof r->u_D_model, "printed digits (\"%s\") %.3g; "
 					 "repeatability 0", pv.printed ? pv.printed : "?", r->u_D);
 			}
