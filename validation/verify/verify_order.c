@@ -9,6 +9,7 @@
 #include "ema_mp_gbs.h"
 #include "ema_mp_model.h"
 #include "ema_ode.h"
+#include "ema_plot.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -141,6 +142,64 @@ static void order_fill(order_row *r, double (*Y)[EMA_NSTATE], int lev, size_t i0
 		r->e[r->n++] = e;
 	}
 	r->slope = ema_vf_slope(r->h, r->e, r->n);
+}
+
+/* The order figure: each integrator's error against h (log-log) and, dashed
+ * in the same colour, a reference line of its formal order p through its
+ * finest point above EFLOOR (the end the asymptotic regime is nearest),
+ * spanning its h range and labelled "slope p" just above its coarse end
+ * (the key outside, clear of lines and labels), so the observed slope
+ * reads against the formal one.  gnuplot's svg terminal colours line types
+ * 1..8 in this order. */
+static void plot_order(vctx *v, const char *name, const char *title, const char *xl,
+		       const char *yl, int nser, const char *const *labels,
+		       double (*X)[MAXLEV], double (*E)[MAXLEV], const int *n,
+		       const order_row *rows)
+{
+	static const char *const colour[8] = { "#9400d3", "#009e73", "#56b4e9", "#e69f00",
+						"#f0e442", "#0072b2", "#e51e10", "#000000" };
+	ema_plot *f;
+	int rc;
+
+	if (ema_plot_create(&f, title, xl, yl, 0, 0))
+		return;
+	int lt[16], k = 0;	/* the line type (plot order) of each drawn series */
+	rc = ema_plot_set_log(f, 0, 1, 1);
+	for (int i = 0; i < nser && i < 16 && !rc; i++)
+		if (n[i] > 0) {	/* a skipped integrator has no points */
+			lt[i] = ++k;
+			rc = ema_plot_add_series(f, 0, labels[i], X[i], E[i], (size_t)n[i],
+						 EMA_PLOT_LINESPOINTS);
+		}
+	for (int i = 0; i < nser && i < 16 && !rc; i++) {
+		int last = -1;
+		for (int j = 0; j < n[i]; j++)
+			if (X[i][j] > 0 && E[i][j] > EFLOOR)
+				last = j;
+		if (last < 1)
+			continue;	/* fewer than two points: no slope to read */
+		double p = rows[i].formal, h0 = X[i][0], h1 = X[i][last];
+		double hx[2] = { h0, h1 }, ey[2] = { E[i][last] * pow(h0 / h1, p), E[i][last] };
+		char cmd[256];
+		k++;
+		snprintf(cmd, sizeof cmd, "set linetype %d lc rgb '%s' dashtype 2 lw 1 "
+			 "pointtype -1", k, colour[(lt[i] - 1) % 8]);
+		rc = ema_plot_add_command(f, 0, cmd);
+		if (!rc)
+			rc = ema_plot_add_series(f, 0, NULL, hx, ey, 2, EMA_PLOT_LINES);
+		snprintf(cmd, sizeof cmd, "set label 'slope %d' at first %.17g, first %.17g "
+			 "right offset character 0, 0.8 textcolor rgb '%s' front",
+			 rows[i].formal, h0, ey[0], colour[(lt[i] - 1) % 8]);
+		if (!rc)
+			rc = ema_plot_add_command(f, 0, cmd);
+	}
+	if (!rc)
+		rc = ema_plot_add_command(f, 0, "set key outside right top");
+	if (!rc)
+		rc = ema_plot_write(f, v->figdir, name);
+	if (rc)
+		ema_error_clear();	/* figure missing: the .dat/.gp remain */
+	ema_plot_free(f);
 }
 
 int ema_vf_section_order(vctx *v, json_t *out)
@@ -345,8 +404,8 @@ int ema_vf_section_order(vctx *v, json_t *out)
 			memcpy(E[i], r->e, sizeof E[i]);
 			n[i] = r->n;
 		}
-		ema_vf_plot_loglog(v, "order_toy", "Order of accuracy, toy problem", "h", "error", 4, labels,
-			    &X[0][0], &E[0][0], n, MAXLEV);
+		plot_order(v, "order_toy", "Order of accuracy, toy problem (dashed: formal order)",
+			   "h", "error", 4, labels, X, E, n, rows);
 		const char *lab2[6];
 		for (int i = 4; i < nr; i++) {
 			static char buf[6][64];
@@ -354,9 +413,9 @@ int ema_vf_section_order(vctx *v, json_t *out)
 				 i == nr - 1 ? "across events" : "event-free");
 			lab2[i - 4] = buf[i - 4];
 		}
-		ema_vf_plot_loglog(v, "order_paper", "Order of accuracy, paper case", "h (s)",
-			    "scaled difference of successive solutions", nr - 4, lab2, &X[4][0], &E[4][0],
-			    n + 4, MAXLEV);
+		plot_order(v, "order_paper", "Order of accuracy, paper case (dashed: formal order)",
+			   "h (s)", "scaled difference of successive solutions", nr - 4, lab2,
+			   X + 4, E + 4, n + 4, rows + 4);
 		ema_doc_figure(v->doc, "figures/order_toy.svg", "Error against step size, toy problem");
 		ema_doc_figure(v->doc, "figures/order_paper.svg", "Error against step size, paper case");
 	}
