@@ -247,7 +247,7 @@ static void write_panel(const ema_plot *fig, FILE *f, size_t i, size_t *block, i
 			fputs("set label ", f);
 			put_quoted(f, p->m[k].label);
 			fprintf(f, " at first %.17g, graph 0.98 right rotate by "
-				"90 offset character -0.4, 0 font ',9' "
+				"90 offset character -0.4, 0 "
 				"textcolor rgb '#606060' front\n", p->m[k].x);
 		}
 	}

@@ -310,9 +310,10 @@ static int write_all(report *r)
 			  "its largest bin, so every peak is kept); the harmonics are computed from "
 			  "the full spectrum." },
 			{ "yn_time", "y_n acceleration over three ball-passage periods after t_settle, "
-			  "normal and faulty, with the event times of MODEL_SPEC §7: a ball enters "
-			  "(in) and leaves (out) the loaded arc (both cases: two excitations per "
-			  "period), and in the faulty case a ball reaches the spall, strikes its far "
+			  "normal (top) and faulty (bottom), each panel on its own y scale (at the "
+			  "faulty scale the normal case is nearly flat), with the event times of MODEL_SPEC §7: a ball enters "
+			  "(in) and leaves (out) the loaded arc (both panels: two excitations per "
+			  "period), and in the faulty panel a ball reaches the spall, strikes its far "
 			  "edge (impact) and leaves it." },
 			{ "fc", "FC per channel: model (exact and FFT) against the paper's simulation "
 			  "and the rig (Table 2, increase-rate reading)." },

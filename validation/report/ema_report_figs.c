@@ -143,8 +143,7 @@ int ema_report_fig_time(report *r, const char *dir)
 {
 	const ema_case *cn = &r->run[0].c, *cf = &r->run[1].c;
 	const double T = cn->d.T_b, ta = cn->p.t_settle;
-	double *t = NULL, *a = NULL, ev[64];
-	const char *evl[64];
+	double *t = NULL, *a = NULL;
 	size_t k0 = 0, n = 0, nev = 0;
 	ema_plot *fig = NULL;
 	int rc;
@@ -161,8 +160,13 @@ int ema_report_fig_time(report *r, const char *dir)
 		rc = EMA_ERROR(EMA_ENOMEM, "time figure: out of memory");
 		goto out;
 	}
-	if ((rc = ema_plot_create(&fig, "y_n acceleration over three ball-passage periods",
-				  "t (s)", "a_{y_n} (m/s^2)", 900, 500)))
+	/* two panels sharing t, each on its own y scale: at the faulty case's
+	 * scale the normal case is a flat line */
+	if ((rc = ema_plot_create(&fig, "y_n acceleration over three ball-passage periods "
+				  "(each panel on its own scale)", "t (s)",
+				  "normal: a_{y_n} (m/s^2)", 900, 650)))
+		goto out;
+	if ((rc = ema_plot_add_panel(fig, NULL, "faulty: a_{y_n} (m/s^2)")) < 0)
 		goto out;
 	for (int fault = 0; fault < 2; fault++) {
 		const ema_case *c = fault ? cf : cn;
@@ -170,11 +174,15 @@ int ema_report_fig_time(report *r, const char *dir)
 			t[k] = c->t[k0 + k];
 			a[k] = c->a[8 * (k0 + k) + EMA_YN];
 		}
-		if ((rc = ema_plot_add_series(fig, 0, fault ? "faulty" : "normal",
-					      t, a, n, EMA_PLOT_LINES)))
+		/* the panel's y label names the case: no key over the labels */
+		if ((rc = ema_plot_add_series(fig, fault, NULL, t, a, n, EMA_PLOT_LINES)))
+			goto out;
+		/* head room: the event labels stand above the curve */
+		if ((rc = ema_plot_add_command(fig, fault, "set offsets 0, 0, graph 0.3, 0")))
 			goto out;
 	}
-	/* §7 events: balls entering and leaving (both cases), impacts (faulty) */
+	/* §7 events: balls entering and leaving on both panels, the spall's
+	 * events (faulty) on the faulty panel only */
 	for (double te = ta; nev < 64;) {
 		enum ema_event_kind kind;
 		te = ema_event_next(&cf->d, EMA_FAULT_SPALL, te, &kind);
@@ -183,11 +191,12 @@ int ema_report_fig_time(report *r, const char *dir)
 		if (kind != EMA_EV_IMPACT_END) {	/* t_f after the impact */
 			static const char *const lab[EMA_EV_NKIND] = {
 				"in", "out", "spall in", "impact", "", "spall out" };
-			ev[nev] = te;
-			evl[nev++] = lab[kind];
+			int both = kind == EMA_EV_ENTER || kind == EMA_EV_LEAVE;
+			if ((rc = ema_plot_add_vline(fig, both ? -1 : 1, te, lab[kind])))
+				goto out;
+			nev++;
 		}
 	}
-	ema_plot_add_vlines(fig, -1, ev, evl, nev);
 	ema_plot_set_xrange(fig, ta, ta + 3 * T);
 	rc = note_fig(r, ema_plot_write(fig, dir, "yn_time"), dir, "yn_time");
 out:

@@ -91,21 +91,117 @@ static int fig_tornado(const uq_study *s, const char *dir)
 	return rc;
 }
 
+/* Label placement of the Morris figure: each label is a box of its text's
+ * estimated size (sans 11 pt in the svg terminal: about 6 x 16 pixels a
+ * character) beside its point; the first of a few candidate places (right,
+ * left, then one and two lines above or below on either side) that meets
+ * no box already placed and no point and stays inside the plot is taken,
+ * else the plain right one. */
+#define MOR_CW 6.2
+#define MOR_CH 16.0
+struct mor_box { double x0, y0, x1, y1; };
+
+static int mor_hit(const struct mor_box *b, const struct mor_box *o, size_t no,
+		   const double *px, const double *py, size_t np, size_t self)
+{
+	for (size_t k = 0; k < no; k++)
+		if (b->x0 < o[k].x1 && o[k].x0 < b->x1 && b->y0 < o[k].y1 && o[k].y0 < b->y1)
+			return 1;
+	for (size_t k = 0; k < np; k++)
+		if (k != self && px[k] > b->x0 - 3 && px[k] < b->x1 + 3 && py[k] > b->y0 - 3 &&
+		    py[k] < b->y1 + 3)
+			return 1;
+	return 0;
+}
+
+/* Morris mu* against sigma of FC y_n on log-log axes (the indices span
+ * many decades: on linear axes all but one or two sit at the origin), a
+ * point per parameter labelled with its key; a parameter with mu* or
+ * sigma zero cannot be drawn on them and is named under the title. */
 static int fig_morris(const uq_study *s, const char *dir)
 {
-	ema_plot *f;
-	int rc = ema_plot_create(&f, "Morris screening of FC y_n", "mu*", "sigma", 800, 500);
-	for (size_t i = 0; i < s->k && !rc; i++) {
+	enum { W = 900, H = 600 };
+	double mx[EMA_RANGES_MAX], sy[EMA_RANGES_MAX], px[EMA_RANGES_MAX], py[EMA_RANGES_MAX];
+	const char *key[EMA_RANGES_MAX];
+	struct mor_box box[EMA_RANGES_MAX];
+	char title[512] = "Morris screening of FC y_n (log axes)", zero[400] = "";
+	size_t n = 0, nb = 0;
+	double lx0 = INFINITY, lx1 = -INFINITY, ly0 = INFINITY, ly1 = -INFINITY;
+
+	for (size_t i = 0; i < s->k && i < EMA_RANGES_MAX; i++) {
 		const ema_morris_index *m = &s->mor[EMA_UQ_Q_FC(3) * s->k + i];
-		char lab[64];
-		snprintf(lab, sizeof lab, "%s", ema_uq_pkey(s, s->idx[i]));
-		for (char *c = lab; *c; c++)
-			if (*c == '_')
-				*c = '-';
-		rc = ema_plot_add_series(f, 0, lab, &m->mu_star, &m->sigma, 1, EMA_PLOT_POINTS);
+		const char *k = ema_uq_pkey(s, s->idx[i]);
+		if (!(m->mu_star > 0 && m->sigma > 0 && isfinite(m->mu_star) &&
+		      isfinite(m->sigma))) {
+			size_t l = strlen(zero);
+			if (l + 2 * strlen(k) + 3 < sizeof zero) {	/* '_' as "\\_" */
+				if (l)
+					zero[l++] = ',', zero[l++] = ' ';
+				for (const char *c = k; *c; c++) {
+					if (*c == '_')
+						zero[l++] = '\\';
+					zero[l++] = *c;
+				}
+				zero[l] = 0;
+			}
+			continue;
+		}
+		mx[n] = m->mu_star;
+		sy[n] = m->sigma;
+		key[n++] = k;
+		lx0 = fmin(lx0, floor(log10(m->mu_star)));
+		lx1 = fmax(lx1, ceil(log10(m->mu_star)));
+		ly0 = fmin(ly0, floor(log10(m->sigma)));
+		ly1 = fmax(ly1, ceil(log10(m->sigma)));
 	}
-	if (!rc)
-		rc = ema_plot_add_command(f, 0, "set key outside right");
+	if (zero[0])
+		snprintf(title + strlen(title), sizeof title - strlen(title),
+			 "; not drawn (mu* or sigma 0): %s", zero);
+	ema_plot *f;
+	int rc = ema_plot_create(&f, title, "mu*", "sigma", W, H);
+	if (!rc && n) {
+		lx1 += 1;	/* a decade of room for the labels of the largest mu* */
+		if (ly1 <= ly0)
+			ly1 = ly0 + 1;
+		rc = ema_plot_set_log(f, 0, 1, 1);
+		if (!rc)
+			rc = ema_plot_set_xrange(f, pow(10, lx0), pow(10, lx1));
+		if (!rc)
+			rc = ema_plot_set_yrange(f, 0, pow(10, ly0), pow(10, ly1));
+		if (!rc)
+			rc = ema_plot_add_series(f, 0, NULL, mx, sy, n, EMA_PLOT_POINTS);
+	}
+	/* the plot area in pixels, roughly: margins of the terminal's layout */
+	const double aw = W - 130.0, ah = H - 140.0;
+	for (size_t i = 0; i < n; i++) {
+		px[i] = (log10(mx[i]) - lx0) / (lx1 - lx0) * aw;
+		py[i] = (log10(sy[i]) - ly0) / (ly1 - ly0) * ah;
+	}
+	static const double cand[][2] = { { 1, 0 }, { -1, 0 }, { 1, 1 }, { 1, -1 }, { -1, 1 },
+					  { -1, -1 }, { 1, 2 }, { 1, -2 }, { -1, 2 }, { -1, -2 } };
+	for (size_t i = 0; i < n && !rc; i++) {
+		double w = strlen(key[i]) * MOR_CW;
+		size_t c = 0, nc = sizeof cand / sizeof cand[0];
+		struct mor_box b;
+		for (; c < nc; c++) {
+			double x0 = cand[c][0] > 0 ? px[i] + 0.6 * MOR_CW : px[i] - 0.6 * MOR_CW - w;
+			double yc = py[i] + cand[c][1] * MOR_CH;
+			b = (struct mor_box){ x0, yc - MOR_CH / 2, x0 + w, yc + MOR_CH / 2 };
+			if (b.x0 >= 0 && b.x1 <= aw && !mor_hit(&b, box, nb, px, py, n, i))
+				break;
+		}
+		if (c == nc) {
+			c = 0;
+			b = (struct mor_box){ px[i] + 0.6 * MOR_CW, py[i] - MOR_CH / 2,
+					      px[i] + 0.6 * MOR_CW + w, py[i] + MOR_CH / 2 };
+		}
+		box[nb++] = b;
+		char cmd[256];
+		snprintf(cmd, sizeof cmd, "set label '%s' at first %.17g, first %.17g %s offset "
+			 "character %.1f, %.1f noenhanced front", key[i], mx[i], sy[i],
+			 cand[c][0] > 0 ? "left" : "right", 0.6 * cand[c][0], cand[c][1]);
+		rc = ema_plot_add_command(f, 0, cmd);
+	}
 	if (!rc)
 		rc = ema_plot_write(f, dir, "morris");
 	ema_plot_free(f);
@@ -484,7 +580,8 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			}
 			ema_table_end_row(t);
 		}
-		ema_doc_figure(d, "figures/morris.svg", "Morris mu* against sigma for FC y_n.");
+		ema_doc_figure(d, "figures/morris.svg", "Morris mu* against sigma for FC y_n, "
+			       "log axes, each point labelled with its parameter's key.");
 	}
 	if (s->sob) {
 		ema_doc_h2(d, "Sobol indices");
