@@ -170,6 +170,10 @@ static int fig_morris(const uq_study *s, const char *dir)
 			rc = ema_plot_set_yrange(f, 0, pow(10, ly0), pow(10, ly1));
 		if (!rc)
 			rc = ema_plot_add_series(f, 0, NULL, mx, sy, n, EMA_PLOT_POINTS);
+	} else if (!rc) {
+		/* nothing drawable on log axes: an empty panel (the title names
+		 * every parameter), so the figure the document shows exists */
+		rc = ema_plot_add_command(f, 0, "set xrange [0:1]; set yrange [0:1]");
 	}
 	/* the plot area in pixels, roughly: margins of the terminal's layout */
 	const double aw = W - 130.0, ah = H - 140.0;
