@@ -105,12 +105,23 @@ want = {
     "paper's FC(y_n)": '**%s**' % res['fc']['paper_simulated']['y_n'],
     'pattern': '**%d of %d**' % (held, len(ex['normal']['harmonics']['exact'])),
 }
+uq = json.load(open(f'{root}/reports/uncertainty/uq.json'))
+cnt = res['summary']['counts']
+want['comparisons'] = '**%d**' % sum(cnt.values())
+for k in ('inconsistent', 'not discriminating', 'consistent'):
+    want[k] = '**%d** %s' % (cnt[k], 'are inconsistent' if k == 'inconsistent' else k)
+want['checks'] = 'all **%d** of its checks' % len(ver['checks'])
+ext = uq['spall_scan']['extremes']['y_n']
+want['scan min'] = '**%s**' % ('%.3f' % ext['min']).replace('-', '−')
+want['scan max'] = '**%s**' % ('%.3f' % ext['max']).replace('-', '−')
+chans = sorted({p['channel'][0] for p in uq['spall_scan']['pattern_regions']})
+want['pattern channels'] = 'in the %s channels only' % ' and '.join(chans)
 bad = 0
 for what, s in want.items():
     if s not in sec:
         print(f'readme: FAIL: "What it finds" should state {what} as {s}')
         bad = 1
-if ver['checks_failed'] != 0 or 'all of its checks' not in sec:
+if ver["checks_failed"] != 0:
     print('readme: FAIL: the verification report of record has failed checks')
     bad = 1
 if res['fc']['u_num_exact']['y_n'] >= 1e-6 and 'below 1e-6' in sec:

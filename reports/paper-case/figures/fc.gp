@@ -7,6 +7,7 @@
 
 set terminal svg size 900,500 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc.svg' }
+if (!exists("emaref_data")) emaref_data = 'fc.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
@@ -30,10 +31,10 @@ set style fill solid 0.85 border -1
 set boxwidth 0.9 relative
 set xzeroaxis lt -1
 set key bottom right opaque box
-plot 'fc.dat' index 0 using 2:xtic(1) with histograms title 'model (exact)', \
-     'fc.dat' index 0 using 3 with histograms title 'model (FFT rect.)', \
-     'fc.dat' index 0 using 4 with histograms title 'paper (simulated)', \
-     'fc.dat' index 0 using 5 with histograms title 'rig (Table 2, increase-rate reading)'
+plot emaref_data index 0 using 2:xtic(1) with histograms title 'model (exact)', \
+     emaref_data index 0 using 3 with histograms title 'model (FFT rect.)', \
+     emaref_data index 0 using 4 with histograms title 'paper (simulated)', \
+     emaref_data index 0 using 5 with histograms title 'rig (Table 2, increase-rate reading)'
 set xzeroaxis lt 0
 set style fill empty
 unset output

@@ -1,4 +1,4 @@
-# spectra.gp - gnuplot script of figure 'Acceleration spectra, normal and faulty (rectangular window)', written by emaref
+# spectra.gp - gnuplot script of figure 'Acceleration spectra, normal and faulty (rectangular window; drawn decimated: each of 200 frequency buckets by its smallest and largest bin)', written by emaref
 # (validation/output/ema_plot.c).  Self-contained: restyle and rerun with
 #     gnuplot spectra.gp
 # in this directory; it reads spectra.dat and writes spectra.svg.
@@ -7,13 +7,14 @@
 
 set terminal svg size 900,1100 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'spectra.svg' }
+if (!exists("emaref_data")) emaref_data = 'spectra.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
 set key top right noopaque
 set tics nomirror
 set border 3
-set multiplot layout 5,1 margins 0.10,0.97,0.055,0.964 spacing 0,0.03 title 'Acceleration spectra, normal and faulty (rectangular window)'
+set multiplot layout 5,1 margins 0.10,0.97,0.055,0.964 spacing 0,0.03 title 'Acceleration spectra, normal and faulty (rectangular window; drawn decimated: each of 200 frequency buckets by its smallest and largest bin)'
 
 # ---- panel 0
 unset arrow
@@ -28,16 +29,16 @@ set xtics mirror
 set format x ''
 unset xlabel
 set arrow from first 40.355892269377115, graph 0 to first 40.355892269377115, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 80.71178453875423, graph 0 to first 80.71178453875423, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 121.06767680813135, graph 0 to first 121.06767680813135, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set key
 set format y '10^{%L}'
 set lmargin 14
-plot 'spectra.dat' index 0 using 1:2 with lines lw 1.2 title 'normal', \
-     'spectra.dat' index 1 using 1:2 with lines lw 1.2 title 'faulty'
+plot emaref_data index 0 using 1:2 with lines lw 1.2 title 'normal', \
+     emaref_data index 1 using 1:2 with lines lw 1.2 title 'faulty'
 
 # ---- panel 1
 unset arrow
@@ -52,16 +53,16 @@ set xtics mirror
 set format x ''
 unset xlabel
 set arrow from first 40.355892269377115, graph 0 to first 40.355892269377115, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 80.71178453875423, graph 0 to first 80.71178453875423, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 121.06767680813135, graph 0 to first 121.06767680813135, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 unset key
 set format y '10^{%L}'
 set lmargin 14
-plot 'spectra.dat' index 2 using 1:2 with lines lw 1.2 title 'normal', \
-     'spectra.dat' index 3 using 1:2 with lines lw 1.2 title 'faulty'
+plot emaref_data index 2 using 1:2 with lines lw 1.2 title 'normal', \
+     emaref_data index 3 using 1:2 with lines lw 1.2 title 'faulty'
 
 # ---- panel 2
 unset arrow
@@ -76,16 +77,16 @@ set xtics mirror
 set format x ''
 unset xlabel
 set arrow from first 40.355892269377115, graph 0 to first 40.355892269377115, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 80.71178453875423, graph 0 to first 80.71178453875423, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 121.06767680813135, graph 0 to first 121.06767680813135, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 unset key
 set format y '10^{%L}'
 set lmargin 14
-plot 'spectra.dat' index 4 using 1:2 with lines lw 1.2 title 'normal', \
-     'spectra.dat' index 5 using 1:2 with lines lw 1.2 title 'faulty'
+plot emaref_data index 4 using 1:2 with lines lw 1.2 title 'normal', \
+     emaref_data index 5 using 1:2 with lines lw 1.2 title 'faulty'
 
 # ---- panel 3
 unset arrow
@@ -100,16 +101,16 @@ set xtics mirror
 set format x ''
 unset xlabel
 set arrow from first 40.355892269377115, graph 0 to first 40.355892269377115, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 80.71178453875423, graph 0 to first 80.71178453875423, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 121.06767680813135, graph 0 to first 121.06767680813135, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 unset key
 set format y '10^{%L}'
 set lmargin 14
-plot 'spectra.dat' index 6 using 1:2 with lines lw 1.2 title 'normal', \
-     'spectra.dat' index 7 using 1:2 with lines lw 1.2 title 'faulty'
+plot emaref_data index 6 using 1:2 with lines lw 1.2 title 'normal', \
+     emaref_data index 7 using 1:2 with lines lw 1.2 title 'faulty'
 
 # ---- panel 4
 unset arrow
@@ -124,15 +125,15 @@ set xtics mirror
 set format x '%g'
 set xlabel 'frequency (Hz)'
 set arrow from first 40.355892269377115, graph 0 to first 40.355892269377115, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'f_b' at first 40.355892269377115, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 80.71178453875423, graph 0 to first 80.71178453875423, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '2f_b' at first 80.71178453875423, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 121.06767680813135, graph 0 to first 121.06767680813135, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label '3f_b' at first 121.06767680813135, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 unset key
 set format y '10^{%L}'
 set lmargin 14
-plot 'spectra.dat' index 8 using 1:2 with lines lw 1.2 title 'normal', \
-     'spectra.dat' index 9 using 1:2 with lines lw 1.2 title 'faulty'
+plot emaref_data index 8 using 1:2 with lines lw 1.2 title 'normal', \
+     emaref_data index 9 using 1:2 with lines lw 1.2 title 'faulty'
 unset multiplot
 unset output

@@ -7,6 +7,7 @@
 
 set terminal svg size 800,700 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc-distribution.svg' }
+if (!exists("emaref_data")) emaref_data = 'fc-distribution.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
@@ -22,16 +23,19 @@ unset logscale
 set autoscale
 set style data lines
 set ylabel 'fraction of points'
-set xrange [-13.935173632636685:1.2130581397713378]
+set xrange [-13.930006958064162:1.2772227636691564]
 set xtics mirror
 set format x ''
 unset xlabel
 set arrow from first 1.4072, graph 0 to first 1.4072, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'paper' at first 1.4072, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'paper' at first 1.4072, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 1.0647, graph 0 to first 1.0647, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'rig' at first 1.0647, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'rig' at first 1.0647, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
+set arrow from first 0.11174399999999998, graph 0 to first 0.11174399999999998, graph 1 nohead dashtype 2 lc rgb '#808080' back
+set label 'rig, other reading' at first 0.11174399999999998, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set key
-plot 'fc-distribution.dat' index 0 using 1:2 with boxes title 'FC y n'
+set key top center
+plot emaref_data index 0 using 1:2 with boxes title 'FC y\_n'
 
 # ---- panel 1
 unset arrow
@@ -39,18 +43,21 @@ unset label
 unset logscale
 set autoscale
 set style data lines
-set label 'FC y s' at graph 0.02, graph 0.88 left front
+set label 'FC y\_s' at graph 0.02, graph 0.88 left front
 set ylabel 'fraction'
-set xrange [-13.935173632636685:1.2130581397713378]
+set xrange [-13.930006958064162:1.2772227636691564]
 set xtics mirror
 set format x ''
 unset xlabel
 set arrow from first 0.99490000000000001, graph 0 to first 0.99490000000000001, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'paper' at first 0.99490000000000001, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'paper' at first 0.99490000000000001, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set arrow from first 0.75754299999999997, graph 0 to first 0.75754299999999997, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'rig' at first 0.75754299999999997, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'rig' at first 0.75754299999999997, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
+set arrow from first 1.4721770000000001, graph 0 to first 1.4721770000000001, graph 1 nohead dashtype 2 lc rgb '#808080' back
+set label 'rig, other reading' at first 1.4721770000000001, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set key
-plot 'fc-distribution.dat' index 1 using 1:2 with boxes title 'FC y s'
+set key top center
+plot emaref_data index 1 using 1:2 with boxes title 'FC y\_s'
 
 # ---- panel 2
 unset arrow
@@ -58,15 +65,16 @@ unset label
 unset logscale
 set autoscale
 set style data lines
-set label 'FC theta m' at graph 0.02, graph 0.88 left front
+set label 'FC theta\_m' at graph 0.02, graph 0.88 left front
 set ylabel 'fraction'
-set xrange [-13.935173632636685:1.2130581397713378]
+set xrange [-13.930006958064162:1.2772227636691564]
 set xtics mirror
 set format x '%g'
 set xlabel 'FC'
 set arrow from first -0.67520000000000002, graph 0 to first -0.67520000000000002, graph 1 nohead dashtype 2 lc rgb '#808080' back
-set label 'paper' at first -0.67520000000000002, graph 0.98 right rotate by 90 offset character -0.4, 0 font ',9' textcolor rgb '#606060' front
+set label 'paper' at first -0.67520000000000002, graph 0.98 right rotate by 90 offset character -0.4, 0 textcolor rgb '#606060' front
 set key
-plot 'fc-distribution.dat' index 2 using 1:2 with boxes title 'FC theta m'
+set key top center
+plot emaref_data index 2 using 1:2 with boxes title 'FC theta\_m'
 unset multiplot
 unset output

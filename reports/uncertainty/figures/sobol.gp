@@ -7,6 +7,7 @@
 
 set terminal svg size 1000,450 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'sobol.svg' }
+if (!exists("emaref_data")) emaref_data = 'sobol.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
@@ -30,10 +31,10 @@ set style fill solid 0.85 border -1
 set boxwidth 0.9 relative
 set xzeroaxis lt -1
 set xtics rotate by -40
-plot 'sobol.dat' index 0 using 2:xtic(1) with histograms title 'S_1 FC y_n', \
-     'sobol.dat' index 0 using 3 with histograms title 'S_T FC y_n', \
-     'sobol.dat' index 0 using 4 with histograms title 'S_1 FC theta_m', \
-     'sobol.dat' index 0 using 5 with histograms title 'S_T FC theta_m'
+plot emaref_data index 0 using 2:xtic(1) with histograms title 'S_1 FC y_n', \
+     emaref_data index 0 using 3 with histograms title 'S_T FC y_n', \
+     emaref_data index 0 using 4 with histograms title 'S_1 FC theta_m', \
+     emaref_data index 0 using 5 with histograms title 'S_T FC theta_m'
 set xzeroaxis lt 0
 set style fill empty
 unset output

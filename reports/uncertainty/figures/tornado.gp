@@ -1,4 +1,4 @@
-# tornado.gp - gnuplot script of figure 'Local sensitivities dFC/dp s/FC', written by emaref
+# tornado.gp - gnuplot script of figure 'Local sensitivities dFC/dp s/FC, sorted by size', written by emaref
 # (validation/output/ema_plot.c).  Self-contained: restyle and rerun with
 #     gnuplot tornado.gp
 # in this directory; it reads tornado.dat and writes tornado.svg.
@@ -7,13 +7,14 @@
 
 set terminal svg size 1000,450 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'tornado.svg' }
+if (!exists("emaref_data")) emaref_data = 'tornado.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
 set key top right noopaque
 set tics nomirror
 set border 3
-set title 'Local sensitivities dFC/dp s/FC'
+set title 'Local sensitivities dFC/dp s/FC, sorted by size'
 
 # ---- panel 0 (bar chart)
 unset arrow
@@ -30,8 +31,8 @@ set style fill solid 0.85 border -1
 set boxwidth 0.9 relative
 set xzeroaxis lt -1
 set xtics rotate by -40
-plot 'tornado.dat' index 0 using 2:xtic(1) with histograms title 'FC y_n', \
-     'tornado.dat' index 0 using 3 with histograms title 'FC theta_m'
+plot emaref_data index 0 using 2:xtic(1) with histograms title 'FC y\_n', \
+     emaref_data index 0 using 3 with histograms title 'FC theta\_m'
 set xzeroaxis lt 0
 set style fill empty
 unset output

@@ -7,6 +7,7 @@
 
 set terminal svg size 800,300 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'tolerance.svg' }
+if (!exists("emaref_data")) emaref_data = 'tolerance.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
@@ -29,6 +30,6 @@ set xtics mirror
 set format x '%g'
 set xlabel 'rtol'
 set key
-plot 'tolerance.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
-     'tolerance.dat' index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5'
+plot emaref_data index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
+     emaref_data index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5'
 unset output

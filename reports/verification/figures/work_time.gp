@@ -7,6 +7,7 @@
 
 set terminal svg size 800,300 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'work_time.svg' }
+if (!exists("emaref_data")) emaref_data = 'work_time.dat'
 set datafile missing 'NaN'
 set encoding utf8
 set grid lc rgb '#d8d8d8'
@@ -23,14 +24,14 @@ set autoscale
 set style data lines
 set ylabel 'max |d|/RMS'
 set logscale y
-set xrange [0.0011426430028222967:0.11302548100138665]
+set xrange [0.0024368619997403584:0.17726145300002827]
 set logscale x
 set xtics mirror
 set format x '%g'
 set xlabel 'wall time (s)'
 set key
-plot 'work_time.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
-     'work_time.dat' index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5', \
-     'work_time.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'dop853', \
-     'work_time.dat' index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'gsl-rk8pd'
+plot emaref_data index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'rk45', \
+     emaref_data index 1 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'radau5', \
+     emaref_data index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'dop853', \
+     emaref_data index 3 using 1:2 with linespoints pt 7 ps 0.5 lw 1.2 title 'gsl-rk8pd'
 unset output

@@ -1,6 +1,7 @@
 # fc_map_theta_m.gp - written by emaref sweep; `gnuplot fc_map_theta_m.gp` redraws fc_map_theta_m.svg
 set terminal svg size 860,620 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc_map_theta_m.svg' }
+if (!exists("emaref_data")) emaref_data = 'fc_map_theta_m.dat'
 set title 'Fault characteristic FC (Eq. 34) of theta\_m (colour saturates beyond |FC| = 2.51; grey: failed point)'
 set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
@@ -14,6 +15,6 @@ set style fill solid 1.0 noborder
 set label 1 'paper' at 180,0.001 front point pt 7 ps 1.5 lc rgb 'black' offset 1,0.6
 set xrange [45:615]
 set yrange [0.000125:0.0026250000000000002]
-plot 'fc_map_theta_m.dat' index 0 using 1:2:3:4:5:6:7 with boxxyerror fc palette, \
-     'fc_map_theta_m.dat' index 1 using 1:2:3:4:5:6 with boxxyerror fc rgb '#aaaaaa', \
-     'fc_map_theta_m.dat' index 0 using 1:2 with points pt 1 ps 0.4 lc rgb '#555555'
+plot emaref_data index 0 using 1:2:3:4:5:6:7 with boxxyerror fc palette, \
+     emaref_data index 1 using 1:2:3:4:5:6 with boxxyerror fc rgb '#aaaaaa', \
+     emaref_data index 0 using 1:2 with points pt 1 ps 0.4 lc rgb '#555555'
