@@ -27,7 +27,7 @@ order=(
 	"validation/run"		# the case runner, steady state, quadrature
 	"validation/output"		# writers that compute nothing
 	"validation/spectral validation/compare validation/expdata"
-	"validation/verify validation/report validation/sweep"
+	"validation/verify validation/report validation/sweep validation/conformance"
 	"validation/uq"			# runs its points through sweep's engine
 	"validation/cli"		# the program
 )
