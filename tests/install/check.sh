@@ -7,8 +7,8 @@
 #  2. From a temporary directory outside the tree, with no EMAREF_* variable
 #     set: `P/bin/emaref --version` names P/share/emaref (installed) as its
 #     data; `report --quick --out r`, `verify --quick --out v`, `uq --quick
-#     --out u` (no verification report at hand: u_num by tolerance
-#     refinement, and it says so) and `spectrum` on the installed CWRU
+#     --out u` (no verification report at hand: u_num is the study's
+#     own measured one, and it says so) and `spectrum` on the installed CWRU
 #     outer-race record each exit 0 and write their files; the spectrum
 #     finds the record's line (within 1 Hz of the measured 107.64 Hz).
 #     INSTALLCHECK_JOBS=no skips this step (about 2 minutes; for quick
@@ -59,10 +59,10 @@ if [ "${INSTALLCHECK_JOBS:-yes}" != no ]; then
 	has v/verification.html v/verification.md v/verification.json
 	job uq --quick --out u
 	has u/uq.html u/uq.md u/uq.json
-	grep -q "no verification report.*u_num is measured here by tolerance refinement" uq.log ||
+	grep -q "no verification report.*u_num is the study's own" uq.log ||
 		fail "uq --quick does not say where its u_num comes from: $(head -3 uq.log)"
-	grep -q '"source": "tolerance refinement' u/uq.json ||
-		fail "u/uq.json does not name tolerance refinement as the u_num source"
+	grep -q '"source": "the study.s own measured u_num' u/uq.json ||
+		fail "u/uq.json does not name the study's own measured u_num as its source"
 	rec="$prefix/share/emaref/experimental_data/records/cwru/cwru_12k_de_or007_6_0hp.csv"
 	job spectrum --input "$rec" --fb-search 95:120 --window hann --envelope 1000:5000 \
 		--out s

@@ -227,7 +227,7 @@
 	  "return-tube angles of the scan, 1..16 (default 5; quick 2)") \
 	X(UQ_VERIF, "verification", PATH, 0, "FILE", \
 	  "take u_num from a verification report's summary\n(default: " \
-	  "reports/verification/verification.json if\npresent, else tolerance refinement)") \
+	  "reports/verification/verification.json if\npresent, else the study's own measured u_num)") \
 	X(UQ_EXPDATA, "expdata", PATH, 0, "DIR", \
 	  "the measured data (default experimental_data/ or\n$EMAREF_EXPDATA)")
 

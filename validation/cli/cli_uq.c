@@ -145,7 +145,7 @@ int cli_uq(int argc, char **argv)
 	}
 	if (!o->verification && !o->quiet)	/* e.g. run outside the source tree */
 		fprintf(stderr, "emaref uq: no verification report (%s absent, no --verification): "
-			"u_num is measured here by tolerance refinement\n", vdef);
+			"u_num is the study's own, measured by rerunning its points at rtol / 100\n", vdef);
 	rc = ema_uq_run(&p, o);
 	if (!rc && rank == 0)
 		rc = cli_out_commit();
