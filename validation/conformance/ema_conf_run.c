@@ -218,10 +218,13 @@ static void score(const ema_conf_case *cc, const char *refpath, json_t *refdoc, 
 		snprintf(qr->where, sizeof qr->where, "%s at t = %.9g s", w->name, w->t_worst);
 	else if (w)
 		snprintf(qr->where, sizeof qr->where, "%s", w->name);
-	if (!r->all_pass)
+	if (!r->all_pass) {
+		char where[sizeof qr->where];	/* a copy: gcc's -Wrestrict sees one object */
+		memcpy(where, qr->where, sizeof where);
 		snprintf(qr->message, sizeof qr->message, "%zu of %zu items out of tolerance; worst "
-			 "%s: |d| = %.3g, %.3g times its limit (%s)", r->n_fail, r->n, qr->where,
+			 "%s: |d| = %.3g, %.3g times its limit (%s)", r->n_fail, r->n, where,
 			 w->abs_err, w->margin, w->decided_by);
+	}
 	ema_cmp_free(r);
 	ema_cmp_ref_close(ref);
 }
