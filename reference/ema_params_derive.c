@@ -5,6 +5,7 @@
 #include "ema_params_table.h"
 #include "ema_error.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -62,6 +63,50 @@ static double fmod_pos(double x, double y)
 	return r;
 }
 
+/* The rounding resolution of an arc coordinate, relative to the largest
+ * one, max(Phi, 2 pi).  s_f and the event phases are sums of terms up to
+ * Phi (the inputs' own decimal rounding, phi_f - phi_en, 2 pi k_f, the
+ * mod theta), each rounded, so they carry a few ulp(Phi); 64 DBL_EPSILON
+ * Phi (4e-13 rad, 4e-14 s at the paper's speed) bounds that with a
+ * margin and has no physical meaning: the spall's release is C^1 at its
+ * edges, and an impact moved by 4e-14 s changes the state by F_f 4e-14 s
+ * of momentum, far below any tolerance. */
+#define ARC_ROUND (64.0 * DBL_EPSILON)
+
+/* §7 events that the configuration makes coincide are one event.  At the
+ * ends of §6's range the spall's edge lies on the arc's entry (s_f =
+ * Delta_f/2: a ball enters the arc and the spall at once, ph_spall_in =
+ * ph_enter = 0) or exit (s_f = Phi - Delta_f/2: ph_spall_out =
+ * ph_leave); elsewhere two phases can coincide too (s_f - Delta_f/2 a
+ * multiple of theta, ...).  Computed, such phases differ by rounding
+ * (3.5e-17 rad for s_f = Delta_f/2 + 3.6e-17 at theta_pr = 0.7 pi) or lie
+ * on the two sides of 0 (theta - tiny): two event times ~1e-18 s apart,
+ * a segment below the driver's step floor 16 eps t from t ~ 1 ms on, and
+ * a step-size underflow (issue 22's spall scan).  A phase within eps of
+ * an earlier kind's (cyclically, mod theta) takes that phase, so that
+ * ema_event_next() gives one time for both and the ball set of the
+ * segment after it (decided at its mid point) has the ball in the arc
+ * and over the spall together.  The impact's own end is not merged into
+ * its start: t_f > 0 is one impact of its own length, however short. */
+static void merge_phases(ema_derived *x, double eps)
+{
+	enum { IMPACT = 3, IMPACT_END = 4, NPH = 6 };	/* §7's rows */
+	double *ph[NPH] = { &x->ph_enter, &x->ph_leave, &x->ph_spall_in,
+			    &x->ph_impact, &x->ph_impact_end, &x->ph_spall_out };
+
+	for (int k = 1; k < NPH; k++)
+		for (int j = 0; j < k; j++) {
+			double dist = fabs(*ph[k] - *ph[j]);
+
+			if (j == IMPACT && k == IMPACT_END)
+				continue;
+			if (fmin(dist, x->theta - dist) <= eps) {
+				*ph[k] = *ph[j];
+				break;
+			}
+		}
+}
+
 static int idx(const char *name)
 {
 	return ema_param_index(name);
@@ -72,7 +117,7 @@ int ema_params_derive(ema_params *p, ema_derived *d)
 	ema_derived x;
 	char at[EMA_ORIGIN_LEN + 32];
 	double sa = sin(p->alpha), ca = cos(p->alpha), cb = cos(p->beta);
-	double twopi = 2 * PI, J_eq, theta, k_n, J_s, T_m0;
+	double twopi = 2 * PI, J_eq, theta, k_n, J_s, T_m0, arc_eps;
 	int rc;
 
 	ema_params_resolve_errata(p);
@@ -144,8 +189,20 @@ int ema_params_derive(ema_params *p, ema_derived *d)
 	x.phi_en = -p->theta_pr;
 	x.s_f = fmod_pos(p->phi_f - x.phi_en, twopi) + twopi * p->k_f;	/* §6 */
 	x.span_f = 2 * p->l_f / p->d_s;
+	arc_eps = ARC_ROUND * fmax(x.loaded_arc, twopi);
 
-	/* §6: the spall lies inside the loaded arc */
+	/* §6: the spall lies inside the loaded arc, the closed range
+	 * [Delta_f/2, Phi - Delta_f/2].  Read at the ends: a centre that the
+	 * inputs put on an end is on it, although s_f, computed from them,
+	 * may round to an arc_eps outside (spall.angle = Delta_f/2 - theta_pr
+	 * gives s_f = Delta_f/2 -+ ulp(theta_pr)); such a centre is taken
+	 * onto the end, so that the events and ball sets below see the spall
+	 * exactly at the arc's entry or exit. */
+	if (x.s_f < x.span_f / 2 && x.s_f >= x.span_f / 2 - arc_eps)
+		x.s_f = x.span_f / 2;
+	if (x.s_f > x.loaded_arc - x.span_f / 2 &&
+	    x.s_f <= x.loaded_arc - x.span_f / 2 + arc_eps)
+		x.s_f = x.loaded_arc - x.span_f / 2;
 	if (!(x.s_f >= x.span_f / 2 && x.s_f <= x.loaded_arc - x.span_f / 2))
 		return EMA_ERROR(EMA_ECONFIG,
 				 "%s[spall] crossing = %d, angle = %s rad: the spall "
@@ -211,6 +268,7 @@ int ema_params_derive(ema_params *p, ema_derived *d)
 	x.ph_impact = fmod_pos(x.s_f, theta);
 	x.ph_impact_end = fmod_pos(x.ph_impact + x.omega_bs * p->t_f, theta);
 	x.ph_spall_out = fmod_pos(x.s_f + x.span_f / 2, theta);
+	merge_phases(&x, arc_eps);
 
 	/* every derived quantity finite, magnitudes physical, a run within
 	 * the allocation bounds (ema_params_bounds.c) */
