@@ -28,7 +28,9 @@
  *
  * Divergence: after every accepted step the state must be finite and pass
  * sys->check; otherwise EMA_EDIVERGE with the time and the quantity.
- * Step-size underflow (h below hmin_rel |t|) is EMA_ESTEP.
+ * Step-size underflow (h below hmin_rel |t|) is EMA_ESTEP, except for a
+ * step onto a stop that lies closer than that to t: it is taken at the
+ * stop's width and leaves the proposed h as it was.
  */
 #include "ema_ode.h"
 #include "ema_error.h"
@@ -356,7 +358,7 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 	while (t < o->t1) {
 		double t_b = next_stop(sys, o, t, &it), t_goal = t_b;
 		double g0[EMA_MAX_SWITCHES], g1[EMA_MAX_SWITCHES];
-		int last, to_cross = 0;
+		int last, sliver, to_cross = 0;
 
 		if (sys->segment && (rc = sys->segment(sys->params, t, t_b)))
 			goto out;
@@ -373,7 +375,13 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 			last = t + h_try * (1.0 + EMA_DRIVE_STRETCH) >= t_goal;
 			if (last)
 				h_try = t_goal - t;
-			if (h_try < hmin_rel * fabs(t) || h_try < DBL_MIN) {
+			/* a stop closer to t than the floor (two of the system's
+			 * events, or an event and a tstop, a rounding apart) is
+			 * stepped onto in one step of the stop's width: the width
+			 * is the stop's, not a collapse of the error control, and
+			 * the controller's h is kept for what follows */
+			sliver = last && h_try >= DBL_MIN && h_try < hmin_rel * fabs(t);
+			if (!sliver && (h_try < hmin_rel * fabs(t) || h_try < DBL_MIN)) {
 				rc = EMA_ERROR(EMA_ESTEP, "step size %.3g s underflows at t = %.12g s",
 					       h_try, t);
 				goto out;
@@ -429,7 +437,8 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 			t = t_new;
 			if ((rc = check_state(sys, t, y)))
 				goto out;
-			h = type->propose(c.state, h_try, err, 1);
+			if (!sliver)
+				h = type->propose(c.state, h_try, err, 1);
 			if (st->steps >= max_steps) {
 				rc = EMA_ERROR(EMA_EMAXSTEP, "step budget of %lu exhausted at t = %.9g s",
 					       max_steps, t);

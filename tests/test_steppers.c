@@ -18,7 +18,8 @@
  * boundaries (no stage straddles one), tstops too (both counted in
  * events), samples at t = n / f_s exact on a piecewise-linear solution,
  * adaptive accuracy on the oscillator, a switching zero located and
- * stepped onto, step-size underflow or divergence reported with the time.
+ * stepped onto, step-size underflow or divergence reported with the time,
+ * a stop a rounding after another stepped onto (not an underflow).
  * Method-specific tests (orders, dense order, Van der Pol, RADAU5's
  * Newton) stay in test_solvers.c, test_radau5.c and test_mp_gbs.c.
  */
@@ -298,6 +299,39 @@ START_TEST(drive_accuracy_fixed_and_failure)
 			      rc, ema_error_message());
 		ck_assert_ptr_nonnull(strstr(ema_error_message(), "t = "));
 		ck_assert_int_eq(ema_exit_code(rc), 1);
+	}
+}
+END_TEST
+
+/* Regression (issue 22's spall scan: a spall at an end of the loaded arc
+ * put two events 3.4e-18 s apart): a stop closer to the previous one than
+ * the step floor 16 eps t is stepped onto, not an underflow, and the step
+ * size goes on as before it, so the run costs the sliver steps only. */
+START_TEST(drive_steps_onto_sliver_stops)
+{
+	const double near1 = 1.0 + 4 * DBL_EPSILON, near2 = nextafter(2.0, 3.0);
+	const double plain[2] = { 1.0, 2.0 }, sliver[4] = { 1.0, near1, 2.0, near2 };
+	for (size_t k = 0; ema_steppers[k]; k++) {
+		const ema_stepper_type *T = ema_steppers[k];
+		ema_system sys = { .dim = 2, .rhs = osc_rhs };
+		ema_tol tol = { 1e-10, atol2 };
+		ema_drive_opts o = { .t0 = 0, .t1 = 3, .tstops = plain, .n_tstops = 2 };
+		ema_stats st0, st;
+		double y0[2] = { 0, 1 }, y[2] = { 0, 1 };
+
+		ck_assert_int_eq(ema_drive(T, &sys, &tol, &o, y0, &st0), 0);
+		o.tstops = sliver;
+		o.n_tstops = 4;
+		ck_assert_msg(ema_drive(T, &sys, &tol, &o, y, &st) == 0, "%s: %s", T->name,
+			      ema_error_message());
+		ck_assert_msg(st.events == 4, "%s: %lu stops stepped onto", T->name, st.events);
+		ck_assert_msg(st.h_min_used <= 4 * DBL_EPSILON, "%s: h_min %.17g", T->name,
+			      st.h_min_used);
+		ck_assert_msg(st.steps <= st0.steps + 4, "%s: %lu steps, %lu without the slivers",
+			      T->name, st.steps, st0.steps);
+		ck_assert_msg(fabs(y[0] - y0[0]) < 1e-9 && fabs(y[1] - y0[1]) < 1e-9,
+			      "%s: %.17g %.17g against %.17g %.17g", T->name, y[0], y[1], y0[0],
+			      y0[1]);
 	}
 }
 END_TEST
@@ -613,6 +647,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, drive_events_tstops_samples);
 	tcase_add_test(tc, drive_accuracy_fixed_and_failure);
 	tcase_add_test(tc, drive_locates_switching_zero);
+	tcase_add_test(tc, drive_steps_onto_sliver_stops);
 	tc = ema_tcase(s, "mpfr", 1, 60);
 	tcase_add_test(tc, mp_failed_and_rejected_attempts_keep_state);
 	tcase_add_test(tc, mp_drive_events_tstops_samples);
