@@ -1,7 +1,8 @@
 /* test_model.c - the double-precision model of MODEL_SPEC §4-§9 against
  * the specification: layer 1 (values), layer 4-style oracles computed here
  * independently (MPFR for the deformation, long double for the force sums),
- * the segment rule, the equilibrium and the Jacobian. */
+ * the segment rule, the equilibrium and the Jacobian; the spall at either
+ * end of the loaded arc (events, ball sets, runs of every double method). */
 #include "ema_test.h"
 #include "ema_error.h"
 #include "ema_model.h"
@@ -286,6 +287,129 @@ START_TEST(jacobian_against_differences)
 }
 END_TEST
 
+/* The spall centre at an end of the loaded arc (§6's closed range): end
+ * 0 is s_f = Delta_f/2, end 1 is s_f = Phi - Delta_f/2, at theta_pr =
+ * 0.7 pi (th 0) or 0.9 pi (th 1), spall.angle and spall.crossing as
+ * validation/uq's ema_spall_from_arc gives them.  Issue 22's failing
+ * point is th 0, end 0. */
+static void arc_end_params(ema_params *p, int th, int end, double inward)
+{
+	const double pi = 3.14159265358979323846, theta_pr = (th ? 0.9 : 0.7) * pi;
+	ema_derived d;
+	double s, k, phi;
+	char set[48];
+
+	ema_params_default(p);
+	ck_assert_int_eq(ema_params_set(p, "model.fault=spall", "test"), 0);
+	ck_assert_int_eq(ema_params_derive(p, &d), 0);
+	s = end ? d.loaded_arc - d.span_f / 2 - inward : d.span_f / 2 + inward;
+	k = floor(s / (2 * pi));
+	phi = (s - 2 * pi * k) - theta_pr;
+	if (phi > pi)
+		phi -= 2 * pi;
+	snprintf(set, sizeof set, "spall.crossing=%d", (int)k);
+	ck_assert_int_eq(ema_params_set(p, set, "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(p, "geometry.return_tube_angle", theta_pr,
+					       "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(p, "spall.angle", phi, "test"), 0);
+}
+
+/* Regression (issue 22): at an end of the arc the spall's edge event is
+ * the arc's, one event time (the spall was reached 3.4e-18 s after each
+ * entry, a step-size underflow at t = T_b); the ball that enters at s_f
+ * = Delta_f/2 is over the spall in the segment that starts there, the
+ * ball that leaves at s_f = Phi - Delta_f/2 is over it until it leaves,
+ * and no segment is shorter than 1e-3 T_b. */
+START_TEST(spall_at_arc_end_events)
+{
+	for (int th = 0; th < 2; th++)
+		for (int end = 0; end < 2; end++) {
+			ema_params p;
+			ema_model *m = NULL;
+			double t = 0.5, prev = 0;	/* past the first entry */
+			int n = 0;
+
+			arc_end_params(&p, th, end, 0);
+			ck_assert_msg(ema_model_create(&m, &p) == 0, "%s", ema_error_message());
+			const ema_derived *d = ema_model_derived(m);
+			t = 0.5 * d->T_b;
+			prev = t;
+			for (int k = 0; k < 3 * 5; k++) {
+				enum ema_event_kind kind;
+				double tn = ema_event_next(d, EMA_FAULT_SPALL, t, &kind);
+				ema_ballset before, after;
+
+				ck_assert_msg(tn - prev > 1e-3 * d->T_b, "th %d end %d: events "
+					      "%.17g and %.17g s", th, end, prev, tn);
+				ema_ballset_at(d, EMA_FAULT_SPALL, 0.5 * (prev + tn), &before);
+				ema_ballset_at(d, EMA_FAULT_SPALL,
+					       tn + 1e-6 * d->T_b, &after);
+				if (end == 0 && kind == EMA_EV_ENTER)
+					ck_assert_int_eq(after.spall_ball, 0);
+				if (end == 1 && kind == EMA_EV_LEAVE) {
+					ck_assert_int_eq(before.spall_ball, before.M - 1);
+					ck_assert_int_eq(after.spall_ball, -1);
+				}
+				ck_assert(kind != (end ? EMA_EV_SPALL_OUT : EMA_EV_SPALL_IN));
+				prev = t = tn;
+				n++;
+			}
+			ck_assert_int_eq(n, 15);	/* five distinct events a period */
+			ema_model_free(m);
+		}
+}
+END_TEST
+
+/* Regression (issue 22): at both ends of the arc, at both ends of
+ * theta_pr's range, every double method runs over 4.5 ball passages
+ * (through the entries at T_b .. 4 T_b, where the underflow was).  On the
+ * final state, in units of each component's error scale atol + rtol |y|
+ * (rtol 1e-8): dop853 and radau5 agree with rk45 within 100 (measured
+ * at most 12), the fixed-step rk45 of the paper (h = 1/f_s, no error
+ * control) within 1e5 (measured 1.4e4), and the end is the limit of the
+ * inside: rk45 with the spall 1e-9 rad inside the arc (its edge event
+ * 1e-10 s from the arc's) agrees within 100 (measured 21).  A ball set
+ * wrong at the end, e.g. the entering ball not released over the first
+ * half of the spall, moves the state by far more. */
+START_TEST(spall_at_arc_end_runs)
+{
+	static const struct { const char *set; double inward, tol; } run[5] = {
+		{ "solver.method=rk45", 0, 0 }, { "solver.method=dop853", 0, 100 },
+		{ "solver.method=radau5", 0, 100 }, { "solver.method=rk45-fixed", 0, 1e5 },
+		{ "solver.method=rk45", 1e-9, 100 },
+	};
+	for (int th = 0; th < 2; th++)
+		for (int end = 0; end < 2; end++) {
+			ema_case c[5];
+
+			for (int k = 0; k < 5; k++) {
+				ema_params p;
+				ema_derived d;
+				ema_case_opts o = { 0 };
+
+				arc_end_params(&p, th, end, run[k].inward);
+				ck_assert_int_eq(ema_params_set(&p, run[k].set, "test"), 0);
+				ck_assert_int_eq(ema_params_derive(&p, &d), 0);
+				o.t_end = 4.5 * d.T_b;
+				o.no_samples = 1;
+				ck_assert_msg(ema_case_run(&p, &o, &c[k]) == 0, "th %d end %d %s: %s",
+					      th, end, run[k].set, c[k].message);
+			}
+			for (int k = 1; k < 5; k++)
+				for (int i = 0; i < EMA_NSTATE; i++) {
+					double sc = c[0].atol[i] + c[0].rtol * fabs(c[0].y_end[i]);
+					double e = fabs(c[k].y_end[i] - c[0].y_end[i]) / sc;
+					ck_assert_msg(e <= run[k].tol, "th %d end %d, %s (inward %g) "
+						      "against rk45: y[%d] %.17g against %.17g, %.17g "
+						      "error scales", th, end, run[k].set, run[k].inward,
+						      i, c[k].y_end[i], c[0].y_end[i], e);
+				}
+			for (int k = 0; k < 5; k++)
+				ema_case_free(&c[k]);
+		}
+}
+END_TEST
+
 START_TEST(literal_profile_diverges_cleanly)
 {
 	ema_params p;
@@ -338,6 +462,9 @@ Suite *make_suite(void)
 	tc = ema_tcase(s, "runs", 1, 60);
 	tcase_add_test(tc, literal_profile_diverges_cleanly);
 	tcase_add_test(tc, rk45_runs_paper_case_briefly);
+	tc = ema_tcase(s, "arc_ends", 1, 60);
+	tcase_add_test(tc, spall_at_arc_end_events);
+	tcase_add_test(tc, spall_at_arc_end_runs);
 	return s;
 }
 

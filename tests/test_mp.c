@@ -31,6 +31,7 @@
 
 #include "ema_error.h"
 #include "ema_model.h"
+#include "ema_dop853.h"
 #include "ema_mp_gbs.h"
 #include "ema_scales.h"
 #include "ema_mp_model.h"
@@ -380,6 +381,153 @@ START_TEST(test_vs_double_trajectory)
 	ck_assert_msg(worst <= 1e-9, "%.17g", worst);
 	ck_assert_msg(s2.column_mean > s1.column_mean, "order did not rise: %.17g <= %.17g",
 		      s2.column_mean, s1.column_mean);
+}
+END_TEST
+
+/* The spall centre at an end of the loaded arc (MODEL_SPEC §6's closed
+ * range): end 0 is s_f = Delta_f/2 at theta_pr = 0.7 pi (issue 22's
+ * failing point), end 1 is s_f = Phi - Delta_f/2 at 0.9 pi. */
+static void arc_end_params(ema_params *p, ema_derived *d, int end)
+{
+	const double pi = 3.14159265358979323846, theta_pr = (end ? 0.9 : 0.7) * pi;
+	double s, k, phi;
+	char set[48];
+
+	make_params(p, d, "paper", 1);
+	s = end ? d->loaded_arc - d->span_f / 2 : d->span_f / 2;
+	k = floor(s / (2 * pi));
+	phi = (s - 2 * pi * k) - theta_pr;
+	if (phi > pi)
+		phi -= 2 * pi;
+	snprintf(set, sizeof set, "spall.crossing=%d", (int)k);
+	ck_assert_int_eq(ema_params_set(p, set, "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(p, "geometry.return_tube_angle", theta_pr,
+					       "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(p, "spall.angle", phi, "test"), 0);
+	ck_assert_msg(ema_params_derive(p, d) == 0, "derive: %s", ema_error_message());
+}
+
+/* At both ends of the arc the double model's events are the MPFR model's
+ * (binary64 parameters, so the same s_f): where the double merged the
+ * spall's edge event into the arc's (equal phases within rounding), the
+ * MPFR model has it a rounding later (3.4e-18 s at end 0) or earlier,
+ * a segment of that width, which the MPFR driver steps; on every other
+ * segment the ball sets agree. */
+START_TEST(test_arc_end_events)
+{
+	for (int end = 0; end < 2; end++) {
+		ema_params p;
+		ema_derived d;
+		ema_mp_model *m;
+		mpfr_t t, tn;
+		double td = 0;
+		int n = 0, slivers = 0;
+
+		arc_end_params(&p, &d, end);
+		ck_assert_int_eq(ema_mp_model_create(&m, &p, &d, 128, EMA_MP_PARAMS_BINARY64), 0);
+		mpfr_inits2(128, t, tn, (mpfr_ptr)0);
+		mpfr_set_zero(t, 1);
+		while (td < 3 * d.T_b) {
+			enum ema_event_kind kd;
+			int km;
+			double te = ema_event_next(&d, p.fault, td, &kd), tm;
+			double tol = 8 * DBL_EPSILON * (te + (d.s_f + d.loaded_arc) / d.omega_bs);
+			ema_ballset bsd;
+			ema_mp_ballset bsm;
+
+			ck_assert_int_eq(ema_mp_model_next_event(m, t, tn, &km), 0);
+			tm = mpfr_get_d(tn, MPFR_RNDN);
+			if (te - tm > tol) {	/* the MPFR model's extra sliver */
+				ck_assert_msg(tm - td <= tol && km == (end ? EMA_EV_SPALL_OUT :
+									   EMA_EV_SPALL_IN),
+					      "end %d: MPFR event %d at %.17g s, double %d at %.17g s",
+					      end, km, tm, (int)kd, te);
+				mpfr_set(t, tn, MPFR_RNDN);
+				slivers++;
+				continue;
+			}
+			ck_assert_msg(fabs(tm - te) <= tol, "end %d: MPFR %.17g s, double %.17g s",
+				      end, tm, te);
+			ck_assert_int_eq(ema_mp_model_segment(m, t, tn), 0);
+			ema_mp_model_ballset(m, &bsm);
+			ema_ballset_at(&d, p.fault, 0.5 * (td + te), &bsd);
+			ck_assert_int_eq(bsm.M, bsd.M);
+			ck_assert_int_eq(bsm.spall_i, bsd.spall_ball);
+			ck_assert_int_eq(bsm.impact, bsd.impact);
+			mpfr_set(t, tn, MPFR_RNDN);
+			td = te;
+			n++;
+		}
+		ck_assert_int_ge(n, 15);
+		/* at these two points the rounding does give the MPFR model its
+		 * sliver, once a period (measured: 3 in 3 periods at each end) */
+		ck_assert_int_ge(slivers, 2);
+		mpfr_clears(t, tn, (mpfr_ptr)0);
+		ema_mp_model_free(m);
+	}
+}
+END_TEST
+
+/* The MPFR model and driver across the coincident events of an arc end
+ * (end 0: the entry at T_b, where the double driver's step-size underflow
+ * was; end 1: the leave after it), from the MPFR equilibrium, over
+ * [t_e - 0.01 T_b, t_e + 0.03 T_b]: GBS at 96 bits (rtol 1e-14) and the
+ * double model's dop853 (rtol 1e-12, merged events) from the same state
+ * agree to 1e-8 of the scales (measured below 1e-10). */
+START_TEST(test_arc_end_run)
+{
+	for (int end = 0; end < 2; end++) {
+		const mpfr_prec_t prec = 96;
+		ema_params p;
+		ema_derived d;
+		ema_mp_model *m;
+		ema_mp_gbs *w;
+		ema_model *dm = NULL;
+		mpfr_ptr y = ema_mp_vec_new(16, prec);
+		double scale[16], atol[16], yd[16], te, worst = 0;
+		ema_stats st;
+		mpfr_t t0, t1;
+
+		arc_end_params(&p, &d, end);
+		te = d.T_b + (end ? d.ph_leave / d.omega_bs : 0);
+		ck_assert_int_eq(ema_mp_model_create(&m, &p, &d, prec, EMA_MP_PARAMS_BINARY64), 0);
+		ck_assert_int_eq(ema_mp_model_initial(m, y), 0);
+		ema_mp_model_scales(m, scale);
+		for (int i = 0; i < 16; i++) {
+			yd[i] = mpfr_get_d(y + i, MPFR_RNDN);
+			mpfr_set_d(y + i, yd[i], MPFR_RNDN);
+			atol[i] = 1e-14 * scale[i];
+		}
+		mpfr_inits2(prec, t0, t1, (mpfr_ptr)0);
+		mpfr_set_d(t0, te - 0.01 * d.T_b, MPFR_RNDN);
+		mpfr_set_d(t1, te + 0.03 * d.T_b, MPFR_RNDN);
+		{
+			ema_tol tol = { 1e-14, atol };
+			ema_mp_drive_opts o = { .t0 = t0, .t1 = t1, .h0 = 1e-6 };
+			ck_assert_int_eq(ema_mp_gbs_create(&w, 16, prec, NULL), 0);
+			ck_assert_msg(ema_mp_drive(&ema_mp_gbs_type, ema_mp_model_system(m), &tol, &o,
+						   y, &st) == 0, "end %d: %s", end, ema_error_message());
+		}
+		ck_assert_msg(ema_model_create(&dm, &p) == 0, "%s", ema_error_message());
+		{
+			ema_tol tol = { 1e-12, atol };
+			ema_drive_opts o = { .t0 = mpfr_get_d(t0, MPFR_RNDN),
+					     .t1 = mpfr_get_d(t1, MPFR_RNDN) };
+			for (int i = 0; i < 16; i++)
+				atol[i] = 1e-12 * scale[i];
+			ck_assert_msg(ema_drive(&ema_dop853_type, ema_model_system(dm), &tol, &o, yd,
+						&st) == 0, "end %d: %s", end, ema_error_message());
+		}
+		for (int i = 0; i < 16; i++)
+			worst = fmax(worst, fabs(yd[i] - mpfr_get_d(y + i, MPFR_RNDN)) / scale[i]);
+		fprintf(stderr, "arc end %d: MPFR against double %.3g of the scales\n", end, worst);
+		ck_assert_msg(worst <= 1e-8, "end %d: %.17g of the scales", end, worst);
+		mpfr_clears(t0, t1, (mpfr_ptr)0);
+		ema_mp_vec_free(y, 16);
+		ema_mp_gbs_free(w);
+		ema_mp_model_free(m);
+		ema_model_free(dm);
+	}
 }
 END_TEST
 
@@ -802,6 +950,9 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_decimal_vs_binary64);
 	tc = ema_tcase(s, "tiny", 1, 120);
 	tcase_add_test(tc, test_tiny);
+	tc = ema_tcase(s, "arc_ends", 1, 120);
+	tcase_add_test(tc, test_arc_end_events);
+	tcase_add_test(tc, test_arc_end_run);
 	return s;
 }
 

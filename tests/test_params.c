@@ -2,7 +2,8 @@
  *
  * Layer 1 (unit values): every derived quantity of MODEL_SPEC §3 against
  * the spec's table at 1e-11 relative (k_n at 1e-8), the §7 event phases as
- * fractions of T_b at 1e-9 absolute, the §8 preloads per profile at 1e-15
+ * fractions of T_b at 1e-9 absolute (and merged where they coincide: the
+ * spall at an end of the loaded arc), the §8 preloads per profile at 1e-15
  * relative, the §12 errata resolution exactly, reference/paper.ini against
  * ema_params_default() exactly (bit for bit).
  * Layer 6 (error paths): each class of bad configuration gives EMA_ECONFIG
@@ -17,6 +18,8 @@
 
 #include <float.h>
 #include <jansson.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -168,6 +171,71 @@ START_TEST(test_event_phases)
 	/* all in [0, theta) */
 	ck_assert(d.ph_leave >= 0 && d.ph_leave < th);
 	ck_assert(d.ph_spall_out >= 0 && d.ph_spall_out < th);
+}
+END_TEST
+
+/* Regression (issue 22's spall scan): the spall centre at either end of
+ * the closed range [Delta_f/2, Phi - Delta_f/2] of §6, at theta_pr = 0.7 pi
+ * and 0.9 pi, with spall.angle the end's value and up to 8 ulps either
+ * side of it (the rounding of an angle given in decimal).  Each is
+ * accepted and lies on the end, and its edge event is the arc's: at
+ * Delta_f/2 "reaches the spall" has the "enters" phase 0 exactly (it was
+ * 3.5e-17 rad at the issue's point, an event 3.4e-18 s after each entry
+ * and a step-size underflow at t = T_b; a nudged angle was refused), at
+ * Phi - Delta_f/2 "leaves the spall" has the "leaves" phase.  An angle
+ * 1e-9 rad beyond an end is refused. */
+START_TEST(test_spall_at_arc_ends)
+{
+	const double pi = 3.14159265358979323846, th[2] = { 0.7 * pi, 0.9 * pi };
+	ema_params p0;
+	ema_derived d0;
+	double lo, hi;
+
+	defaults(&p0, &d0);
+	lo = d0.span_f / 2;
+	hi = d0.loaded_arc - d0.span_f / 2;
+	for (int i = 0; i < 2; i++)
+		for (int end = 0; end < 2; end++)
+			for (int nudge = -8; nudge <= 9; nudge++) {
+				double s = end ? hi : lo, k = floor(s / (2 * pi));
+				double phi = (s - 2 * pi * k) - th[i];
+				char set[48];
+				ema_params p = p0;
+				ema_derived d;
+				int rc;
+
+				if (phi > pi)
+					phi -= 2 * pi;
+				for (int n = 0; n < abs(nudge) && nudge < 9; n++)
+					phi = nextafter(phi, nudge > 0 ? INFINITY : -INFINITY);
+				if (nudge == 9)	/* beyond the end, not rounding */
+					phi += end ? 1e-9 : -1e-9;
+				snprintf(set, sizeof set, "spall.crossing=%d", (int)k);
+				ck_assert_int_eq(ema_params_set(&p, "model.fault=spall", "test"), 0);
+				ck_assert_int_eq(ema_params_set(&p, set, "test"), 0);
+				ck_assert_int_eq(ema_params_set_number(&p, "geometry.return_tube_angle",
+								       th[i], "test"), 0);
+				ck_assert_int_eq(ema_params_set_number(&p, "spall.angle", phi, "test"),
+						 0);
+				rc = ema_params_derive(&p, &d);
+				if (nudge == 9) {
+					ck_assert_int_eq(rc, EMA_ECONFIG);
+					ck_assert_ptr_nonnull(strstr(ema_error_message(),
+								     "[Delta_f/2, Phi - Delta_f/2]"));
+					continue;
+				}
+				ck_assert_msg(rc == EMA_OK, "theta_pr %.17g angle %.17g: %s", th[i],
+					      phi, ema_error_message());
+				ck_assert_msg(d.s_f >= lo && d.s_f <= hi && fabs(d.s_f - s) < 1e-13,
+					      "s_f %.17g, range [%.17g, %.17g]", d.s_f, lo, hi);
+				if (end == 0)
+					ck_assert_msg(d.ph_spall_in == 0 && d.ph_enter == 0,
+						      "angle %.17g: spall_in %.17g", phi, d.ph_spall_in);
+				else
+					ck_assert_msg(d.ph_spall_out == d.ph_leave,
+						      "angle %.17g: spall_out %.17g leave %.17g", phi,
+						      d.ph_spall_out, d.ph_leave);
+			}
 }
 END_TEST
 
@@ -692,6 +760,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_spec3_values);
 	tcase_add_test(tc, test_extra_derived);
 	tcase_add_test(tc, test_event_phases);
+	tcase_add_test(tc, test_spall_at_arc_ends);
 	tcase_add_test(tc, test_json);
 	tc = ema_tcase(s, "hertz", 0, 0);
 	tcase_add_test(tc, test_hertz_scaling);

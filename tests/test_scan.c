@@ -5,7 +5,9 @@
  *     2 pi (where phi_f - phi_en rounds across a turn);
  *   - every s_f of the valid range gives a configuration the parameter
  *     checks accept, and its ends are Delta_f/2 and Phi - Delta_f/2;
- *   - the nominal spall (phi_f = 0, k_f = 2) is s_f = 0.8 pi + 4 pi.
+ *   - the nominal spall (phi_f = 0, k_f = 2) is s_f = 0.8 pi + 4 pi;
+ *   - near either end, at any spall width, every point is accepted and
+ *     lies on the range (issue 22).
  */
 #include "ema_error.h"
 #include "ema_scan.h"
@@ -53,10 +55,51 @@ START_TEST(arc_round_trip)
 }
 END_TEST
 
+/* Regression (issue 22): a scan near either end of the valid range, at
+ * spall widths across (0, d_b) and theta_pr over [0.7 pi, 0.9 pi], gives
+ * only points the parameter checks accept (the derived s_f could round
+ * an ulp outside [Delta_f/2, Phi - Delta_f/2] and was refused), each on
+ * the range, and at the end itself the spall's edge event is the arc's
+ * (MODEL_SPEC §7 phases equal, one event time). */
+START_TEST(arc_ends_accepted)
+{
+	for (int w = 0; w <= 10; w++)
+		for (int t = 0; t <= 4; t++) {
+			ema_params p;
+			ema_derived d;
+			double lo, hi;
+			ema_params_default(&p);
+			ck_assert_int_eq(ema_params_set_number(&p, "spall.width",
+							       0.0003 + 0.00027 * w, "test"), 0);
+			ck_assert_int_eq(ema_params_set_number(&p, "geometry.return_tube_angle",
+							       M_PI * (0.7 + 0.05 * t), "test"), 0);
+			ck_assert_int_eq(ema_spall_arc_range(&p, &lo, &hi), 0);
+			for (int end = 0; end < 2; end++)
+				for (int j = 0; j <= 8; j++) {
+					double s = end ? hi : lo;
+					ema_params q = p;
+					for (int n = 0; n < j; n++)
+						s = nextafter(s, end ? -INFINITY : INFINITY);
+					ck_assert_msg(ema_spall_set_arc(&q, s, "test") == 0,
+						      "width %.17g theta_pr %.17g s_f %.17g: %s", q.l_f,
+						      q.theta_pr, s, ema_error_message());
+					ck_assert_int_eq(ema_params_derive(&q, &d), 0);
+					ck_assert_msg(d.s_f >= lo && d.s_f <= hi,
+						      "s_f %.17g outside [%.17g, %.17g]", d.s_f, lo, hi);
+					if (j == 0 && end == 0)
+						ck_assert(d.ph_spall_in == d.ph_enter);
+					if (j == 0 && end == 1)
+						ck_assert(d.ph_spall_out == d.ph_leave);
+				}
+		}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("scan");
 	tcase_add_test(ema_tcase(s, "arc_round_trip", 1, 30), arc_round_trip);
+	tcase_add_test(ema_tcase(s, "arc_ends", 1, 30), arc_ends_accepted);
 	return s;
 }
 
