@@ -9,6 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 const char *ema_dist_name(enum ema_dist d)
 {
 	switch (d) {
@@ -42,12 +46,72 @@ static int number(rctx *c, const char *name, const char *value, double *out)
 	return 0;
 }
 
+/* spall.position: every set can be formed at the base, and both ends of
+ * the unit coordinate put a spall the base parameters derive with */
+static int finish_position(rctx *c, ema_range *r)
+{
+	for (int set = 0; set < EMA_POS_NSET; set++)
+		for (int i = 0; i < 2; i++) {
+			ema_params q = *c->base;
+			ema_derived d;
+			if (ema_pos_set_unit(&q, (enum ema_pos_set)set, r->pos_window, i, r->where) ||
+			    ema_params_derive(&q, &d)) {
+				char msg[1024];
+				snprintf(msg, sizeof msg, "%s", ema_error_message());
+				return EMA_ERROR(EMA_ECONFIG, "%s: [%s] window = %.17g: the set %s at u = %d "
+						 "is not usable: %s", r->where, r->key, r->pos_window,
+						 ema_pos_set_name((enum ema_pos_set)set), i, msg);
+			}
+		}
+	ema_range_position_select(r, r->pos_set, c->base);
+	return 0;
+}
+
+/* the fields of spall.position (window, distribution = uniform, the
+ * texts); 1 when name is none of them (the caller's message) */
+static int position_field(rctx *c, ema_range *r, const char *name, const char *value, int *bad)
+{
+	const char *sec = r->key;
+	if (!strcmp(name, "window")) {
+		double w;
+		if ((*bad = number(c, name, value, &w)))
+			return 0;
+		if (!(w > 0 && w <= M_PI / 2)) {
+			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] window = %s rad: allowed (0, pi/2] (the "
+				  "half-width of the windows about +y and -y)", c->R->path, c->line, sec,
+				  value);
+			*bad = 1;
+			return 0;
+		}
+		r->pos_window = w;
+		return 0;
+	}
+	if (!strcmp(name, "distribution") && strcmp(value, "uniform")) {
+		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] distribution = %s: allowed uniform (by arc length "
+			  "over the hypothesis's set)", c->R->path, c->line, sec, value);
+		*bad = 1;
+		return 0;
+	}
+	if (!strcmp(name, "low") || !strcmp(name, "high") || !strcmp(name, "values") ||
+	    (!strcmp(name, "scope") && strcmp(value, "paper"))) {
+		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: spall.position is the unit coordinate "
+			  "[0, 1] over the location hypothesis's set of s_f; its fields are window, "
+			  "distribution = uniform, source, quote, reason", c->R->path, c->line, sec,
+			  name, value);
+		*bad = 1;
+		return 0;
+	}
+	return 1;
+}
+
 /* close the section being read: every field present and consistent */
 static int finish(rctx *c)
 {
 	if (!c->cur[0] || c->failed)
 		return 0;
 	ema_range *r = &c->R->r[c->R->n - 1];
+	if (r->param < 0)
+		return finish_position(c, r);
 	if (r->dist == EMA_DIST_DISCRETE) {
 		if (!r->nvalues)
 			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] distribution = discrete needs values = a, b, ...",
@@ -100,13 +164,14 @@ static int handler(void *user, const char *section, const char *name,
 					  R->path, c->sec_line, section, R->r[i].where);
 				return EMA_ECONFIG;
 			}
-		int idx = ema_param_index(section);
-		if (idx < 0 || strlen(section) >= sizeof R->r[0].key) {
+		int pos = !strcmp(section, EMA_POS_KEY);
+		int idx = pos ? -1 : ema_param_index(section);
+		if ((idx < 0 && !pos) || strlen(section) >= sizeof R->r[0].key) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a parameter key (see `emaref params`)",
 				  R->path, c->sec_line, section);
 			return EMA_ECONFIG;
 		}
-		if (ema_param_kind((size_t)idx) == EMA_KIND_TEXT) {
+		if (!pos && ema_param_kind((size_t)idx) == EMA_KIND_TEXT) {
 			EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s]: not a numeric parameter; a range needs numbers",
 				  R->path, c->sec_line, section);
 			return EMA_ECONFIG;
@@ -120,13 +185,24 @@ static int handler(void *user, const char *section, const char *name,
 		snprintf(r->key, sizeof r->key, "%s", section);
 		snprintf(r->where, sizeof r->where, "%s:%d", R->path, c->sec_line);
 		r->param = idx;
-		r->nominal = ema_param_value(c->base, (size_t)idx);
+		if (pos) {	/* the unit coordinate; the primary reading's set */
+			r->dist = EMA_DIST_UNIFORM;
+			r->lo = 0;
+			r->hi = 1;
+			r->pos_set = EMA_POS_PLUS_Y;
+			r->pos_window = 15 * M_PI / 180;
+			r->nominal = NAN;
+		} else {
+			r->nominal = ema_param_value(c->base, (size_t)idx);
+		}
 		snprintf(c->cur, sizeof c->cur, "%s", section);
 		c->cur_line = c->sec_line;
 		c->has_lo = c->has_hi = c->has_dist = 0;
 	}
 	ema_range *r = &R->r[R->n - 1];
 	int bad = 0;
+	if (r->param < 0 && !position_field(c, r, name, value, &bad))
+		return bad ? EMA_ECONFIG : 0;
 	if (!strcmp(name, "distribution")) {
 		if (!strcmp(value, "uniform"))
 			r->dist = EMA_DIST_UNIFORM;
@@ -195,8 +271,8 @@ static int handler(void *user, const char *section, const char *name,
 		snprintf(r->reason, sizeof r->reason, "%s", value);
 	} else {
 		EMA_ERROR(EMA_ECONFIG, "%s:%d: [%s] %s = %s: unknown field (known: distribution, "
-			  "low, high, values, scope, source, quote, reason)", R->path, c->line, section,
-			  name, value);
+			  "low, high, values, scope, source, quote, reason%s)", R->path, c->line, section,
+			  name, value, r->param < 0 ? ", window" : "");
 		bad = 1;
 	}
 	return bad ? EMA_ECONFIG : 0;
@@ -220,7 +296,31 @@ int ema_ranges_load(ema_ranges *R, const char *path, const ema_params *base)
 		return EMA_ECONFIG;
 	if (!R->n)
 		return EMA_ERROR(EMA_ECONFIG, "%s: no ranges (one [key] section per parameter)", path);
+	int pos = ema_ranges_position(R);
+	for (size_t i = 0; pos >= 0 && i < R->n; i++)
+		if (!strcmp(R->r[i].key, "spall.angle") || !strcmp(R->r[i].key, "spall.crossing"))
+			return EMA_ERROR(EMA_ECONFIG, "%s: [%s] with [%s] (%s): the position replaces "
+					 "spall.angle and spall.crossing; give one or the other",
+					 R->r[i].where, R->r[i].key, EMA_POS_KEY, R->r[pos].where);
 	return 0;
+}
+
+int ema_ranges_position(const ema_ranges *R)
+{
+	for (size_t i = 0; i < R->n; i++)
+		if (R->r[i].param < 0)
+			return (int)i;
+	return -1;
+}
+
+void ema_range_position_select(ema_range *r, enum ema_pos_set set, const ema_params *base)
+{
+	ema_params q = *base;
+	ema_derived d;
+	r->pos_set = set;
+	r->nominal = ema_params_derive(&q, &d) ? NAN
+						: ema_pos_unit(base, set, r->pos_window, d.s_f);
+	ema_error_clear();
 }
 
 double ema_range_value(const ema_range *r, double u)
@@ -262,6 +362,8 @@ int ema_range_set(const ema_range *r, ema_params *p, double value,
 		  const char *origin)
 {
 	char a[160];
+	if (r->param < 0)
+		return ema_pos_set_unit(p, r->pos_set, r->pos_window, value, origin);
 	if (r->dist == EMA_DIST_DISCRETE && value == floor(value) && fabs(value) < 1e15)
 		snprintf(a, sizeof a, "%s=%.0f", r->key, value);
 	else

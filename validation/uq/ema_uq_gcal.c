@@ -85,9 +85,18 @@ static void choose_params(uq_study *s, uq_gcal *G)
 {
 	G->np = 0;
 	G->par[G->np] = -1;
-	snprintf(G->names[G->np], sizeof G->names[0], "spall.arc_coordinate (spall.angle, spall.crossing)");
-	G->lo[G->np] = s->scan.s_lo;
-	G->hi[G->np++] = s->scan.s_hi;
+	int pr = ema_ranges_position(&s->R);
+	if (pr >= 0) {	/* the unit coordinate of the hypothesis's set */
+		snprintf(G->names[G->np], sizeof G->names[0], "spall.position (%s; spall.angle, "
+			 "spall.crossing)", ema_pos_set_name(s->R.r[pr].pos_set));
+		G->lo[G->np] = 0;
+		G->hi[G->np++] = 1;
+	} else {
+		snprintf(G->names[G->np], sizeof G->names[0], "spall.arc_coordinate (spall.angle, "
+			 "spall.crossing)");
+		G->lo[G->np] = s->scan.s_lo;
+		G->hi[G->np++] = s->scan.s_hi;
+	}
 	double tlo = s->base.theta_pr, thi = s->base.theta_pr;
 	for (size_t i = 0; i < s->R.n; i++)
 		if (!strcmp(s->R.r[i].key, "geometry.return_tube_angle") && !s->R.r[i].rig_only) {
@@ -106,7 +115,7 @@ static void choose_params(uq_study *s, uq_gcal *G)
 	for (size_t i = 0; i < s->k; i++) {
 		size_t ri = (size_t)s->idx[i];
 		const ema_range *r = &s->R.r[ri];
-		if (r->dist == EMA_DIST_DISCRETE || !strcmp(r->key, "spall.angle") ||
+		if (r->dist == EMA_DIST_DISCRETE || r->param < 0 || !strcmp(r->key, "spall.angle") ||
 		    !strcmp(r->key, "spall.crossing") || !strcmp(r->key, "geometry.return_tube_angle"))
 			continue;
 		double v = 0;
@@ -167,9 +176,11 @@ static int gcal_params(uq_study *s, const uq_gcal *G, const uq_gcal_group *g, co
 		if (G->par[i] >= 0)
 			rc = ema_range_set(&s->R.r[G->par[i]], p, par_value(G, s, i, u[i]),
 					   "uq calibration");
+	int pr = ema_ranges_position(&s->R);
 	for (size_t i = 0; i < G->np && !rc; i++)
 		if (G->par[i] == -1)
-			rc = ema_spall_set_arc(p, par_value(G, s, i, u[i]), "uq calibration");
+			rc = pr >= 0 ? ema_range_set(&s->R.r[pr], p, u[i], "uq calibration")
+				     : ema_spall_set_arc(p, par_value(G, s, i, u[i]), "uq calibration");
 	return rc;
 }
 
@@ -230,8 +241,19 @@ static size_t scan_starts(const uq_study *s, const uq_gcal *G, const uq_gcal_gro
 		}
 	if (n)
 		*best_f = f[ord[0]];
+	int pr = ema_ranges_position(&s->R);
 	for (size_t a = 0; a < n && nu < want && nu < 16; a++) {
 		const uq_scan_point *p = &sc->pt[ord[a]];
+		/* the position's unit coordinate in the hypothesis's set at the
+		 * slice's theta_pr (a scan point outside the set starts nothing) */
+		double upos = NAN;
+		if (pr >= 0) {
+			ema_params ps = s->base;
+			ps.theta_pr = sc->theta[p->slice];
+			const ema_range *r = &s->R.r[pr];
+			if (isnan(upos = ema_pos_unit(&ps, r->pos_set, r->pos_window, p->s_f)))
+				continue;
+		}
 		int near = 0;
 		for (size_t c = 0; c < nu; c++) {
 			const uq_scan_point *o = &sc->pt[chosen[c]];
@@ -243,7 +265,7 @@ static size_t scan_starts(const uq_study *s, const uq_gcal *G, const uq_gcal_gro
 		for (size_t i = 0; i < G->np; i++) {
 			double v;
 			if (G->par[i] == -1)
-				v = (p->s_f - G->lo[i]) / (G->hi[i] - G->lo[i]);
+				v = pr >= 0 ? upos : (p->s_f - G->lo[i]) / (G->hi[i] - G->lo[i]);
 			else if (G->par[i] == -2)
 				v = (sc->theta[p->slice] - G->lo[i]) / (G->hi[i] - G->lo[i]);
 			else
@@ -294,16 +316,24 @@ int ema_uq_gcal_run(uq_study *s, uq_gcal *G)
 		g->n_agree = res.n_agree;
 		gcal_objective(&x, g->u);	/* the quantities at the best point */
 		g->evals = s->evals - e0;
-		for (size_t i = 0; i < G->np; i++) {
+		for (size_t i = 0; i < G->np; i++)
 			g->val[i] = par_value(G, s, i, g->u[i]);
-			if (G->par[i] == -1)
-				g->s_f = g->val[i];
+		{	/* the position of the best point */
+			ema_params pb;
+			ema_derived d;
+			g->s_f = NAN;
+			if (!gcal_params(s, G, g, g->u, &pb) && !ema_params_derive(&pb, &d))
+				g->s_f = d.s_f;
+			ema_error_clear();
 		}
 		double th = s->base.theta_pr;
 		for (size_t i = 0; i < G->np; i++)
 			if (G->par[i] == -2)
 				th = g->val[i];
-		ema_spall_from_arc(g->s_f, th, &g->phi_f, &g->k_f);
+		if (isfinite(g->s_f))
+			ema_spall_from_arc(g->s_f, th, &g->phi_f, &g->k_f);
+		else
+			g->phi_f = NAN;
 		g->reachable_all = 1;
 		for (size_t d = 0; d < g->nd; d++) {
 			g->S[d] = x.q[EMA_UQ_Q_FC(g->ch[d])];

@@ -1,8 +1,11 @@
 /* ema_uq_gcal.h - the global calibration of the uncertainty study
  * (private to validation/uq/).
  *
- * Fitted: the spall's position s_f over its whole valid range (so the
- * crossing spall.crossing and the angle spall.angle together), the return
+ * Fitted: the spall's position (so the crossing spall.crossing and the
+ * angle spall.angle together): with the ranges' spall.position its unit
+ * coordinate over the location hypothesis's set of s_f (ema_pos.h; scan
+ * points outside the set start nothing), else s_f over its whole valid
+ * range; the return
  * tube's angle θ_pr over its range, and the continuous paper-scope ranges
  * most influential on the targets (Morris mu*, else the local slopes).
  * Targets grouped by structural identity under the exact harmonics

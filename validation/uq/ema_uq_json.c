@@ -47,6 +47,10 @@ static json_t *ranges_json(const uq_study *s)
 			json_object_set_new(o, "low", json_real(r->lo));
 			json_object_set_new(o, "high", json_real(r->hi));
 		}
+		if (r->param < 0)	/* spall.position (ema_pos.h) */
+			json_object_set_new(o, "definition", json_pack("{s:s,s:s,s:f}", "text",
+					    EMA_POS_DEFINITION, "primary_set", ema_pos_set_name(r->pos_set),
+					    "window_rad", r->pos_window));
 		json_array_append_new(a, o);
 	}
 	return a;

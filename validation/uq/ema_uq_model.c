@@ -88,11 +88,16 @@ int ema_uq_point(const ema_params *base, const ema_ranges *R, const int *idx,
 		 size_t nr, const double *u, ema_params *p, const char *origin)
 {
 	*p = *base;
-	for (size_t i = 0; i < nr; i++) {
-		const ema_range *r = &R->r[idx[i]];
-		int rc = ema_range_set(r, p, ema_range_value(r, u[i]), origin);
-		if (rc)
-			return rc;
-	}
+	/* the position last: its set is that of the point's own theta_pr and
+	 * spall width (ema_pos.h) */
+	for (int pass = 0; pass < 2; pass++)
+		for (size_t i = 0; i < nr; i++) {
+			const ema_range *r = &R->r[idx[i]];
+			if ((r->param < 0) != pass)
+				continue;
+			int rc = ema_range_set(r, p, ema_range_value(r, u[i]), origin);
+			if (rc)
+				return rc;
+		}
 	return 0;
 }

@@ -56,8 +56,9 @@ void ema_uq_from_result(const ema_sweep_result *r, double *q);
 void ema_uq_settings(const ema_uq_eval_opts *o, ema_sweep_settings *set);
 
 /* p = base with the ranges' parameters set from the unit point u (nr
- * values; ranges[i] of R, i in idx[0..nr)).  origin names the point in
- * messages. */
+ * values; ranges[i] of R, i in idx[0..nr)), spall.position after every
+ * other (it is mapped at the point's θ_pr and spall width).  origin names
+ * the point in messages. */
 int ema_uq_point(const ema_params *base, const ema_ranges *R, const int *idx,
 		 size_t nr, const double *u, ema_params *p, const char *origin);
 

@@ -500,6 +500,11 @@ static void doc_ranges(const uq_study *s, ema_doc *d)
 		ema_table_end_row(t);
 	}
 	ema_table_note(t, "Read from %s.", s->R.path);
+	int pr = ema_ranges_position(&s->R);
+	if (pr >= 0)	/* the pseudo-range's one-line definition */
+		ema_doc_p(d, "`%s`: %s; window %.4g deg; the primary hypothesis's set is %s.",
+			  EMA_POS_KEY, EMA_POS_DEFINITION, s->R.r[pr].pos_window * 57.29577951308232,
+			  ema_pos_set_name(s->R.r[pr].pos_set));
 }
 
 static void doc_local(const uq_study *s, ema_doc *d)
