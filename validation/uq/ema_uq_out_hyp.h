@@ -8,9 +8,12 @@
 
 #include <jansson.h>
 
-/* The primary hypothesis from the study's scan and calibration, then each
- * alternative's scan and calibration.  0 or the first failure. */
+/* The primary hypothesis from the study's scan, calibration and
+ * propagation, then each alternative's.  0 or the first failure. */
 int ema_uq_hypotheses(uq_study *s);
+/* The V&V 20 verdict of every published FC row under each hypothesis
+ * (after the study's rows are decided; ema_hyp.h states S and u_input). */
+void ema_uq_hypotheses_vv20(uq_study *s);
 void ema_uq_hypotheses_free(uq_study *s);
 json_t *ema_uq_hypotheses_json(const uq_study *s);
 void ema_uq_hypotheses_doc(const uq_study *s, ema_doc *d);

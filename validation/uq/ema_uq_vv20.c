@@ -26,6 +26,7 @@
  * The rows carry the model-form hypothesis they were computed under; the
  * study computes one, the configuration given (primary). */
 #include "ema_uq_study.h"
+#include "ema_uq_out_hyp.h"
 
 #include "ema_error.h"
 #include "ema_case_results.h"
@@ -547,4 +548,5 @@ void ema_uq_vv20(uq_study *s)
 	build_rows(s);
 	for (size_t i = 0; i < s->nrows; i++)
 		finish_row(s, &s->rows[i]);
+	ema_uq_hypotheses_vv20(s);	/* every published FC under each hypothesis */
 }
