@@ -1,6 +1,10 @@
 /* test_uq.c - `emaref uq` and its model layer (validation/uq/):
  *   - the shipped ranges file loads, maps and covers the parameters the
  *     issue names;
+ *   - the position pseudo-range spall.position maps [0, 1] onto exactly the
+ *     union of a location hypothesis's intervals of s_f (ends, joints,
+ *     monotone, round trip, clipped windows), every mapped s_f valid by
+ *     ema_params_derive at both ends of theta_pr's range;
  *   - bad ranges files exit 2 with file:line messages (unknown key, low >=
  *     high, a range outside the parameter's allowed range, a non-number, a
  *     section twice, an unknown field, a derived constraint t_f < T_b);
@@ -26,11 +30,14 @@
 #include "ema_calib.h"
 #include "ema_error.h"
 #include "ema_gsa.h"
+#include "ema_pos.h"
 #include "ema_ranges.h"
+#include "ema_scan.h"
 #include "ema_test.h"
 #include "ema_uq_model.h"
 #include "ema_vv20.h"
 
+#include <float.h>
 #include <jansson.h>
 #include <string.h>
 
@@ -54,9 +61,8 @@ START_TEST(shipped_ranges)
 	const char *want[] = { "geometry.conformity_screw", "geometry.conformity_nut",
 			       "material.youngs_modulus", "material.poisson_ratio", "material.ball_density",
 			       "stiffness.bearing", "stiffness.coupling", "inertia.motor_inertia",
-			       "geometry.return_tube_angle", "spall.impact_time", "spall.angle",
-			       "spall.crossing", "spall.depth", "stiffness.damping_ratio",
-			       "operation.speed_rpm" };
+			       "geometry.return_tube_angle", "spall.impact_time", "spall.position",
+			       "spall.depth", "stiffness.damping_ratio", "operation.speed_rpm" };
 	for (size_t w = 0; w < sizeof want / sizeof want[0]; w++) {
 		size_t i;
 		for (i = 0; i < R.n; i++)
@@ -83,16 +89,130 @@ START_TEST(shipped_ranges)
 			ck_assert(r->lo <= r->nominal / 10 * 1.0001 && r->hi >= r->nominal * 10 * 0.9999);
 			ck_assert_abs(ema_range_value(r, 0.5), r->nominal, 1e-9);
 		}
-		if (!strcmp(r->key, "spall.crossing")) {
-			ck_assert_int_eq(r->dist, EMA_DIST_DISCRETE);
-			ck_assert_abs(ema_range_value(r, 0.999), r->values[r->nvalues - 1], 0);
-			ck_assert_abs(ema_range_value(r, 0), r->values[0], 0);
+		if (!strcmp(r->key, "spall.position")) {
+			/* the pseudo-range: no parameter key; the primary set +y, the
+			 * base (phi_f = 0, the middle of 5 crossings) at its middle */
+			ck_assert_int_eq(r->param, -1);
+			ck_assert_int_eq(r->pos_set, EMA_POS_PLUS_Y);
+			ck_assert_abs(r->pos_window, 15 * M_PI / 180, 1e-15);
+			ck_assert_abs(r->nominal, 0.5, 1e-12);
+			/* the local step's room: the middle one of 5 equal windows,
+			 * short of its joints (which map to the window before) */
+			ck_assert_abs(ema_range_position_room(r, &p), 0.1, 1e-6);
+			ck_assert(ema_range_position_room(r, &p) < 0.1);
+			ema_range x = *r;
+			ema_range_position_select(&x, EMA_POS_MINUS_Y, &p);
+			ck_assert_msg(isnan(x.nominal), "the base at +y has a -y unit value %.17g",
+				      x.nominal);
+			ema_range_position_select(&x, EMA_POS_ANYWHERE, &p);
+			ck_assert(x.nominal > 0 && x.nominal < 1);
 		}
+		ck_assert_msg(strcmp(r->key, "spall.angle") && strcmp(r->key, "spall.crossing"),
+			      "%s beside spall.position", r->key);
 		if (!strcmp(r->key, "operation.speed_rpm"))
 			ck_assert(r->rig_only);
 	}
 	/* mapping round trip */
 	ck_assert_abs(ema_range_unit(&R.r[0], ema_range_value(&R.r[0], 0.3)), 0.3, 1e-12);
+}
+END_TEST
+
+/* the position sets at theta_pr (and a loaded arc of N_s turns) */
+static void check_position(double theta_pr, double N_s, enum ema_pos_set set, size_t want_n,
+			   int clipped)
+{
+	ema_params p;
+	char a_set[64];
+	ema_params_default(&p);
+	snprintf(a_set, sizeof a_set, "geometry.loaded_turns=%.17g", N_s);
+	ck_assert_int_eq(ema_params_set(&p, a_set, "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(&p, "geometry.return_tube_angle", theta_pr, "test"), 0);
+	const double w = 15 * M_PI / 180;
+	double a[EMA_POS_MAXINT], b[EMA_POS_MAXINT], lo, hi, L = 0;
+	size_t n;
+	ck_assert_msg(ema_pos_intervals(&p, set, w, a, b, &n) == 0, "%s", ema_error_message());
+	ck_assert_int_eq(ema_spall_arc_range(&p, &lo, &hi), 0);
+	ck_assert_msg(n == want_n, "%s at theta_pr %.17g: %zu intervals, want %zu",
+		      ema_pos_set_name(set), theta_pr, n, want_n);
+	double eps = 64 * DBL_EPSILON * hi;
+	for (size_t i = 0; i < n; i++) {
+		ck_assert(a[i] < b[i] && a[i] >= lo + eps && b[i] <= hi - eps);
+		if (i)
+			ck_assert(a[i] > b[i - 1]);
+		L += b[i] - a[i];
+		if (set == EMA_POS_ANYWHERE)
+			continue;
+		/* a window: 2w wide unless clipped to the valid arc */
+		int clip = a[i] == lo + eps || b[i] == hi - eps;
+		if (!clip)
+			ck_assert_abs(b[i] - a[i], 2 * w, 1e-12);
+	}
+	if (set == EMA_POS_ANYWHERE) {
+		ck_assert_abs(a[0], lo + eps, 0);
+		ck_assert_abs(b[0], hi - eps, 0);
+	}
+	ck_assert_int_eq(clipped, set != EMA_POS_ANYWHERE && fabs(b[n - 1] - a[n - 1] - 2 * w) > 1e-9);
+	/* the ends and the joints */
+	double s0, s1, c = 0;
+	ck_assert_int_eq(ema_pos_arc(&p, set, w, 0, &s0), 0);
+	ck_assert_int_eq(ema_pos_arc(&p, set, w, 1, &s1), 0);
+	ck_assert_abs(s0, a[0], 0);
+	ck_assert_abs(s1, b[n - 1], 1e-12);
+	for (size_t i = 0; i + 1 < n; i++) {
+		c += b[i] - a[i];
+		double sj, sn;
+		ck_assert_int_eq(ema_pos_arc(&p, set, w, c / L, &sj), 0);
+		ck_assert_int_eq(ema_pos_arc(&p, set, w, c / L + 1e-9, &sn), 0);
+		ck_assert_msg(fabs(sj - b[i]) < 1e-9, "joint %zu: %.17g, want %.17g", i, sj, b[i]);
+		ck_assert_msg(sn >= a[i + 1] && sn - a[i + 1] < 1e-7, "after joint %zu: %.17g, want "
+			      "%.17g", i, sn, a[i + 1]);
+	}
+	/* monotone, inside the union, round trip, and valid by derivation */
+	double prev = -INFINITY;
+	for (int k = 0; k <= 400; k++) {
+		double u = k / 400.0, sf;
+		ck_assert_int_eq(ema_pos_arc(&p, set, w, u, &sf), 0);
+		ck_assert_msg(sf >= prev, "not monotone at u = %.17g", u);
+		prev = sf;
+		int in = 0;
+		for (size_t i = 0; i < n; i++)
+			in |= sf >= a[i] && sf <= b[i];
+		ck_assert_msg(in, "u = %.17g: s_f %.17g outside the set", u, sf);
+		ck_assert_abs(ema_pos_unit(&p, set, w, sf), u, 1e-12);
+		ema_params q = p;
+		ema_derived d;
+		ck_assert_msg(ema_pos_set_unit(&q, set, w, u, "test") == 0, "%s", ema_error_message());
+		ck_assert_msg(ema_params_derive(&q, &d) == 0, "u = %.17g, theta_pr %.17g: %s", u,
+			      theta_pr, ema_error_message());
+		ck_assert_abs(d.s_f, sf, 1e-12);
+		if (set == EMA_POS_PLUS_Y)
+			ck_assert_msg(fabs(q.phi_f) <= w + 1e-12, "+y: phi_f %.17g", q.phi_f);
+		if (set == EMA_POS_MINUS_Y)
+			ck_assert_msg(fabs(q.phi_f) >= M_PI - w - 1e-12, "-y: phi_f %.17g", q.phi_f);
+	}
+	ck_assert(isnan(ema_pos_unit(&p, set, w, a[0] - 1e-6)));
+	ck_assert(isnan(ema_pos_unit(&p, set, w, b[n - 1] + 1e-6)));
+}
+
+START_TEST(position_mapping)
+{
+	/* theta_pr at both ends of the shipped range and at the nominal */
+	const double th[3] = { 0.7 * M_PI, 0.8 * M_PI, 0.9 * M_PI };
+	for (int i = 0; i < 3; i++) {
+		check_position(th[i], 4.8, EMA_POS_ANYWHERE, 1, 0);
+		check_position(th[i], 4.8, EMA_POS_PLUS_Y, 5, 0);	/* k_f 0..4 */
+		check_position(th[i], 4.8, EMA_POS_MINUS_Y, 4, 0);	/* k_f 0..3: pi + 4 turns is off */
+	}
+	/* 4.42 turns: the last +y window (8.8 pi +- 15 deg) runs past the arc's
+	 * end 8.84 pi - Delta_f/2 and is clipped */
+	check_position(0.8 * M_PI, 4.42, EMA_POS_PLUS_Y, 5, 1);
+	/* a window wider than pi/2 is refused, by name */
+	ema_params p;
+	double a[EMA_POS_MAXINT], b[EMA_POS_MAXINT];
+	size_t n;
+	ema_params_default(&p);
+	ck_assert_int_eq(ema_pos_intervals(&p, EMA_POS_PLUS_Y, 2, a, b, &n), EMA_ECONFIG);
+	ck_assert(strstr(ema_error_message(), "window = 2 rad must lie in (0, pi/2]"));
 }
 END_TEST
 
@@ -139,6 +259,22 @@ START_TEST(bad_ranges)
 	expect_bad("[stiffness.bearing]\ndistribution = loguniform\nlow = 0\nhigh = 1e9\n", "loguniform needs low > 0");
 	expect_bad("[spall.crossing]\ndistribution = discrete\n", "needs values");
 	expect_bad("; nothing\n", "no ranges");
+	/* the position pseudo-range (ema_pos.h) */
+	expect_bad("[spall.position]\nwindow = 2\n",
+		   "r.ini:2: [spall.position] window = 2 rad: allowed (0, pi/2]");
+	expect_bad("[spall.position]\nwindow = -0.1\n", "r.ini:2: [spall.position] window = -0.1");
+	expect_bad("[spall.position]\nwindow = wide\n",
+		   "r.ini:2: [spall.position] window = wide: not a finite decimal number");
+	expect_bad("[spall.position]\nlow = 0\n", "r.ini:2: [spall.position] low = 0: spall.position "
+		   "is the unit coordinate");
+	expect_bad("[spall.position]\nvalues = 0, 1\n", "r.ini:2: [spall.position] values = 0, 1");
+	expect_bad("[spall.position]\nscope = rig\n", "r.ini:2: [spall.position] scope = rig");
+	expect_bad("[spall.position]\ndistribution = discrete\n",
+		   "r.ini:2: [spall.position] distribution = discrete: allowed uniform");
+	expect_bad("[spall.position]\nshape = flat\n", "r.ini:2: [spall.position] shape = flat: "
+		   "unknown field");
+	expect_bad("[spall.position]\nwindow = 0.2\n\n[spall.crossing]\ndistribution = discrete\n"
+		   "values = 0, 1\n", "r.ini:4: [spall.crossing] with [spall.position] (");
 	{	/* a NUL byte and /dev/zero: bounded, named (the configuration's reader) */
 		char *dir = ema_test_tmpdir(), path[4096], cmd[8192], out[8192];
 		snprintf(path, sizeof path, "%s/r.ini", dir);
@@ -328,6 +464,46 @@ START_TEST(quick_study_schema)
 	}
 	ck_assert_uint_ge(json_array_size(hyp), 2);
 	ck_assert_uint_eq(nprim, 1);
+	/* the location readings, +y primary, and a propagation with the
+	 * verdict of every published FC under each hypothesis */
+	size_t nfcrow = 0, nloc[3] = { 0 };
+	json_array_foreach(vv, i, row)
+		nfcrow += !strncmp(json_string_value(need(row, "quantity")), "FC ", 3);
+	ck_assert_uint_eq(nfcrow, 3 + 8);
+	json_array_foreach(hyp, i, row) {
+		const char *loc = json_string_value(need(row, "location"));
+		ck_assert_ptr_nonnull(loc);
+		nloc[0] += !strcmp(loc, "plus_y");
+		nloc[1] += !strcmp(loc, "minus_y");
+		nloc[2] += !strcmp(loc, "anywhere");
+		if (json_is_true(need(row, "primary")))
+			ck_assert_str_eq(loc, "plus_y");
+		json_t *pr = need(row, "propagation");
+		ck_assert_uint_ge(json_integer_value(need(pr, "points")), 16);
+		ck_assert(json_number_value(need(need(need(pr, "fc"), "y_n"), "sd")) > 0);
+		json_t *ver = need(pr, "verdicts"), *x;
+		size_t k, cnt[3] = { 0 };
+		ck_assert_uint_eq(json_array_size(ver), nfcrow);
+		json_array_foreach(ver, k, x) {
+			ema_vv20 v = { .S = json_number_value(need(x, "S")),
+				       .D = json_number_value(need(x, "D")),
+				       .u_num = json_number_value(need(x, "u_num")),
+				       .u_input = json_number_value(need(x, "u_input")),
+				       .u_D = json_number_value(need(x, "u_D")), .h95 = NAN };
+			if (json_is_true(need(x, "far_from_normal")))
+				v.h95 = json_number_value(need(x, "h95"));
+			ema_vv20_decide(&v);
+			const char *got = json_string_value(need(x, "verdict"));
+			ck_assert_msg(!strcmp(got, v.verdict), "hypothesis %zu row %zu: %s, the rule %s",
+				      i, k, got, v.verdict);
+			cnt[!strcmp(got, "inconsistent") ? 0 : !strcmp(got, "not discriminating") ? 1 : 2]++;
+		}
+		json_t *vc = need(pr, "verdict_counts");
+		ck_assert_uint_eq(json_integer_value(need(vc, "inconsistent")), cnt[0]);
+		ck_assert_uint_eq(json_integer_value(need(vc, "not_discriminating")), cnt[1]);
+		ck_assert_uint_eq(json_integer_value(need(vc, "consistent")), cnt[2]);
+	}
+	ck_assert(nloc[0] >= 1 && nloc[1] == 1 && nloc[2] == 1);
 	json_t *idn = need(j, "identities");
 	ck_assert(json_number_value(need(idn, "max_abs_fc_y_s_minus_y_n")) >= 0);
 	need(idn, "max_spread_fc_z_s_z_n_theta_s_theta_m");
@@ -691,6 +867,7 @@ Suite *make_suite(void)
 {
 	Suite *s = suite_create("uq");
 	tcase_add_test(ema_tcase(s, "shipped_ranges", 1, 30), shipped_ranges);
+	tcase_add_test(ema_tcase(s, "position_mapping", 1, 30), position_mapping);
 	tcase_add_test(ema_tcase(s, "bad_ranges", 0, 60), bad_ranges);
 	tcase_add_test(ema_tcase(s, "calibration_recovers", 0, 300), calibration_recovers);
 	tcase_add_test(ema_tcase(s, "quick_study_schema", 0, 900), quick_study_schema);

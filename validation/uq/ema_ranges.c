@@ -370,3 +370,24 @@ int ema_range_set(const ema_range *r, ema_params *p, double value,
 		snprintf(a, sizeof a, "%s=%.17g", r->key, value);
 	return ema_params_set(p, a, origin);
 }
+
+double ema_range_position_room(const ema_range *r, const ema_params *base)
+{
+	double a[EMA_POS_MAXINT], b[EMA_POS_MAXINT], L = 0, c = 0, room = 0;
+	size_t n;
+	if (r->param >= 0 || !isfinite(r->nominal) ||
+	    ema_pos_intervals(base, r->pos_set, r->pos_window, a, b, &n)) {
+		ema_error_clear();
+		return 0;
+	}
+	for (size_t i = 0; i < n; i++)
+		L += b[i] - a[i];
+	for (size_t i = 0; i < n; i++) {
+		double u0 = c / L, u1 = (c + b[i] - a[i]) / L;
+		if (r->nominal >= u0 && r->nominal <= u1)
+			room = fmin(r->nominal - u0, u1 - r->nominal);
+		c += b[i] - a[i];
+	}
+	/* short of the joint: a joint maps to the end of the interval before */
+	return room * (1 - 1e-6);
+}

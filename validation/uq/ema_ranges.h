@@ -78,6 +78,12 @@ int ema_ranges_position(const ema_ranges *R);
  * hypothesis) and recompute its nominal unit value at base. */
 void ema_range_position_select(ema_range *r, enum ema_pos_set set, const ema_params *base);
 
+/* spall.position: the distance in u from its nominal to the nearer end of
+ * the nominal's interval of the set (a step that stays on one crossing),
+ * just short of it; 0 when the nominal is outside the set or r is not the
+ * position. */
+double ema_range_position_room(const ema_range *r, const ema_params *base);
+
 /* Set r's parameter in p to value (checked like --set; origin for
  * messages).  spall.position: value is the unit coordinate, mapped at p's
  * θ_pr and spall width, so those are set first. */

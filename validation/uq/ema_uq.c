@@ -260,6 +260,8 @@ static double local_step(uq_study *s, size_t ri)
 	double h = fmin(fmax(1e3 * urel * L->s, 1e-4 * range), 5e-2 * range);
 	/* keep p0 +- 2h inside the range */
 	double room = fmin(r->nominal - r->lo, r->hi - r->nominal) / 2;
+	if (r->param < 0)	/* spall.position: p0 +- 2h on the nominal's crossing */
+		room = ema_range_position_room(r, &s->base) / 2;
 	if (room > 0 && h > room)
 		h = room;
 	if (!(h > 0))
