@@ -17,6 +17,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -42,7 +43,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	FUZZ_CHECK(R.n >= 1 && R.n <= EMA_RANGES_MAX);
 	for (size_t i = 0; i < R.n; i++) {
 		const ema_range *r = &R.r[i];
-		FUZZ_CHECK(r->param >= 0);
+		/* a parameter key, or the position pseudo-range: the unit
+		 * coordinate, uniform on [0, 1], a window in (0, pi/2], and every
+		 * unit value a spall position the default parameters derive with */
+		FUZZ_CHECK(r->param >= 0 || !strcmp(r->key, EMA_POS_KEY));
+		if (r->param < 0) {
+			FUZZ_CHECK(r->dist == EMA_DIST_UNIFORM && r->lo == 0 && r->hi == 1);
+			FUZZ_CHECK(r->pos_window > 0 && r->pos_window <= asin(1.0) * (1 + DBL_EPSILON));
+			for (int k = 0; k <= 4; k++) {
+				ema_params q = p;
+				ema_derived d;
+				FUZZ_CHECK(ema_range_set(r, &q, k / 4.0, "fuzz") == 0);
+				FUZZ_CHECK(ema_params_derive(&q, &d) == 0);
+			}
+		}
 		if (r->dist == EMA_DIST_DISCRETE) {
 			FUZZ_CHECK(r->nvalues >= 1 && r->nvalues <= EMA_RANGE_VALUES_MAX);
 			for (size_t k = 0; k < r->nvalues; k++)
