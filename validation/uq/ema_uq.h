@@ -34,15 +34,18 @@
  *            paper's pattern (P1, P2 fall, P3 rises) holds per channel;
  *   ident    Brun et al.'s identifiability from the local sensitivities;
  *   calibrate  with the scan: the global calibration (ema_uq_gcal.h) over
- *            the spall's whole arc, theta_pr and the most influential
+ *            the spall's position in the primary hypothesis's set
+ *            (spall.position, ema_pos.h), theta_pr and the most influential
  *            ranges, per target group (one direction of one source), from
  *            the scan's best points, converged and reachable reported;
  *            without the scan: the continuous parameters most influential
  *            on the target FC (Morris mu*, else |local|) fitted by
  *            multi-start Nelder-Mead to the paper's three simulated FC, to
  *            the rig's four FC (default reading) and to the other reading;
- *   hypotheses (with the scan) the model-form readings of the text, each
- *            with its scan and calibration (ema_hyp.h);
+ *   hypotheses (with the scan) the model-form readings of the text (the
+ *            spall's location among them), each with its scan, calibration
+ *            and propagation, and the V&V 20 verdict of every published FC
+ *            under each (ema_hyp.h);
  *   vv20     one row per comparison (Table 2's two readings are two rows;
  *            the rig's f_b is the speed calibration, not a row): S (the
  *            datum's processing), S_exact, D, u_D (data-uncertainty.json),
