@@ -220,7 +220,7 @@
 	X(UQ_RESUME, "resume", FLAG, 0, NULL, \
 	  "continue a killed study: the points journalled in\nDIR/uq.journal are taken from it (same uq.json)") \
 	X(UQ_SOBOL_MAX, "sobol-max", INT, 0, "N", \
-	  "Sobol N doubles up to N while an FC's indices are\nunresolved (default: no growth; say unresolved)") \
+	  "Sobol N doubles up to N while an FC's indices are\nunresolved, 2..1048576 (default 8192; quick 4 x\nthe start), then says unresolved") \
 	X(UQ_SCAN_STEP, "scan-step", NUMBER, 0, "DEG", \
 	  "the spall scan's base step in phi_f, 0.01..45 (default 2;\nquick 8)") \
 	X(UQ_SCAN_SLICES, "scan-slices", INT, 0, "N", \

@@ -96,6 +96,11 @@ int cli_uq(int argc, char **argv)
 	o->quiet = ca.quiet;
 	o->message = uq_message;
 	o->samples = a.samples ? a.samples : o->quick ? 8 : 256;
+	/* the cap of the Sobol N's growth, from the measured cost (README
+	 * beside ema_uq.c): 8192 base rows keep the default study within
+	 * about 30 minutes on 2 cores; quick doubles twice at most */
+	if (!o->sobol_max)
+		o->sobol_max = o->quick ? 4 * o->samples : 8192;
 	o->morris_r = a.traj ? a.traj : o->quick ? 4 : 20;
 	o->calib_starts = o->quick ? 6 : 64;
 	o->calib_params = o->quick ? 2 : 4;

@@ -356,6 +356,13 @@ int ema_gsa_morris_levels(size_t k, const size_t *nvalues, int pmin, int pmax)
 int ema_gsa_sobol_resolved(const ema_sobol_index *idx, const ema_sobol_sum *sum,
 			   size_t k, const ema_sobol_rule *rule, char *why, size_t nwhy)
 {
+	return ema_gsa_sobol_resolved_named(idx, sum, k, rule, NULL, why, nwhy);
+}
+
+int ema_gsa_sobol_resolved_named(const ema_sobol_index *idx, const ema_sobol_sum *sum,
+				 size_t k, const ema_sobol_rule *rule,
+				 const char *const *names, char *why, size_t nwhy)
+{
 	double st_min = rule->st_min > 0 ? rule->st_min : 0.1;
 	double st_hw = rule->st_halfwidth > 0 ? rule->st_halfwidth : 0.05;
 	double s1_hw = rule->sum_halfwidth > 0 ? rule->sum_halfwidth : 0.1;
@@ -378,11 +385,137 @@ int ema_gsa_sobol_resolved(const ema_sobol_index *idx, const ema_sobol_sum *sum,
 		if (!(x->ST >= st_min))
 			continue;
 		if (!(isfinite(x->ST_lo) && isfinite(x->ST_hi)) || (x->ST_hi - x->ST_lo) / 2 > st_hw) {
-			snprintf(why, nwhy, "input %zu: total index %.3g, 95 %% interval [%.3g, %.3g] "
-				 "wider than +-%g", i, x->ST, x->ST_lo, x->ST_hi, st_hw);
+			char in[32];
+			if (!names)
+				snprintf(in, sizeof in, "input %zu", i);
+			snprintf(why, nwhy, "%s: total index %.3g, 95 %% interval [%.3g, %.3g] "
+				 "wider than +-%g", names ? names[i] : in, x->ST, x->ST_lo, x->ST_hi, st_hw);
 			return 0;
 		}
 	}
 	snprintf(why, nwhy, "resolved");
 	return 1;
+}
+
+/* the rows of N base rows (A, B, E_1..E_k) that the design at N_old < N
+ * does not hold, in block order, into NU; their positions into pos */
+static size_t new_rows(size_t k, size_t N_old, size_t N, const double *U, double *NU,
+		       size_t *pos)
+{
+	size_t nn = 0;
+	for (size_t bl = 0; bl < k + 2; bl++)
+		for (size_t r = N_old; r < N; r++, nn++) {
+			memcpy(NU + nn * k, U + (bl * N + r) * k, k * sizeof *U);
+			pos[nn] = bl * N + r;
+		}
+	return nn;
+}
+
+int ema_gsa_sobol_grow(size_t k, size_t m, const ema_sobol_growth *g,
+		       ema_gsa_eval_fn *eval, void *ctx, ema_sobol_run *run,
+		       ema_sobol_index *idx, double *var, ema_sobol_sum *sum,
+		       int *resolved, char (*why)[160])
+{
+	memset(run, 0, sizeof *run);
+	if (g->N0 < 2 || m < 1)
+		return EMA_ERROR(EMA_ECONFIG, "Sobol growth from N = %zu with %zu outputs", g->N0, m);
+	size_t N = g->N0, N_old = 0;
+	for (;;) {
+		size_t n = N * (k + 2), nn = (N - N_old) * (k + 2);
+		double *U = malloc(n * k * sizeof *U), *Y = malloc(n * m * sizeof *Y);
+		double *NU = malloc(nn * k * sizeof *NU), *NY = malloc(nn * m * sizeof *NY);
+		size_t *pos = malloc(nn * sizeof *pos);
+		int rc = 0;
+		if (!U || !Y || !NU || !NY || !pos)
+			rc = EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
+		if (!rc)
+			rc = ema_gsa_saltelli_design(k, N, U);
+		if (!rc) {
+			/* the earlier rows: the sequence's prefix of each block */
+			for (size_t bl = 0; bl < k + 2; bl++)
+				for (size_t r = 0; r < N_old; r++)
+					memcpy(Y + (bl * N + r) * m, run->Y + (bl * N_old + r) * m,
+					       m * sizeof *Y);
+			new_rows(k, N_old, N, U, NU, pos);
+			rc = eval(ctx, NU, nn, NY);
+		}
+		if (!rc)
+			for (size_t i = 0; i < nn; i++)
+				memcpy(Y + pos[i] * m, NY + i * m, m * sizeof *Y);
+		free(NU);
+		free(NY);
+		free(pos);
+		if (rc) {
+			free(U);
+			free(Y);
+			return rc;
+		}
+		free(run->U);
+		free(run->Y);
+		run->U = U;
+		run->Y = Y;
+		run->N = N;
+		if ((rc = ema_gsa_sobol_sum(k, N, m, Y, g->nboot, g->seed, idx, var, sum)))
+			return rc;
+		int all = 1;
+		for (size_t t = 0; t < g->njudged; t++) {
+			size_t j = g->judged[t];
+			resolved[t] = ema_gsa_sobol_resolved_named(idx + j * k, &sum[j], k, &g->rule,
+								   g->names, why[t], sizeof why[t]);
+			all &= resolved[t];
+		}
+		run->all_resolved = all;
+		if (all)
+			return 0;
+		if (2 * N > g->Nmax) {
+			run->capped = 1;
+			return 0;
+		}
+		N_old = N;
+		N *= 2;
+		run->doublings++;
+	}
+}
+
+int ema_gsa_morris_screen(size_t k, size_t m, const ema_morris_index *idx,
+			  const size_t *out, size_t nout, double frac, int *keep,
+			  double *ratio)
+{
+	if (k < 1 || !(frac >= 0 && frac < 1))
+		return EMA_ERROR(EMA_ECONFIG, "Morris screening of %zu inputs at a fraction %g (0..1)",
+				 k, frac);
+	for (size_t i = 0; i < k; i++) {
+		keep[i] = 0;
+		ratio[i] = NAN;
+	}
+	size_t n = 0;
+	for (size_t t = 0; t < nout; t++) {
+		size_t j = out[t];
+		if (j >= m)
+			return EMA_ERROR(EMA_ECONFIG, "Morris screening on output %zu of %zu", j, m);
+		double mu = 0, sg = 0;
+		for (size_t i = 0; i < k; i++) {
+			const ema_morris_index *x = &idx[j * k + i];
+			if (isfinite(x->mu_star))
+				mu = fmax(mu, x->mu_star);
+			if (isfinite(x->sigma))
+				sg = fmax(sg, x->sigma);
+		}
+		for (size_t i = 0; i < k; i++) {
+			const ema_morris_index *x = &idx[j * k + i];
+			double r = NAN;
+			if (mu > 0 && isfinite(x->mu_star))
+				r = x->mu_star / mu;
+			if (sg > 0 && isfinite(x->sigma))
+				r = isnan(r) ? x->sigma / sg : fmax(r, x->sigma / sg);
+			if (isfinite(r)) {
+				ratio[i] = isnan(ratio[i]) ? r : fmax(ratio[i], r);
+				if (r >= frac)
+					keep[i] = 1;
+			}
+		}
+	}
+	for (size_t i = 0; i < k; i++)
+		n += (size_t)keep[i];
+	return (int)n;
 }

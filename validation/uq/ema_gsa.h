@@ -79,6 +79,45 @@ typedef struct ema_sobol_rule {
  * first reason in why. */
 int ema_gsa_sobol_resolved(const ema_sobol_index *idx, const ema_sobol_sum *sum,
 			   size_t k, const ema_sobol_rule *rule, char *why, size_t nwhy);
+/* the same, naming input i names[i] in the reason (names NULL: "input i") */
+int ema_gsa_sobol_resolved_named(const ema_sobol_index *idx, const ema_sobol_sum *sum,
+				 size_t k, const ema_sobol_rule *rule,
+				 const char *const *names, char *why, size_t nwhy);
+
+/* The Sobol indices at a growing N (the study's loop, and tests): the
+ * design starts at g->N0 base rows and doubles while an output of
+ * g->judged[] fails the rule and 2N <= g->Nmax.  Each doubling continues
+ * the Sobol sequence: the rows of N are the rows of N/2 (each block's
+ * prefix) and new ones, and only the new rows are handed to eval (in
+ * block order A, B, E_1..E_k), so no point is computed twice.  eval(ctx,
+ * U, n, Y) fills Y (n rows of m) from U (n rows of k); 0 or an error. */
+typedef int ema_gsa_eval_fn(void *ctx, const double *U, size_t n, double *Y);
+
+typedef struct ema_sobol_growth {
+	size_t N0, Nmax;		/* start; cap (< N0: no growth) */
+	size_t nboot;
+	unsigned long seed;
+	ema_sobol_rule rule;
+	const size_t *judged;		/* outputs the rule must hold for */
+	size_t njudged;
+	const char *const *names;	/* input names in the reasons (NULL: "input i") */
+} ema_sobol_growth;
+
+typedef struct ema_sobol_run {
+	size_t N;			/* the base rows reached */
+	double *U, *Y;			/* N (k + 2) rows of k units, m outputs (owned) */
+	int all_resolved;
+	int capped;			/* stopped at the cap, unresolved */
+	size_t doublings;
+} ema_sobol_run;
+
+/* idx (m k), var (m), sum (m) as ema_gsa_sobol_sum at the N reached;
+ * resolved[t], why[t] per judged output.  run->U, run->Y are malloc'ed
+ * (free them, also after an error). */
+int ema_gsa_sobol_grow(size_t k, size_t m, const ema_sobol_growth *g,
+		       ema_gsa_eval_fn *eval, void *ctx, ema_sobol_run *run,
+		       ema_sobol_index *idx, double *var, ema_sobol_sum *sum,
+		       int *resolved, char (*why)[160]);
 
 /* Morris design: r trajectories of k + 1 rows (X: r (k + 1) rows of k);
  * step[t * k + s] is the input changed between rows s and s + 1 of
@@ -100,6 +139,17 @@ typedef struct ema_morris_index {
 /* Elementary effects of each of m outputs: idx[j * k + i]. */
 int ema_gsa_morris(size_t k, size_t r, int levels, size_t m, const double *Y,
 		   const int *step, const int *sign, ema_morris_index *idx);
+
+/* Morris screening (the rule the study states): input i is retained when,
+ * on some output j of out[0..nout), its mu* >= frac x the largest mu* on
+ * j or its sigma >= frac x the largest sigma on j (sigma: an input acting
+ * through interactions or non-linearly, whose mean effect may be small).
+ * keep[i] 1/0; ratio[i] the largest of mu*_i/max mu* and sigma_i/max sigma
+ * over the outputs (NaN where no output has a finite effect).  Returns the
+ * number retained, or EMA_ECONFIG. */
+int ema_gsa_morris_screen(size_t k, size_t m, const ema_morris_index *idx,
+			  const size_t *out, size_t nout, double frac, int *keep,
+			  double *ratio);
 
 /* QMC design: n rows of k values. */
 int ema_gsa_qmc_design(size_t k, size_t n, double *X);

@@ -5,6 +5,8 @@
 #include "ema_error.h"
 
 #include <gsl/gsl_linalg.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -72,8 +74,21 @@ static int next_comb(int *c, size_t n, size_t k)
 	return 0;
 }
 
+static int analyse(const double *S, size_t nq, size_t k, size_t kmax,
+		   double delta_min, double delta_abs, const unsigned char *eligible,
+		   ema_ident *out);
+
 int ema_ident_analyse(const double *S, size_t nq, size_t k, size_t kmax,
 		      double delta_min, ema_ident *out)
+{
+	return analyse(S, nq, k, kmax, delta_min, 0, NULL, out);
+}
+
+/* delta_min relative to the largest importance, delta_abs absolute; a
+ * column not eligible (eligible[j] 0) is never in the identifiable set */
+static int analyse(const double *S, size_t nq, size_t k, size_t kmax,
+		   double delta_min, double delta_abs, const unsigned char *eligible,
+		   ema_ident *out)
 {
 	memset(out, 0, sizeof *out);
 	if (nq < 1 || k < 1 || k > 64)
@@ -146,8 +161,11 @@ int ema_ident_analyse(const double *S, size_t nq, size_t k, size_t kmax,
 	out->ident_gamma = NAN;
 	for (size_t a = 0; a < k; a++) {
 		int j = all[a];
-		if (!(out->delta[j] > 0) || out->delta[j] < delta_min * dmax)
+		if (!(out->delta[j] > 0) || out->delta[j] < delta_min * dmax ||
+		    out->delta[j] < delta_abs)
 			break;
+		if (eligible && !eligible[j])
+			continue;
 		out->ident[out->n_ident] = j;
 		double g = out->n_ident ? ema_ident_gamma(S, nq, k, out->ident, out->n_ident + 1) : 1;
 		if (g <= EMA_IDENT_GAMMA_MAX) {
@@ -176,4 +194,204 @@ void ema_ident_free(ema_ident *id)
 	free(id->worst_set);
 	free(id->ident);
 	memset(id, 0, sizeof *id);
+}
+
+int ema_ident_fd_design(size_t k, size_t M, const double *U0, double du,
+			double *X, double *h)
+{
+	if (k < 1 || M < 1 || !(du > 0 && du < 0.5))
+		return EMA_ERROR(EMA_ECONFIG, "identifiability design: %zu parameters, %zu points, "
+				 "step %g (0..0.5 of the range)", k, M, du);
+	for (size_t m = 0; m < M; m++) {
+		const double *u = U0 + m * k;
+		double *x = X + m * (k + 1) * k;
+		memcpy(x, u, k * sizeof *x);
+		for (size_t j = 0; j < k; j++) {
+			double *y = x + (j + 1) * k;
+			memcpy(y, u, k * sizeof *y);
+			double step = u[j] + du <= 1 ? du : -du;
+			y[j] = u[j] + step;
+			h[m * k + j] = step;
+		}
+	}
+	return 0;
+}
+
+int ema_ident_fd_matrix(size_t k, size_t M, size_t nq, const double *Y,
+			const double *h, const double *scale, double *S)
+{
+	for (size_t i = 0; i < nq; i++)
+		if (!(scale[i] > 0) || !isfinite(scale[i]))
+			return EMA_ERROR(EMA_ECONFIG, "identifiability: quantity %zu has the scale %g "
+					 "(> 0 needed)", i, scale[i]);
+	for (size_t m = 0; m < M; m++) {
+		const double *y0 = Y + m * (k + 1) * nq;
+		double *s = S + m * nq * k;
+		for (size_t i = 0; i < nq; i++) {
+			int ok = isfinite(y0[i]);
+			for (size_t j = 0; j < k && ok; j++)
+				ok = isfinite(y0[(j + 1) * nq + i]);
+			for (size_t j = 0; j < k; j++)
+				s[i * k + j] = ok ? (y0[(j + 1) * nq + i] - y0[i]) / h[m * k + j] /
+						    scale[i] : NAN;
+		}
+	}
+	return 0;
+}
+
+void ema_ident_global_free(ema_ident_global *g)
+{
+	if (!g)
+		return;
+	free(g->delta_med);
+	free(g->delta_max);
+	free(g->frac_important);
+	free(g->frac_ident);
+	free(g->pair_frac);
+	free(g->pair_med);
+	free(g->pair_max);
+	free(g->sv_med);
+	free(g->sv_min);
+	free(g->sv_max);
+	free(g->set);
+	memset(g, 0, sizeof *g);
+}
+
+/* median and largest of v[0..n) (sorted in place; NaN counted as inf) */
+static void med_max(double *v, size_t n, double *med, double *max)
+{
+	if (!n) {
+		*med = *max = NAN;
+		return;
+	}
+	for (size_t i = 0; i < n; i++)
+		if (isnan(v[i]))
+			v[i] = INFINITY;
+	gsl_sort(v, 1, n);
+	*med = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+	*max = v[n - 1];
+}
+
+int ema_ident_global_analyse(const double *S, size_t M, size_t nq, size_t k,
+			     double delta_min, const unsigned char *eligible,
+			     ema_ident_global *g)
+{
+	memset(g, 0, sizeof *g);
+	if (M < 1 || nq < 1 || k < 1 || k > 64)
+		return EMA_ERROR(EMA_ECONFIG, "identifiability over %zu points of %zu quantities and %zu "
+				 "parameters", M, nq, k);
+	g->k = k;
+	g->M = M;
+	g->delta_min = delta_min;
+	g->delta_med = calloc(k, sizeof *g->delta_med);
+	g->delta_max = calloc(k, sizeof *g->delta_max);
+	g->frac_important = calloc(k, sizeof *g->frac_important);
+	g->frac_ident = calloc(k, sizeof *g->frac_ident);
+	g->pair_frac = calloc(k * k, sizeof *g->pair_frac);
+	g->pair_med = calloc(k * k, sizeof *g->pair_med);
+	g->pair_max = calloc(k * k, sizeof *g->pair_max);
+	g->sv_med = calloc(k, sizeof *g->sv_med);
+	g->sv_min = calloc(k, sizeof *g->sv_min);
+	g->sv_max = calloc(k, sizeof *g->sv_max);
+	g->set = malloc(k * sizeof *g->set);
+	double *A = malloc(nq * k * sizeof *A);
+	double *dl = malloc(M * k * sizeof *dl), *sv = malloc(M * k * sizeof *sv);
+	double *gp = malloc(M * k * k * sizeof *gp);
+	unsigned char *in = calloc(M * k, 1);
+	double *col = malloc(M * sizeof *col);
+	int rc = 0;
+	if (!g->delta_med || !g->delta_max || !g->frac_important || !g->frac_ident ||
+	    !g->pair_frac || !g->pair_med || !g->pair_max || !g->sv_med || !g->sv_min ||
+	    !g->sv_max || !g->set || !A || !dl || !sv || !gp || !in || !col) {
+		rc = EMA_ERROR(EMA_ENOMEM, "identifiability over %zu points", M);
+		goto out;
+	}
+	size_t n = 0;
+	for (size_t m = 0; m < M; m++) {
+		const double *s = S + m * nq * k;
+		size_t r = 0;
+		for (size_t i = 0; i < nq; i++) {
+			int ok = 1;
+			for (size_t j = 0; j < k && ok; j++)
+				ok = isfinite(s[i * k + j]);
+			if (ok)
+				memcpy(A + r++ * k, s + i * k, k * sizeof *A);
+		}
+		if (!r)
+			continue;
+		ema_ident id;
+		if ((rc = analyse(A, r, k, 2, 0, delta_min, eligible, &id)))
+			goto out;
+		memcpy(dl + n * k, id.delta, k * sizeof *dl);
+		memcpy(sv + n * k, id.sv, k * sizeof *sv);
+		memcpy(gp + n * k * k, id.gamma2, k * k * sizeof *gp);
+		for (size_t j = 0; j < id.n_ident; j++)
+			in[n * k + (size_t)id.ident[j]] = 1;
+		ema_ident_free(&id);
+		n++;
+	}
+	g->nused = n;
+	for (size_t j = 0; j < k; j++) {
+		size_t c = 0, imp = 0;
+		for (size_t p = 0; p < n; p++) {
+			col[p] = dl[p * k + j];
+			imp += dl[p * k + j] >= delta_min;
+			c += in[p * k + j];
+		}
+		med_max(col, n, &g->delta_med[j], &g->delta_max[j]);
+		g->frac_important[j] = n ? (double)imp / n : NAN;
+		g->frac_ident[j] = n ? (double)c / n : NAN;
+		for (size_t p = 0; p < n; p++)
+			col[p] = sv[p * k + j];
+		med_max(col, n, &g->sv_med[j], &g->sv_max[j]);
+		g->sv_min[j] = n ? col[0] : NAN;
+		for (size_t b = 0; b < k; b++) {
+			size_t ok = 0;
+			for (size_t p = 0; p < n; p++) {
+				col[p] = gp[p * k * k + j * k + b];
+				ok += col[p] <= EMA_IDENT_GAMMA_MAX;
+			}
+			g->pair_frac[j * k + b] = n ? (double)ok / n : NAN;
+			med_max(col, n, &g->pair_med[j * k + b], &g->pair_max[j * k + b]);
+		}
+	}
+	/* the region's set: identifiable at at least half the points */
+	g->nset = 0;
+	for (size_t j = 0; j < k; j++)
+		if (n && 2 * g->frac_ident[j] >= 1)
+			g->set[g->nset++] = (int)j;
+	for (size_t j = g->nset; j < k; j++)
+		g->set[j] = -1;
+	g->set_frac = g->set_med = g->set_max = NAN;
+	if (g->nset && n) {
+		size_t ok = 0, p = 0;
+		for (size_t m = 0; m < M; m++) {
+			const double *s = S + m * nq * k;
+			size_t r = 0;
+			for (size_t i = 0; i < nq; i++) {
+				int fin = 1;
+				for (size_t j = 0; j < k && fin; j++)
+					fin = isfinite(s[i * k + j]);
+				if (fin)
+					memcpy(A + r++ * k, s + i * k, k * sizeof *A);
+			}
+			if (!r)
+				continue;
+			col[p] = g->nset > 1 ? ema_ident_gamma(A, r, k, g->set, g->nset) : 1;
+			ok += col[p] <= EMA_IDENT_GAMMA_MAX;
+			p++;
+		}
+		g->set_frac = (double)ok / p;
+		med_max(col, p, &g->set_med, &g->set_max);
+	}
+out:
+	free(A);
+	free(dl);
+	free(sv);
+	free(gp);
+	free(in);
+	free(col);
+	if (rc)
+		ema_ident_global_free(g);
+	return rc;
 }

@@ -73,6 +73,8 @@ typedef struct batch_ctx {
 	const char *what;
 	double t0;
 	uint64_t *keys;		/* journal keys (0: none) */
+	const int *idx;		/* the ranges of U's columns (NULL: the study's) */
+	size_t nidx;
 } batch_ctx;
 
 /* the bookkeeping rank 0 broadcasts after a batch */
@@ -88,8 +90,9 @@ static void batch_point(batch_ctx *b, long point, ema_params *p, int *ok)
 	*ok = 1;
 	if (b->P) {
 		*p = b->P[point];
-	} else if (ema_uq_point(&b->s->base, &b->s->R, b->s->idx, b->s->k,
-				b->U + (size_t)point * b->s->k, p, "uq sample")) {
+	} else if (ema_uq_point(&b->s->base, &b->s->R, b->idx ? b->idx : b->s->idx,
+				b->idx ? b->nidx : b->s->k,
+				b->U + (size_t)point * (b->idx ? b->nidx : b->s->k), p, "uq sample")) {
 		*ok = 0;
 	}
 }
@@ -140,11 +143,26 @@ static void batch_record(void *ctx, const ema_sweep_result *r)
 	}
 }
 
+static int eval_batch(batch_ctx b, uq_study *s, size_t n, double *Q, int *status);
+
 int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		      const double *U, size_t n, double *Q, int *status)
 {
 	batch_ctx b = { .s = s, .P = P, .U = U, .Q = Q, .status = status, .n = n,
 			.what = what, .t0 = now() };
+	return eval_batch(b, s, n, Q, status);
+}
+
+int ema_uq_eval_units(uq_study *s, const char *what, const int *idx, size_t nidx,
+		      const double *U, size_t n, double *Q)
+{
+	batch_ctx b = { .s = s, .U = U, .Q = Q, .n = n, .what = what, .t0 = now(),
+			.idx = idx, .nidx = nidx };
+	return eval_batch(b, s, n, Q, NULL);
+}
+
+static int eval_batch(batch_ctx b, uq_study *s, size_t n, double *Q, int *status)
+{
 	long *todo = malloc((n ? n : 1) * sizeof *todo);
 	b.keys = calloc(n ? n : 1, sizeof *b.keys);
 	if (!todo || !b.keys) {
@@ -386,89 +404,6 @@ out:
 	return rc;
 }
 
-/* the Sobol design at N rows, its quantities: rows evaluated at N_old
- * (each block's first N_old rows, the Sobol sequence's prefix) are kept,
- * the others evaluated */
-static int sobol_grow(uq_study *s, size_t N_old, size_t N)
-{
-	size_t k = s->k, n = N * (k + 2), nb = k + 2;
-	double *U = malloc(n * k * sizeof *U), *Q = malloc(n * UQ_NQ * sizeof *Q);
-	double *NU = malloc(n * k * sizeof *NU), *NQ = malloc(n * UQ_NQ * sizeof *NQ);
-	int rc = 0;
-	if (!U || !Q || !NU || !NQ) {
-		rc = EMA_ERROR(EMA_ENOMEM, "Sobol design of %zu points", n);
-		goto out;
-	}
-	if ((rc = ema_gsa_saltelli_design(k, N, U)))
-		goto out;
-	size_t nn = 0;
-	for (size_t bl = 0; bl < nb; bl++)
-		for (size_t r = 0; r < N; r++) {
-			size_t row = bl * N + r;
-			if (r < N_old) {
-				memcpy(Q + row * UQ_NQ, s->sob_Q + (bl * N_old + r) * UQ_NQ,
-				       UQ_NQ * sizeof *Q);
-			} else {
-				memcpy(NU + nn * k, U + row * k, k * sizeof *U);
-				nn++;
-			}
-		}
-	ema_uq_say(s, "Sobol: N = %zu, %zu new points", N, nn);
-	if ((rc = eval_design(s, "Sobol", NU, nn, NQ)))
-		goto out;
-	nn = 0;
-	for (size_t bl = 0; bl < nb; bl++)
-		for (size_t r = N_old; r < N; r++, nn++)
-			memcpy(Q + (bl * N + r) * UQ_NQ, NQ + nn * UQ_NQ, UQ_NQ * sizeof *Q);
-	free(s->sob_U);
-	free(s->sob_Q);
-	s->sob_U = U;
-	s->sob_Q = Q;
-	U = Q = NULL;
-	s->N = N;
-out:
-	free(U);
-	free(Q);
-	free(NU);
-	free(NQ);
-	return rc;
-}
-
-/* Sobol indices at the growing N: doubled until every FC's indices meet
- * the rule of ema_gsa_sobol_resolved, or N would pass the cap */
-static int run_sobol(uq_study *s)
-{
-	size_t k = s->k;
-	size_t cap = s->o->sobol_max > s->N ? s->o->sobol_max : s->N;
-	s->sob = malloc(UQ_NQ * k * sizeof *s->sob);
-	s->sob_var = malloc(UQ_NQ * sizeof *s->sob_var);
-	if (!s->sob || !s->sob_var)
-		return EMA_ERROR(EMA_ENOMEM, "Sobol indices of %zu inputs", k);
-	size_t N = s->N, N_old = 0;
-	s->N = 0;
-	for (;;) {
-		int rc = sobol_grow(s, N_old, N);
-		if (rc)
-			return rc;
-		if ((rc = ema_gsa_sobol_sum(k, N, UQ_NQ, s->sob_Q, s->o->quick ? 200 : 1000,
-					    s->o->seed, s->sob, s->sob_var, s->sob_sum)))
-			return rc;
-		int all = 1;
-		ema_sobol_rule rule = { 0 };
-		for (int ch = 0; ch < EMA_NDOF; ch++) {
-			int q = EMA_UQ_Q_FC(ch);
-			s->sob_resolved[ch] = ema_gsa_sobol_resolved(s->sob + (size_t)q * k, &s->sob_sum[q], k,
-								     &rule, s->sob_why[ch], sizeof s->sob_why[ch]);
-			all &= s->sob_resolved[ch];
-		}
-		if (all || 2 * N > cap)
-			break;
-		N_old = N;
-		N *= 2;
-	}
-	return 0;
-}
-
 static int run_mc(uq_study *s)
 {
 	if (s->sob_Q) {		/* A and B: 2N Sobol points of the ranges */
@@ -511,80 +446,6 @@ static int run_mc(uq_study *s)
 	return 0;
 }
 
-static void run_ident(uq_study *s)
-{
-	/* rows: the quantities with a finite nominal value; columns: the
-	 * ranges with a local derivative, scaled by their range */
-	static double S[(UQ_NQ + EMA_NDOF * EMA_NHARM) * EMA_RANGES_MAX];
-	int cols[EMA_RANGES_MAX];
-	size_t nc = 0, nq = 0;
-	for (size_t i = 0; i < s->R.n; i++)
-		if (s->loc[i].done)
-			cols[nc++] = (int)i;
-	if (nc < 2)
-		return;
-	/* only the published quantities: f_b, FC of a channel with a
-	 * published FC, and the harmonic changes (P_f - P_n)/P_n of Table 2's
-	 * channels (the sign pattern); not the unpublished absolute amplitudes */
-	int pub[EMA_NDOF] = { 0 }, rate[EMA_NDOF] = { 0 };
-	for (int ch = 0; ch < EMA_NDOF; ch++) {
-		double v;
-		if (ema_expdata_sim_has_fc(s->ed, ema_channel_names[ch]) &&
-		    !ema_expdata_sim_fc(s->ed, ema_channel_names[ch], &v, NULL))
-			pub[ch] = 1;
-	}
-	for (size_t i = 0; i < ema_expdata_table2_nrows(s->ed); i++) {
-		int ch = ema_expdata_channel_index(ema_expdata_table2_row_name(s->ed, i));
-		if (ch >= 0)
-			pub[ch] = rate[ch] = 1;
-	}
-	s->ident_rows = 0;
-	for (size_t q = 0; q < UQ_NQ + EMA_NDOF * EMA_NHARM; q++) {
-		double y0, dq[EMA_RANGES_MAX];
-		if (q < UQ_NQ) {
-			int is_fc = q >= (size_t)EMA_UQ_Q_FC(0);
-			if (q != EMA_UQ_Q_FB && !(is_fc && pub[q - EMA_UQ_Q_FC(0)]))
-				continue;
-			y0 = s->q0[q];
-			for (size_t c = 0; c < nc; c++)
-				dq[c] = s->loc[cols[c]].d1[q];
-		} else {
-			int ch = (int)((q - UQ_NQ) / EMA_NHARM), h = (int)((q - UQ_NQ) % EMA_NHARM);
-			if (!rate[ch])
-				continue;
-			double pn = s->q0[EMA_UQ_Q_P(0, ch, h)], pf = s->q0[EMA_UQ_Q_P(1, ch, h)];
-			y0 = (pf - pn) / pn;
-			for (size_t c = 0; c < nc; c++) {
-				const uq_local *L = &s->loc[cols[c]];
-				dq[c] = (L->d1[EMA_UQ_Q_P(1, ch, h)] * pn - pf * L->d1[EMA_UQ_Q_P(0, ch, h)]) /
-					(pn * pn);
-			}
-		}
-		if (!(fabs(y0) > 0) || !isfinite(y0))
-			continue;
-		for (size_t c = 0; c < nc; c++) {
-			const ema_range *r = &s->R.r[cols[c]];
-			double width = r->dist == EMA_DIST_LOGUNIFORM ? r->nominal * log(r->hi / r->lo)
-								     : r->hi - r->lo;
-			double v = dq[c] * width / fabs(y0);
-			S[nq * nc + c] = isfinite(v) ? v : 0;
-		}
-		nq++;
-	}
-	s->ident_rows = nq;
-	if (ema_ident_analyse(S, nq, nc, nc < 4 ? nc : 4, 0.01, &s->id) == 0) {
-		s->has_ident = 1;
-		/* map the column indices back to range indices */
-		for (size_t j = 0; j < s->id.k; j++)
-			if (s->id.ident[j] >= 0)
-				s->id.ident[j] = cols[s->id.ident[j]];
-		for (size_t n = 2; n <= s->id.kmax; n++)
-			for (size_t j = 0; j < s->id.k; j++)
-				if (s->id.worst_set[n * s->id.k + j] >= 0)
-					s->id.worst_set[n * s->id.k + j] = cols[s->id.worst_set[n * s->id.k + j]];
-	}
-}
-
 /* ---- the study ------------------------------------------------------ */
 
 int ema_uq_methods(const char *text, unsigned *flags)
@@ -623,7 +484,7 @@ static void study_free(uq_study *s)
 	free(s->sob);
 	free(s->sob_var);
 	free(s->mor);
-	ema_ident_free(&s->id);
+	ema_uq_ident_free(&s->gid);
 	ema_expdata_free(s->ed);
 	json_decref(s->proc);
 	json_decref(s->dunc);
@@ -737,13 +598,12 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 		if ((rc = run_local(s)))
 			goto out;
 		s->has_local = 1;
-		run_ident(s);
 	}
 	if ((o->methods & EMA_UQ_SCAN) && (rc = ema_uq_scan(s, &s->scan)))
 		goto out;
 	if ((o->methods & EMA_UQ_MORRIS) && (rc = run_morris(s)))
 		goto out;
-	if ((o->methods & EMA_UQ_SOBOL) && (rc = run_sobol(s)))
+	if ((o->methods & EMA_UQ_SOBOL) && (rc = ema_uq_sobol(s)))
 		goto out;
 	if ((o->methods & (EMA_UQ_MC | EMA_UQ_SOBOL)) && (rc = run_mc(s)))
 		goto out;
@@ -758,6 +618,8 @@ int ema_uq_run(const ema_params *base, const ema_uq_opts *o)
 	if (s->scan.done && (rc = ema_uq_hypotheses(s)))
 		goto out;
 	ema_uq_vv20(s);
+	if ((o->methods & (EMA_UQ_LOCAL | EMA_UQ_CALIBRATE)) && (rc = ema_uq_ident(s)))
+		goto out;
 	s->wall_s = now() - t0;
 	rc = ema_uq_write(s);
 out:

@@ -5,6 +5,7 @@
 #include "ema_uq_out_scan.h"
 #include "ema_uq_out_gcal.h"
 #include "ema_uq_out_hyp.h"
+#include "ema_uq_out_gsa.h"
 
 #include "ema_error.h"
 #include "ema_io.h"
@@ -120,22 +121,25 @@ static json_t *morris_json(const uq_study *s)
 
 static json_t *sobol_json(const uq_study *s)
 {
-	json_t *o = json_pack("{s:I,s:I,s:s,s:s,s:I,s:s}", "N", (json_int_t)s->N,
-			      "points", (json_int_t)(s->N * (s->k + 2)),
+	json_t *o = json_pack("{s:I,s:I,s:s,s:s,s:I,s:I,s:b,s:s}", "N", (json_int_t)s->N,
+			      "points", (json_int_t)(s->N * (s->sob_k + 2)),
 			      "first_order", "Saltelli 2010 on outputs centred by their mean",
-			      "total", "Jansen 1999", "N_max", (json_int_t)s->o->sobol_max,
+			      "total", "Jansen 1999", "N_start", (json_int_t)s->sob_N0,
+			      "N_max", (json_int_t)s->sob_cap, "capped", s->sob_capped,
 			      "rule", "every ST >= 0.1 with a 95 % bootstrap interval within +-0.05, "
 			      "and the first-order sum's interval meets [0, 1] within +-0.1; N doubles "
-			      "until every FC meets it or N_max is reached (else unresolved at N)");
+			      "(the Sobol sequence continued, the earlier rows kept) until every FC "
+			      "meets it or the next N would pass N_max (else unresolved at N)");
+	json_object_set_new(o, "screening", ema_uq_screening_json(s));
 	json_t *a = json_array();
 	for (size_t k = 0; k < UQ_NQ; k++) {
 		json_t *q = json_pack("{s:s}", "quantity", ema_uq_qname(k));
 		json_object_set_new(q, "variance", num(s->sob_var[k]));
 		json_t *ps = json_array();
-		for (size_t i = 0; i < s->k; i++) {
-			const ema_sobol_index *x = &s->sob[k * s->k + i];
+		for (size_t i = 0; i < s->sob_k; i++) {
+			const ema_sobol_index *x = &s->sob[k * s->sob_k + i];
 			json_array_append_new(ps, json_pack("{s:s,s:o,s:o,s:o,s:o,s:o,s:o}",
-							    "parameter", ema_uq_pkey(s, s->idx[i]),
+							    "parameter", ema_uq_pkey(s, s->sob_in[i]),
 							    "S1", num(x->S1), "S1_lo", num(x->S1_lo),
 							    "S1_hi", num(x->S1_hi), "ST", num(x->ST),
 							    "ST_lo", num(x->ST_lo), "ST_hi", num(x->ST_hi)));
@@ -159,7 +163,9 @@ static json_t *sobol_json(const uq_study *s)
 static json_t *mc_json(const uq_study *s)
 {
 	json_t *o = json_pack("{s:I,s:s}", "points", (json_int_t)s->nmc, "design",
-			      s->nmc && s->mc_Q == s->sob_Q ? "the Sobol rows A and B" : "Sobol QMC points");
+			      s->nmc && s->mc_Q == s->sob_Q ? s->sob_k < s->k
+			      ? "the Sobol rows A and B (the ranges the Morris screening leaves out "
+				"at their nominal values)" : "the Sobol rows A and B" : "Sobol QMC points");
 	json_t *q = json_object();
 	for (size_t k = 0; k < UQ_NQ; k++) {
 		const ema_moments *m = &s->mc[k];
@@ -173,49 +179,6 @@ static json_t *mc_json(const uq_study *s)
 	for (int ch = 0; ch < EMA_NDOF; ch++)
 		json_object_set_new(pf, ema_channel_names[ch], num(s->pattern[ch]));
 	json_object_set_new(o, "paper_pattern_fraction", pf);
-	return o;
-}
-
-static json_t *ident_json(const uq_study *s)
-{
-	const ema_ident *id = &s->id;
-	json_t *o = json_pack("{s:f,s:I,s:s}", "gamma_threshold", EMA_IDENT_GAMMA_MAX,
-			      "quantities", (json_int_t)s->ident_rows, "rows",
-			      "published only: f_b, FC of channels with a published FC, the harmonic "
-			      "changes (P_f - P_n)/P_n of Table 2's channels; local, at the nominal point");
-	json_t *ps = json_array(), *d = json_object(), *sv = json_array(), *pairs = json_array();
-	int cols[EMA_RANGES_MAX];
-	size_t nc = 0;
-	for (size_t i = 0; i < s->R.n; i++)
-		if (s->loc[i].done)
-			cols[nc++] = (int)i;
-	for (size_t j = 0; j < id->k; j++) {
-		json_array_append_new(ps, json_string(ema_uq_pkey(s, cols[j])));
-		json_object_set_new(d, ema_uq_pkey(s, cols[j]), num(id->delta[j]));
-		json_array_append_new(sv, num(id->sv[j]));
-		for (size_t b = j + 1; b < id->k; b++)
-			json_array_append_new(pairs, json_pack("{s:[s,s],s:o}", "parameters",
-							       ema_uq_pkey(s, cols[j]), ema_uq_pkey(s, cols[b]),
-							       "gamma", num(id->gamma2[j * id->k + b])));
-	}
-	json_object_set_new(o, "parameters", ps);
-	json_object_set_new(o, "importance", d);
-	json_object_set_new(o, "singular_values", sv);
-	json_object_set_new(o, "pairs", pairs);
-	json_t *w = json_array();
-	for (size_t n = 2; n <= id->kmax; n++) {
-		json_t *set = json_array();
-		for (size_t j = 0; j < n; j++)
-			json_array_append_new(set, json_string(ema_uq_pkey(s, id->worst_set[n * id->k + j])));
-		json_array_append_new(w, json_pack("{s:I,s:o,s:o}", "size", (json_int_t)n,
-						   "parameters", set, "gamma", num(id->worst_gamma[n])));
-	}
-	json_object_set_new(o, "worst_subsets", w);
-	json_t *is = json_array();
-	for (size_t j = 0; j < id->n_ident; j++)
-		json_array_append_new(is, json_string(ema_uq_pkey(s, id->ident[j])));
-	json_object_set_new(o, "identifiable", json_pack("{s:o,s:o}", "parameters", is,
-							 "gamma", num(id->ident_gamma)));
 	return o;
 }
 
@@ -410,7 +373,7 @@ int ema_uq_write_json(const uq_study *s, const char *path, const char *date,
 	if (s->nmc)
 		json_object_set_new(j, "propagation", mc_json(s));
 	if (s->has_ident)
-		json_object_set_new(j, "identifiability", ident_json(s));
+		json_object_set_new(j, "identifiability", ema_uq_ident_json(s));
 	if (s->scan.done)
 		json_object_set_new(j, "spall_scan", ema_uq_scan_json(s));
 	json_object_set_new(j, "identities", ema_uq_identities_json(s));
@@ -437,21 +400,21 @@ int ema_uq_write_design(const uq_study *s, const char *path)
 		return rc;
 	fprintf(out.f, "# emaref uq Sobol design: rows A (N), B (N), E_1..E_k (N each; E_i = A "
 		"with column i from B), N = %zu; u_* unit coordinates, then parameter values, "
-		"then quantities\nrow", s->N);
-	for (size_t i = 0; i < s->k; i++)
-		fprintf(out.f, ",u_%s", ema_uq_pkey(s, s->idx[i]));
-	for (size_t i = 0; i < s->k; i++)
-		fprintf(out.f, ",%s", ema_uq_pkey(s, s->idx[i]));
+		"then quantities; the ranges not listed at their nominal values\nrow", s->N);
+	for (size_t i = 0; i < s->sob_k; i++)
+		fprintf(out.f, ",u_%s", ema_uq_pkey(s, s->sob_in[i]));
+	for (size_t i = 0; i < s->sob_k; i++)
+		fprintf(out.f, ",%s", ema_uq_pkey(s, s->sob_in[i]));
 	for (size_t q = 0; q < UQ_NQ; q++)
 		fprintf(out.f, ",%s", ema_uq_qname(q));
 	fputc('\n', out.f);
-	size_t n = s->N * (s->k + 2);
+	size_t n = s->N * (s->sob_k + 2);
 	for (size_t r = 0; r < n; r++) {
 		fprintf(out.f, "%zu", r);
-		for (size_t i = 0; i < s->k; i++)
-			fprintf(out.f, ",%.17g", s->sob_U[r * s->k + i]);
-		for (size_t i = 0; i < s->k; i++)
-			fprintf(out.f, ",%.17g", ema_range_value(&s->R.r[s->idx[i]], s->sob_U[r * s->k + i]));
+		for (size_t i = 0; i < s->sob_k; i++)
+			fprintf(out.f, ",%.17g", s->sob_U[r * s->sob_k + i]);
+		for (size_t i = 0; i < s->sob_k; i++)
+			fprintf(out.f, ",%.17g", ema_range_value(&s->R.r[s->sob_in[i]], s->sob_U[r * s->sob_k + i]));
 		for (size_t q = 0; q < UQ_NQ; q++)
 			fprintf(out.f, ",%.17g", s->sob_Q[r * UQ_NQ + q]);
 		fputc('\n', out.f);

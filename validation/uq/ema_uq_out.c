@@ -10,6 +10,7 @@
 #include "ema_uq_out_scan.h"
 #include "ema_uq_out_gcal.h"
 #include "ema_uq_out_hyp.h"
+#include "ema_uq_out_gsa.h"
 #include "ema_results.h"
 #include "ema_runinfo.h"
 #include "ema_vv20.h"
@@ -218,21 +219,21 @@ static int fig_sobol(const uq_study *s, const char *dir)
 							  "S_1 FC theta_m", "S_T FC theta_m" };
 	char names[EMA_RANGES_MAX][64];
 	double v[EMA_RANGES_MAX * 4];
-	for (size_t i = 0; i < s->k; i++) {
-		snprintf(names[i], sizeof names[0], "%s", ema_uq_pkey(s, s->idx[i]));
+	for (size_t i = 0; i < s->sob_k; i++) {
+		snprintf(names[i], sizeof names[0], "%s", ema_uq_pkey(s, s->sob_in[i]));
 		for (char *c = names[i]; *c; c++)
 			if (*c == '_')
 				*c = '-';
 		cats[i] = names[i];
-		v[i * 4] = s->sob[EMA_UQ_Q_FC(3) * s->k + i].S1;
-		v[i * 4 + 1] = s->sob[EMA_UQ_Q_FC(3) * s->k + i].ST;
-		v[i * 4 + 2] = s->sob[EMA_UQ_Q_FC(7) * s->k + i].S1;
-		v[i * 4 + 3] = s->sob[EMA_UQ_Q_FC(7) * s->k + i].ST;
+		v[i * 4] = s->sob[EMA_UQ_Q_FC(3) * s->sob_k + i].S1;
+		v[i * 4 + 1] = s->sob[EMA_UQ_Q_FC(3) * s->sob_k + i].ST;
+		v[i * 4 + 2] = s->sob[EMA_UQ_Q_FC(7) * s->sob_k + i].S1;
+		v[i * 4 + 3] = s->sob[EMA_UQ_Q_FC(7) * s->sob_k + i].ST;
 	}
 	ema_plot *f;
 	int rc = ema_plot_create(&f, "Sobol indices (intervals in the tables)", NULL, "index", 1000, 450);
 	if (!rc)
-		rc = ema_plot_set_bars(f, 0, cats, s->k, groups, 4, v);
+		rc = ema_plot_set_bars(f, 0, cats, s->sob_k, groups, 4, v);
 	if (!rc)
 		rc = ema_plot_add_command(f, 0, "set xtics rotate by -40");
 	if (!rc)
@@ -592,7 +593,8 @@ static void doc_global(const uq_study *s, ema_doc *d)
 		ema_doc_p(d, "Saltelli sampling from one Sobol sequence (GSL), N = %zu base rows, %zu points; "
 			  "first order by Saltelli 2010, total by Jansen 1999; 95 %% percentile-bootstrap "
 			  "intervals. The rows and their results are in sobol-design.csv.",
-			  s->N, s->N * (s->k + 2));
+			  s->N, s->N * (s->sob_k + 2));
+		ema_uq_screening_doc(s, d);
 		const int chs[2] = { 3, 7 };
 		for (int c = 0; c < 2; c++) {
 			int q = EMA_UQ_Q_FC(chs[c]);
@@ -603,9 +605,9 @@ static void doc_global(const uq_study *s, ema_doc *d)
 			ema_table_cell(t, "S_1 [95 %%]");
 			ema_table_cell(t, "S_T [95 %%]");
 			ema_table_end_row(t);
-			for (size_t i = 0; i < s->k; i++) {
-				const ema_sobol_index *x = &s->sob[q * s->k + i];
-				ema_table_cell(t, "`%s`", ema_uq_pkey(s, s->idx[i]));
+			for (size_t i = 0; i < s->sob_k; i++) {
+				const ema_sobol_index *x = &s->sob[q * s->sob_k + i];
+				ema_table_cell(t, "`%s`", ema_uq_pkey(s, s->sob_in[i]));
 				ema_table_cell(t, "%s [%s, %s]", g(x->S1, b[0]), g(x->S1_lo, b[1]), g(x->S1_hi, b[2]));
 				ema_table_cell(t, "%s [%s, %s]", g(x->ST, b[3]), g(x->ST_lo, b[4]), g(x->ST_hi, b[5]));
 				ema_table_end_row(t);
@@ -614,8 +616,8 @@ static void doc_global(const uq_study *s, ema_doc *d)
 		ema_doc_figure(d, "figures/sobol.svg", "First and total Sobol indices of FC y_n and FC theta_m.");
 		for (int ch = 0; ch < EMA_NDOF; ch++) {
 			const ema_sobol_sum *m = &s->sob_sum[EMA_UQ_Q_FC(ch)];
-			ema_doc_li(d, "FC %s at N = %zu: %s (first-order sum %s [%s, %s])",
-				   ema_channel_names[ch], s->N,
+			ema_doc_li(d, "FC %s at N = %zu (from %zu, cap %zu): %s (first-order sum %s [%s, %s])",
+				   ema_channel_names[ch], s->N, s->sob_N0, s->sob_cap,
 				   s->sob_resolved[ch] ? "resolved" : s->sob_why[ch],
 				   g(m->S1, b[0]), g(m->lo, b[1]), g(m->hi, b[2]));
 		}
@@ -623,7 +625,9 @@ static void doc_global(const uq_study *s, ema_doc *d)
 	if (s->nmc) {
 		ema_doc_h2(d, "Propagation of the input uncertainty");
 		ema_doc_p(d, "%zu quasi-Monte-Carlo points over the ranges (%s).", s->nmc,
-			  s->mc_Q == s->sob_Q ? "the Sobol base rows A and B" : "a Sobol sequence");
+			  s->mc_Q != s->sob_Q ? "a Sobol sequence" : s->sob_k < s->k
+			  ? "the Sobol base rows A and B; the ranges the Morris screening leaves out at "
+			    "their nominal values" : "the Sobol base rows A and B");
 		ema_table *t = ema_doc_table(d, 6, "Distribution of FC over the assumed parameters");
 		const char *hd[6] = { "quantity", "nominal", "mean", "sd (u_input)", "2.5 %", "97.5 %" };
 		for (int i = 0; i < 6; i++)
@@ -651,61 +655,6 @@ static void doc_global(const uq_study *s, ema_doc *d)
 		ema_doc_figure(d, "figures/fc-distribution.svg",
 			       "FC over the propagation's points, with the paper's and the rig's values marked.");
 	}
-}
-
-static void doc_ident(const uq_study *s, ema_doc *d)
-{
-	char b[2][32];
-	const ema_ident *id = &s->id;
-	ema_doc_h2(d, "Identifiability");
-	ema_doc_p(d, "The normalised sensitivity matrix of the %zu published quantities (f_b, FC of the "
-		  "channels with a published FC, and the harmonic changes (P_f - P_n)/P_n of Table 2's "
-		  "channels; not the unpublished absolute amplitudes) against the parameters with a local "
-		  "derivative at the nominal point (Brun et al. 2001): importance delta, the singular "
-		  "values of the column-normalised matrix, and collinearity indices gamma (a set with "
-		  "gamma > %.0f cannot be determined jointly). Linearised at the nominal point only, which "
-		  "is a symmetry point of the spall's position (see the local table).",
-		  s->ident_rows, EMA_IDENT_GAMMA_MAX);
-	int cols[EMA_RANGES_MAX];
-	size_t nc = 0;
-	for (size_t i = 0; i < s->R.n; i++)
-		if (s->loc[i].done)
-			cols[nc++] = (int)i;
-	ema_table *t = ema_doc_table(d, 2, "Importance");
-	ema_table_cell(t, "parameter");
-	ema_table_cell(t, "importance delta");
-	ema_table_end_row(t);
-	for (size_t j = 0; j < id->k; j++) {
-		ema_table_cell(t, "`%s`", ema_uq_pkey(s, cols[j]));
-		ema_table_cell(t, "%s", g(id->delta[j], b[0]));
-		ema_table_end_row(t);
-	}
-	/* the singular values belong to directions, not to parameters */
-	ema_table *sv = ema_doc_table(d, 2, "Singular values of the column-normalised matrix");
-	ema_table_cell(sv, "index");
-	ema_table_cell(sv, "singular value (descending)");
-	ema_table_end_row(sv);
-	for (size_t j = 0; j < id->k; j++) {
-		ema_table_cell(sv, "%zu", j + 1);
-		ema_table_cell(sv, "%s", g(id->sv[j], b[1]));
-		ema_table_end_row(sv);
-	}
-	for (size_t n = 2; n <= id->kmax; n++) {
-		char set[512];
-		size_t m = 0;
-		set[0] = '\0';
-		for (size_t j = 0; j < n; j++)
-			m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "",
-					      ema_uq_pkey(s, id->worst_set[n * id->k + j]));
-		ema_doc_li(d, "least identifiable set of %zu: %s, gamma %s", n, set, g(id->worst_gamma[n], b[0]));
-	}
-	char set[1024];
-	size_t m = 0;
-	set[0] = '\0';
-	for (size_t j = 0; j < id->n_ident; j++)
-		m += (size_t)snprintf(set + m, sizeof set - m, "%s`%s`", j ? ", " : "", ema_uq_pkey(s, id->ident[j]));
-	ema_doc_li(d, "identifiable together (by importance, gamma <= %.0f): %s (gamma %s)",
-		   EMA_IDENT_GAMMA_MAX, id->n_ident ? set : "none", g(id->ident_gamma, b[0]));
 }
 
 static void doc_calib(const uq_study *s, ema_doc *d)
@@ -817,7 +766,7 @@ int ema_uq_write(uq_study *s)
 		doc_local(s, d);
 	doc_global(s, d);
 	if (s->has_ident)
-		doc_ident(s, d);
+		ema_uq_ident_doc(s, d);
 	if (s->cal[0].done || s->cal[1].done || s->cal[2].done)
 		doc_calib(s, d);
 	if (s->gcal.done)

@@ -129,6 +129,26 @@ typedef struct uq_calib {
 	int done;
 } uq_calib;
 
+/* identifiability over the region (ema_uq_ident.c): the primary
+ * hypothesis' published rows (scale sqrt(u_D^2 + u_num^2)) against the
+ * continuous ranges, by forward differences at M points */
+#define UQ_IDENT_DELTA_MIN 1.0	/* delta against the data's uncertainty */
+typedef struct uq_ident {
+	size_t M;			/* points of the region */
+	double du;			/* the step, a fraction of each range */
+	size_t ncols, nrows;
+	int cols[EMA_RANGES_MAX];	/* range indices */
+	int rowi[UQ_MAX_ROWS];		/* indices into the study's rows */
+	/* per column: 1 where Sobol (S_T >= UQ_IDENT_ST_MIN on a published
+	 * FC) or the Morris screening say it acts on a published FC, 0 where
+	 * they say it does not, -1 where neither ran */
+	int influential[EMA_RANGES_MAX];
+	int identifiable[EMA_RANGES_MAX];	/* the verdict per column */
+	double rig_speed_ratio;		/* the rig's rows at the paper's speed */
+	ema_ident_global g;
+} uq_ident;
+#define UQ_IDENT_ST_MIN 0.01
+
 typedef struct uq_study {
 	const ema_uq_opts *o;
 	ema_params base;
@@ -165,13 +185,22 @@ typedef struct uq_study {
 	int sob_resolved[EMA_NDOF];	/* FC of each channel meets the rule */
 	char sob_why[EMA_NDOF][160];
 	double *sob_U, *sob_Q;		/* the Sobol rows: units and quantities */
+	/* the Sobol inputs: the ranges Morris retains (all of them without
+	 * Morris), the others held at nominal (ema_uq_sobol.c) */
+	size_t sob_k;
+	int sob_in[EMA_RANGES_MAX];	/* range indices */
+	size_t sob_N0, sob_cap;		/* start and cap of N */
+	int sob_capped;			/* stopped at the cap, unresolved */
+	int screened;			/* the Morris screening was applied */
+	double scr_frac;		/* its fraction */
+	int scr_keep[EMA_RANGES_MAX];	/* by position in idx */
+	double scr_ratio[EMA_RANGES_MAX];
 	double *mc_Q;			/* propagation rows */
 	size_t nmc;
 	ema_moments mc[UQ_NQ];
 	double pattern[EMA_NDOF];	/* fraction where P1, P2 fall, P3 rises */
 	int has_ident;
-	size_t ident_rows;		/* published quantities used */
-	ema_ident id;
+	uq_ident gid;			/* global identifiability (ema_uq_ident.c) */
 	uq_calib cal[3];
 	double qmin[UQ_NQ], qmax[UQ_NQ];
 	vv_row rows[UQ_MAX_ROWS];
@@ -203,6 +232,20 @@ void ema_uq_say(const uq_study *s, const char *fmt, ...)
 int ema_uq_eval_point(uq_study *s, const ema_params *p, double *q);
 int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		      const double *U, size_t n, double *Q, int *status);
+/* n unit rows U of nidx columns, the ranges idx[0..nidx) (the others at
+ * the base point) */
+int ema_uq_eval_units(uq_study *s, const char *what, const int *idx, size_t nidx,
+		      const double *U, size_t n, double *Q);
+
+/* ema_uq_sobol.c: the channels whose FC is published (the paper's
+ * simulated FC, Table 2's channels), the Morris screening and the Sobol
+ * indices on the retained ranges at the growing N; the screening's JSON
+ * and report section are in ema_uq_out_gsa.h */
+void ema_uq_published_fc(const uq_study *s, int pub[EMA_NDOF]);
+int ema_uq_sobol(uq_study *s);
+/* ema_uq_ident.c: identifiability over the region (uq_ident) */
+int ema_uq_ident(uq_study *s);
+void ema_uq_ident_free(uq_ident *g);
 
 /* ema_uq_calib.c: the calibration targets, one calibration */
 void ema_uq_calib_targets(uq_study *s);
