@@ -14,7 +14,14 @@
  *   - the adaptive refinement on a function with known sign changes and a
  *     known pattern region (every change found to the step);
  *   - the global calibration (scan, then bounded simplex from its best
- *     points) on a multi-modal target with a known optimum.
+ *     points) on a multi-modal target with a known optimum;
+ *   - the Morris screening on a function with inert inputs (screened out)
+ *     and an interacting pair (kept);
+ *   - the growing Sobol N on Ishigami: stops when resolved, every row
+ *     evaluated once (the rows of the design at the N reached), and at a
+ *     cap reports unresolved with the N reached and the failing index;
+ *   - identifiability over a region on a model whose parameter pair is
+ *     collinear in 30 % of it (the fractions come out exactly).
  */
 #include "ema_calib.h"
 #include "ema_error.h"
@@ -399,6 +406,184 @@ START_TEST(calib_global_multimodal)
 }
 END_TEST
 
+/* ---- issue 22 item 5: screening, the growing N, identifiability over a
+ * region ----------------------------------------------------------------- */
+
+/* 50 x0 + 2 (2 x1 - 1)(2 x2 - 1) + 1e-6 (x3 + x4): an active input, an
+ * interacting pair, two inert inputs */
+static double screen_fn(const double *u)
+{
+	return 50 * u[0] + 2 * (2 * u[1] - 1) * (2 * u[2] - 1) + 1e-6 * (u[3] + u[4]);
+}
+
+START_TEST(morris_screen_inert)
+{
+	const size_t k = 5, r = 20, n = r * (k + 1);
+	const int levels = 6;
+	double *X = malloc(n * k * sizeof *X), *Y = malloc(n * sizeof *Y), ratio[5];
+	int step[20 * 5], sign[20 * 5], keep[5];
+	ema_morris_index idx[5];
+	ck_assert_int_eq(ema_gsa_morris_design(k, r, levels, 7, X, step, sign), 0);
+	for (size_t i = 0; i < n; i++)
+		Y[i] = screen_fn(X + i * k);
+	ck_assert_int_eq(ema_gsa_morris(k, r, levels, 1, Y, step, sign, idx), 0);
+	size_t out = 0;
+	ck_assert_int_eq(ema_gsa_morris_screen(k, 1, idx, &out, 1, 0.01, keep, ratio), 3);
+	const int want[5] = { 1, 1, 1, 0, 0 };
+	for (size_t i = 0; i < k; i++)
+		ck_assert_msg(keep[i] == want[i], "input %zu: kept %d (ratio %.17g, mu* %.17g, "
+			      "sigma %.17g)", i, keep[i], ratio[i], idx[i].mu_star, idx[i].sigma);
+	/* the active input sets the scale; the pair acts through sigma too */
+	ck_assert_abs(ratio[0], 1, 1e-12);
+	ck_assert(ratio[1] > 0.01 && ratio[2] > 0.01);
+	ck_assert(ratio[3] < 1e-6 && ratio[4] < 1e-6);
+	/* a bad fraction is refused */
+	ck_assert_int_lt(ema_gsa_morris_screen(k, 1, idx, &out, 1, 1.5, keep, ratio), 0);
+	ema_error_clear();
+	free(X);
+	free(Y);
+}
+END_TEST
+
+typedef struct grow_ctx {
+	size_t k, rows, calls;
+	double *seen;		/* every row evaluated, in order */
+} grow_ctx;
+
+static int grow_eval(void *ctx, const double *U, size_t n, double *Y)
+{
+	grow_ctx *c = ctx;
+	c->seen = realloc(c->seen, (c->rows + n) * c->k * sizeof *c->seen);
+	memcpy(c->seen + c->rows * c->k, U, n * c->k * sizeof *U);
+	for (size_t i = 0; i < n; i++)
+		Y[i] = ishigami_shifted(U + i * c->k);
+	c->rows += n;
+	c->calls++;
+	return 0;
+}
+
+START_TEST(sobol_grow_resolves)
+{
+	/* Ishigami from N = 64: N doubles until the rule holds; each row is
+	 * evaluated once, and the rows are those of the design at the N reached */
+	const size_t k = 3, judged = 0;
+	grow_ctx c = { .k = k };
+	ema_sobol_growth g = { .N0 = 64, .Nmax = 8192, .nboot = 200, .seed = 3,
+			       .judged = &judged, .njudged = 1 };
+	ema_sobol_run run;
+	ema_sobol_index idx[3];
+	ema_sobol_sum sum;
+	double var;
+	int res;
+	char why[1][160];
+	ck_assert_int_eq(ema_gsa_sobol_grow(k, 1, &g, grow_eval, &c, &run, idx, &var, &sum,
+					    &res, why), 0);
+	ck_assert_msg(run.all_resolved && res && !run.capped, "not resolved at N = %zu: %s",
+		      run.N, why[0]);
+	ck_assert_uint_gt(run.N, 64);
+	ck_assert_uint_le(run.N, 8192);
+	ck_assert_uint_eq(run.N, 64u << run.doublings);
+	ck_assert_uint_eq(c.calls, run.doublings + 1);
+	ck_assert_uint_eq(c.rows, run.N * (k + 2));
+	double *X = malloc(run.N * (k + 2) * k * sizeof *X);
+	ck_assert_int_eq(ema_gsa_saltelli_design(k, run.N, X), 0);
+	ck_assert(memcmp(X, run.U, run.N * (k + 2) * k * sizeof *X) == 0);
+	for (size_t r = 0; r < run.N * (k + 2); r++)
+		ck_assert(run.Y[r] == ishigami_shifted(X + r * k));
+	/* the indices at the N reached meet the rule */
+	for (size_t i = 0; i < k; i++)
+		if (idx[i].ST >= 0.1)
+			ck_assert((idx[i].ST_hi - idx[i].ST_lo) / 2 <= 0.05);
+	ck_assert((sum.hi - sum.lo) / 2 <= 0.1 && sum.hi >= 0 && sum.lo <= 1);
+	free(X);
+	free(run.U);
+	free(run.Y);
+	free(c.seen);
+}
+END_TEST
+
+START_TEST(sobol_grow_capped)
+{
+	/* capped at 128: unresolved, with the N reached and the failing index */
+	const size_t k = 3, judged = 0;
+	const char *names[3] = { "x1", "x2", "x3" };
+	grow_ctx c = { .k = k };
+	ema_sobol_growth g = { .N0 = 64, .Nmax = 200, .nboot = 200, .seed = 3,
+			       .judged = &judged, .njudged = 1, .names = names };
+	ema_sobol_run run;
+	ema_sobol_index idx[3];
+	ema_sobol_sum sum;
+	double var;
+	int res = 1;
+	char why[1][160];
+	ck_assert_int_eq(ema_gsa_sobol_grow(k, 1, &g, grow_eval, &c, &run, idx, &var, &sum,
+					    &res, why), 0);
+	ck_assert(run.capped && !run.all_resolved && !res);
+	ck_assert_uint_eq(run.N, 128);
+	ck_assert_uint_eq(c.rows, 128 * (k + 2));
+	ck_assert_msg(strstr(why[0], "interval") != NULL, "reason: %s", why[0]);
+	ck_assert_msg(strstr(why[0], "input ") == NULL, "the reason names no input: %s", why[0]);
+	free(run.U);
+	free(run.Y);
+	free(c.seen);
+}
+END_TEST
+
+/* y1 = u0 + 0.9 u1, y2 = u0 +- 0.9 u1 (+ where u2 < 0.3: the pair is
+ * collinear there, orthogonal elsewhere), y3 = u2, and u3 inert */
+static void ident_model(const double *u, double *y)
+{
+	double gsign = u[2] < 0.3 ? 1 : -1;
+	y[0] = u[0] + 0.9 * u[1] + 1e-6 * u[3];
+	y[1] = u[0] + gsign * 0.9 * u[1];
+	y[2] = u[2];
+}
+
+START_TEST(ident_global_partial)
+{
+	enum { K = 4, M = 100, NQ = 3 };
+	double U0[M * K], X[M * (K + 1) * K], h[M * K], Y[M * (K + 1) * NQ];
+	double S[M * NQ * K], scale[NQ] = { 0.01, 0.01, 0.01 };
+	for (size_t m = 0; m < M; m++) {
+		U0[m * K] = 0.4;
+		U0[m * K + 1] = 0.6;
+		U0[m * K + 2] = (m + 0.5) / M;
+		U0[m * K + 3] = 0.5;
+	}
+	ck_assert_int_eq(ema_ident_fd_design(K, M, U0, 1e-3, X, h), 0);
+	for (size_t r = 0; r < M * (K + 1); r++)
+		ident_model(X + r * K, Y + r * NQ);
+	ck_assert_int_eq(ema_ident_fd_matrix(K, M, NQ, Y, h, scale, S), 0);
+	ema_ident_global g;
+	ck_assert_int_eq(ema_ident_global_analyse(S, M, NQ, K, 1.0, NULL, &g), 0);
+	ck_assert_uint_eq(g.nused, M);
+	/* the pair (u0, u1) is identifiable at the 70 points with u2 >= 0.3 */
+	ck_assert_msg(fabs(g.pair_frac[0 * K + 1] - 0.7) < 1e-12, "pair fraction %.17g",
+		      g.pair_frac[0 * K + 1]);
+	ck_assert(g.pair_max[0 * K + 1] > 1e6 && g.pair_med[0 * K + 1] < 10);
+	ck_assert_abs(g.pair_frac[0 * K + 2], 1, 1e-12);
+	/* u0 first by importance, u1 joins where it is not collinear */
+	ck_assert_abs(g.frac_ident[0], 1, 1e-12);
+	ck_assert_abs(g.frac_ident[1], 0.7, 1e-12);
+	ck_assert_abs(g.frac_ident[2], 1, 1e-12);
+	/* the inert u3: its change over the range is 1e-4 of the scale */
+	ck_assert_abs(g.frac_ident[3], 0, 0);
+	ck_assert(g.delta_max[3] < 1e-3);
+	ck_assert_abs(g.delta_med[0], sqrt(2.0 / 3) * 100, 1e-6);
+	ck_assert_uint_eq(g.nset, 3);
+	ck_assert_abs(g.set_frac, 0.7, 1e-12);
+	/* singular values: descending at the median */
+	ck_assert(g.sv_med[0] >= g.sv_med[1] && g.sv_med[1] >= g.sv_med[2]);
+	ema_ident_global_free(&g);
+	/* a parameter known to be without influence is never identifiable */
+	unsigned char elig[K] = { 1, 1, 0, 1 };
+	ck_assert_int_eq(ema_ident_global_analyse(S, M, NQ, K, 1.0, elig, &g), 0);
+	ck_assert_abs(g.frac_ident[2], 0, 0);
+	ck_assert(g.delta_med[2] > 1);
+	ema_ident_global_free(&g);
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("gsa");
@@ -412,6 +597,10 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "morris_discrete_levels", 1, 30), morris_discrete_levels);
 	tcase_add_test(ema_tcase(s, "refine_sign_changes", 1, 30), refine_sign_changes);
 	tcase_add_test(ema_tcase(s, "calib_global_multimodal", 1, 30), calib_global_multimodal);
+	tcase_add_test(ema_tcase(s, "morris_screen_inert", 1, 30), morris_screen_inert);
+	tcase_add_test(ema_tcase(s, "sobol_grow_resolves", 0, 60), sobol_grow_resolves);
+	tcase_add_test(ema_tcase(s, "sobol_grow_capped", 1, 30), sobol_grow_capped);
+	tcase_add_test(ema_tcase(s, "ident_global_partial", 1, 30), ident_global_partial);
 	return s;
 }
 
