@@ -561,12 +561,13 @@ START_TEST(mpi_identical)
 	json_t *j[2];
 	for (int np = 1; np <= 2; np++) {
 		if (np == 1)
-			snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local,mc --samples 4 "
-				 "--out %s/np1 2>&1", ema_test_src(), ema_test_bin(), dir);
+			snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method "
+				 "local,morris,sobol,mc --trajectories 2 --samples 4 --out %s/np1 2>&1",
+				 ema_test_src(), ema_test_bin(), dir);
 		else
 			snprintf(cmd, sizeof cmd, "cd %s && mpirun --allow-run-as-root --oversubscribe -np 2 "
-				 "%s uq --quick --quiet --method local,mc --samples 4 --out %s/np2 2>&1",
-				 ema_test_src(), ema_test_bin(), dir);
+				 "%s uq --quick --quiet --method local,morris,sobol,mc --trajectories 2 "
+				 "--samples 4 --out %s/np2 2>&1", ema_test_src(), ema_test_bin(), dir);
 		int st = ema_test_run(cmd, out, sizeof out);
 		ck_assert_msg(st == 0, "np %d: exit %d: %s", np, st, out);
 		snprintf(path, sizeof path, "%s/np%d/uq.json", dir, np);
@@ -647,8 +648,8 @@ START_TEST(messages_on_stderr)
 }
 END_TEST
 
-/* a killed study resumed: the journal cut to its first 20 points and a
- * torn line gives the same uq.json as the whole run (wall times aside) */
+/* a killed study resumed: the journal cut 100 points short (inside the
+ * Sobol design's growth) and a torn line gives the same uq.json as the whole run (wall times aside) */
 static json_t *strip_times(json_t *j)
 {
 	const char *drop[] = { "wall_time_s", "point_cost_s", "date", "machine", "command" };
@@ -660,15 +661,29 @@ static json_t *strip_times(json_t *j)
 START_TEST(resume_same)
 {
 	char *dir = ema_test_tmpdir(), cmd[8192], out[16384], a[4200], b[4200];
-	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local --out %s/a 2>&1 && "
-		 "mkdir -p %s/b && head -n 20 %s/a/uq.journal > %s/b/uq.journal && "
-		 "printf '{\"k\": \"00ab' >> %s/b/uq.journal && "
-		 "%s uq --quick --method local --out %s/b --resume 2>&1",
-		 ema_test_src(), ema_test_bin(), dir, dir, dir, dir, dir, ema_test_bin(), dir);
+	/* the journal cut 100 points before its end: inside the Sobol
+	 * design's last doubling (N 4 -> 8 -> 16), before identifiability */
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local,morris,sobol "
+		 "--trajectories 2 --samples 4 --out %s/a 2>&1 && "
+		 "mkdir -p %s/b && head -n $(( $(wc -l < %s/a/uq.journal) - 100 )) %s/a/uq.journal "
+		 "> %s/b/uq.journal && printf '{\"k\": \"00ab' >> %s/b/uq.journal && "
+		 "%s uq --quick --method local,morris,sobol --trajectories 2 --samples 4 --out %s/b "
+		 "--resume 2>&1",
+		 ema_test_src(), ema_test_bin(), dir, dir, dir, dir, dir, dir, ema_test_bin(), dir);
 	int st = ema_test_run(cmd, out, sizeof out);
 	ck_assert_msg(st == 0, "uq --resume exit %d: %s", st, out);
-	/* the 20 whole lines are taken, the torn one is not */
-	ck_assert_msg(strstr(out, "resuming: 20 points"), "%s", out);
+	/* the whole lines are taken, the torn one is not */
+	size_t lines = 0;
+	snprintf(a, sizeof a, "%s/a/uq.journal", dir);
+	FILE *jf = fopen(a, "r");
+	ck_assert(jf != NULL);
+	for (int c; (c = fgetc(jf)) != EOF;)
+		lines += c == '\n';
+	fclose(jf);
+	ck_assert_uint_gt(lines, 200);
+	char want[64];
+	snprintf(want, sizeof want, "resuming: %zu points", lines - 100);
+	ck_assert_msg(strstr(out, want), "no '%s' in:\n%s", want, out);
 	snprintf(a, sizeof a, "%s/a/uq.json", dir);
 	snprintf(b, sizeof b, "%s/b/uq.json", dir);
 	json_error_t e;

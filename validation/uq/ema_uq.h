@@ -27,12 +27,16 @@
  *            return tube's angle, adaptively refined at every change of
  *            an FC sign or of the paper's pattern (ema_scan.h);
  *   morris   r trajectories, mu* and sigma;
- *   sobol    first and total indices with bootstrap intervals;
+ *   sobol    first and total indices with bootstrap intervals, on the ranges
+ *            the Morris screening retains (the others at nominal), N
+ *            doubling until every FC's indices resolve or the cap
+ *            (ema_uq_sobol.c);
  *   mc       QMC propagation (the Sobol base rows A and B when sobol ran,
  *            else its own Sobol points): mean, sd (= u_input), 2.5/97.5 %
  *            quantiles, range, and the fraction of the space where the
  *            paper's pattern (P1, P2 fall, P3 rises) holds per channel;
- *   ident    Brun et al.'s identifiability from the local sensitivities;
+ *   ident    Brun et al.'s identifiability over the region on the published
+ *            rows scaled by their uncertainty (ema_uq_ident.c);
  *   calibrate  with the scan: the global calibration (ema_uq_gcal.h) over
  *            the spall's whole arc, theta_pr and the most influential
  *            ranges, per target group (one direction of one source), from
@@ -99,7 +103,8 @@ typedef struct ema_uq_opts {
 	unsigned methods;		/* EMA_UQ_* */
 	size_t samples;			/* Sobol base N / QMC points */
 	size_t sobol_max;		/* Sobol N doubles up to this while an FC's
-					 * indices are unresolved (0: no growth) */
+					 * indices are unresolved (<= samples: no
+					 * growth; the command line's default 8192) */
 	size_t morris_r;		/* trajectories */
 	size_t calib_params;		/* parameters calibrated */
 	size_t calib_starts;
