@@ -267,8 +267,11 @@ void ema_uq_ident_doc(const uq_study *s, ema_doc *d)
 		ema_table_cell(sv, "%s", gs(x->sv_max[c], b[2]));
 		ema_table_end_row(sv);
 	}
-	/* the pairs that are collinear somewhere: the fraction where not */
-	ema_table *pt = ema_doc_table(d, 4, "Pairs collinear at some points (gamma > threshold)");
+	/* the pairs that are collinear somewhere: the fraction where not
+	 * (every pair is in uq.json; here those of parameters not found
+	 * without influence) */
+	ema_table *pt = ema_doc_table(d, 4, "Pairs of influential parameters collinear at some "
+				      "points (gamma > threshold; every pair in uq.json)");
 	const char *ph[4] = { "pair", "fraction with gamma <= threshold", "gamma median",
 			      "gamma max" };
 	for (int i = 0; i < 4; i++)
@@ -277,7 +280,7 @@ void ema_uq_ident_doc(const uq_study *s, ema_doc *d)
 	for (size_t a = 0; a < g->ncols; a++)
 		for (size_t c = a + 1; c < g->ncols; c++) {
 			size_t j = a * g->ncols + c;
-			if (!(x->pair_frac[j] < 1))
+			if (!(x->pair_frac[j] < 1) || !g->influential[a] || !g->influential[c])
 				continue;
 			ema_table_cell(pt, "`%s`, `%s`", ema_uq_pkey(s, g->cols[a]),
 				       ema_uq_pkey(s, g->cols[c]));
