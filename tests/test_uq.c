@@ -294,6 +294,38 @@ START_TEST(quick_study_schema)
 		ck_assert_msg(strcmp(v, "consistent") || 2 * uv < fabs(D),
 			      "row %zu consistent while 2 u_val %.17g >= |D| %.17g", i, 2 * uv, fabs(D));
 	}
+	/* issue 22 item 5: Sobol on the ranges the Morris screening retains,
+	 * the others at nominal; N from the start to at most the cap, and
+	 * identifiability over the region with its singular values apart */
+	json_t *so = need(j, "sobol"), *scr = need(so, "screening");
+	ck_assert(json_is_true(need(scr, "applied")));
+	size_t nret = 0, npar = json_array_size(need(scr, "parameters"));
+	json_array_foreach(need(scr, "parameters"), i, row) {
+		int kept = json_is_true(need(row, "retained"));
+		nret += (size_t)kept;
+		ck_assert(kept || json_is_number(need(row, "held_at")));
+		need(need(row, "morris"), "fc_y_n");
+	}
+	ck_assert_uint_ge(nret, 1);
+	ck_assert_uint_lt(nret, npar);
+	ck_assert_uint_eq(json_array_size(need(json_array_get(need(so, "indices"), 0), "parameters")),
+			  nret);
+	json_int_t sN = json_integer_value(need(so, "N"));
+	ck_assert(sN >= json_integer_value(need(so, "N_start")) &&
+		  sN <= json_integer_value(need(so, "N_max")));
+	ck_assert_int_eq(json_integer_value(need(so, "points")), sN * (json_int_t)(nret + 2));
+	json_t *idf = need(j, "identifiability");
+	ck_assert_uint_ge(json_integer_value(need(idf, "points_used")), 1);
+	ck_assert_uint_eq(json_array_size(need(idf, "quantities")), json_array_size(vv));
+	json_array_foreach(need(idf, "parameters"), i, row) {
+		double f = json_number_value(need(row, "fraction_identifiable"));
+		ck_assert(f >= 0 && f <= 1);
+		/* never identifiable when Sobol or the screening find no influence */
+		ck_assert(!json_is_true(need(row, "identifiable")) ||
+			  !json_is_false(need(row, "influential")));
+	}
+	json_t *sv0 = json_array_get(need(idf, "singular_values"), 0);
+	ck_assert(json_is_number(need(sv0, "median")) && !json_object_get(sv0, "parameter"));
 	/* every other section names parameters by their configuration keys */
 	json_t *sob = json_array_get(need(need(j, "sobol"), "indices"), 0);
 	const char *p0 = json_string_value(need(json_array_get(need(sob, "parameters"), 0), "parameter"));

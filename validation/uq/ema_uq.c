@@ -143,14 +143,15 @@ static void batch_record(void *ctx, const ema_sweep_result *r)
 	}
 }
 
-static int eval_batch(batch_ctx b, uq_study *s, size_t n, double *Q, int *status);
+/* the batch b (its own copy: the sweep engine's callbacks get &b) */
+static int eval_batch(batch_ctx b);
 
 int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		      const double *U, size_t n, double *Q, int *status)
 {
 	batch_ctx b = { .s = s, .P = P, .U = U, .Q = Q, .status = status, .n = n,
 			.what = what, .t0 = now() };
-	return eval_batch(b, s, n, Q, status);
+	return eval_batch(b);
 }
 
 int ema_uq_eval_units(uq_study *s, const char *what, const int *idx, size_t nidx,
@@ -158,11 +159,15 @@ int ema_uq_eval_units(uq_study *s, const char *what, const int *idx, size_t nidx
 {
 	batch_ctx b = { .s = s, .U = U, .Q = Q, .n = n, .what = what, .t0 = now(),
 			.idx = idx, .nidx = nidx };
-	return eval_batch(b, s, n, Q, NULL);
+	return eval_batch(b);
 }
 
-static int eval_batch(batch_ctx b, uq_study *s, size_t n, double *Q, int *status)
+static int eval_batch(batch_ctx b)
 {
+	uq_study *s = b.s;
+	size_t n = b.n;
+	double *Q = b.Q;
+	int *status = b.status;
 	long *todo = malloc((n ? n : 1) * sizeof *todo);
 	b.keys = calloc(n ? n : 1, sizeof *b.keys);
 	if (!todo || !b.keys) {
