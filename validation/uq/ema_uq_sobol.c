@@ -44,7 +44,7 @@ void ema_uq_published_fc(const uq_study *s, int pub[EMA_NDOF])
 static int sobol_eval(void *ctx, const double *U, size_t n, double *Y)
 {
 	uq_study *s = ctx;
-	ema_uq_say(s, "Sobol: %zu new points", n);
+	ema_uq_say(s, "Sobol: %zu points added to the design", n);
 	return ema_uq_eval_units(s, "Sobol", s->sob_in, s->sob_k, U, n, Y);
 }
 
