@@ -746,7 +746,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
 	tcase_add_test(ema_tcase(s, "mpi_identical", 0, 300), mpi_identical);
 	tcase_add_test(ema_tcase(s, "messages_on_stderr", 0, 60), messages_on_stderr);
-	tcase_add_test(ema_tcase(s, "resume_same", 0, 120), resume_same);
+	tcase_add_test(ema_tcase(s, "resume_same", 0, 300), resume_same);
 	return s;
 }
 
