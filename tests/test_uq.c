@@ -430,6 +430,38 @@ START_TEST(quick_study_schema)
 		ck_assert_msg(strcmp(v, "consistent") || 2 * uv < fabs(D),
 			      "row %zu consistent while 2 u_val %.17g >= |D| %.17g", i, 2 * uv, fabs(D));
 	}
+	/* issue 22 item 5: Sobol on the ranges the Morris screening retains,
+	 * the others at nominal; N from the start to at most the cap, and
+	 * identifiability over the region with its singular values apart */
+	json_t *so = need(j, "sobol"), *scr = need(so, "screening");
+	ck_assert(json_is_true(need(scr, "applied")));
+	size_t nret = 0, npar = json_array_size(need(scr, "parameters"));
+	json_array_foreach(need(scr, "parameters"), i, row) {
+		int kept = json_is_true(need(row, "retained"));
+		nret += (size_t)kept;
+		ck_assert(kept || json_is_number(need(row, "held_at")));
+		need(need(row, "morris"), "fc_y_n");
+	}
+	ck_assert_uint_ge(nret, 1);
+	ck_assert_uint_lt(nret, npar);
+	ck_assert_uint_eq(json_array_size(need(json_array_get(need(so, "indices"), 0), "parameters")),
+			  nret);
+	json_int_t sN = json_integer_value(need(so, "N"));
+	ck_assert(sN >= json_integer_value(need(so, "N_start")) &&
+		  sN <= json_integer_value(need(so, "N_max")));
+	ck_assert_int_eq(json_integer_value(need(so, "points")), sN * (json_int_t)(nret + 2));
+	json_t *idf = need(j, "identifiability");
+	ck_assert_uint_ge(json_integer_value(need(idf, "points_used")), 1);
+	ck_assert_uint_eq(json_array_size(need(idf, "quantities")), json_array_size(vv));
+	json_array_foreach(need(idf, "parameters"), i, row) {
+		double f = json_number_value(need(row, "fraction_identifiable"));
+		ck_assert(f >= 0 && f <= 1);
+		/* never identifiable when Sobol or the screening find no influence */
+		ck_assert(!json_is_true(need(row, "identifiable")) ||
+			  !json_is_false(need(row, "influential")));
+	}
+	json_t *sv0 = json_array_get(need(idf, "singular_values"), 0);
+	ck_assert(json_is_number(need(sv0, "median")) && !json_object_get(sv0, "parameter"));
 	/* every other section names parameters by their configuration keys */
 	json_t *sob = json_array_get(need(need(j, "sobol"), "indices"), 0);
 	const char *p0 = json_string_value(need(json_array_get(need(sob, "parameters"), 0), "parameter"));
@@ -737,12 +769,13 @@ START_TEST(mpi_identical)
 	json_t *j[2];
 	for (int np = 1; np <= 2; np++) {
 		if (np == 1)
-			snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local,mc --samples 4 "
-				 "--out %s/np1 2>&1", ema_test_src(), ema_test_bin(), dir);
+			snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method "
+				 "local,morris,sobol,mc --trajectories 2 --samples 4 --out %s/np1 2>&1",
+				 ema_test_src(), ema_test_bin(), dir);
 		else
 			snprintf(cmd, sizeof cmd, "cd %s && mpirun --allow-run-as-root --oversubscribe -np 2 "
-				 "%s uq --quick --quiet --method local,mc --samples 4 --out %s/np2 2>&1",
-				 ema_test_src(), ema_test_bin(), dir);
+				 "%s uq --quick --quiet --method local,morris,sobol,mc --trajectories 2 "
+				 "--samples 4 --out %s/np2 2>&1", ema_test_src(), ema_test_bin(), dir);
 		int st = ema_test_run(cmd, out, sizeof out);
 		ck_assert_msg(st == 0, "np %d: exit %d: %s", np, st, out);
 		snprintf(path, sizeof path, "%s/np%d/uq.json", dir, np);
@@ -823,8 +856,8 @@ START_TEST(messages_on_stderr)
 }
 END_TEST
 
-/* a killed study resumed: the journal cut to its first 20 points and a
- * torn line gives the same uq.json as the whole run (wall times aside) */
+/* a killed study resumed: the journal cut 100 points short (inside the
+ * Sobol design's growth) and a torn line gives the same uq.json as the whole run (wall times aside) */
 static json_t *strip_times(json_t *j)
 {
 	const char *drop[] = { "wall_time_s", "point_cost_s", "date", "machine", "command" };
@@ -836,15 +869,29 @@ static json_t *strip_times(json_t *j)
 START_TEST(resume_same)
 {
 	char *dir = ema_test_tmpdir(), cmd[8192], out[16384], a[4200], b[4200];
-	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local --out %s/a 2>&1 && "
-		 "mkdir -p %s/b && head -n 20 %s/a/uq.journal > %s/b/uq.journal && "
-		 "printf '{\"k\": \"00ab' >> %s/b/uq.journal && "
-		 "%s uq --quick --method local --out %s/b --resume 2>&1",
-		 ema_test_src(), ema_test_bin(), dir, dir, dir, dir, dir, ema_test_bin(), dir);
+	/* the journal cut 100 points before its end: inside the Sobol
+	 * design's last doubling (N 4 -> 8 -> 16), before identifiability */
+	snprintf(cmd, sizeof cmd, "cd %s && %s uq --quick --quiet --method local,morris,sobol "
+		 "--trajectories 2 --samples 4 --out %s/a 2>&1 && "
+		 "mkdir -p %s/b && head -n $(( $(wc -l < %s/a/uq.journal) - 100 )) %s/a/uq.journal "
+		 "> %s/b/uq.journal && printf '{\"k\": \"00ab' >> %s/b/uq.journal && "
+		 "%s uq --quick --method local,morris,sobol --trajectories 2 --samples 4 --out %s/b "
+		 "--resume 2>&1",
+		 ema_test_src(), ema_test_bin(), dir, dir, dir, dir, dir, dir, ema_test_bin(), dir);
 	int st = ema_test_run(cmd, out, sizeof out);
 	ck_assert_msg(st == 0, "uq --resume exit %d: %s", st, out);
-	/* the 20 whole lines are taken, the torn one is not */
-	ck_assert_msg(strstr(out, "resuming: 20 points"), "%s", out);
+	/* the whole lines are taken, the torn one is not */
+	size_t lines = 0;
+	snprintf(a, sizeof a, "%s/a/uq.journal", dir);
+	FILE *jf = fopen(a, "r");
+	ck_assert(jf != NULL);
+	for (int c; (c = fgetc(jf)) != EOF;)
+		lines += c == '\n';
+	fclose(jf);
+	ck_assert_uint_gt(lines, 200);
+	char want[64];
+	snprintf(want, sizeof want, "resuming: %zu points", lines - 100);
+	ck_assert_msg(strstr(out, want), "no '%s' in:\n%s", want, out);
 	snprintf(a, sizeof a, "%s/a/uq.json", dir);
 	snprintf(b, sizeof b, "%s/b/uq.json", dir);
 	json_error_t e;
@@ -876,7 +923,7 @@ Suite *make_suite(void)
 	tcase_add_test(ema_tcase(s, "peer_openturns", 0, 600), peer_openturns);
 	tcase_add_test(ema_tcase(s, "mpi_identical", 0, 300), mpi_identical);
 	tcase_add_test(ema_tcase(s, "messages_on_stderr", 0, 60), messages_on_stderr);
-	tcase_add_test(ema_tcase(s, "resume_same", 0, 120), resume_same);
+	tcase_add_test(ema_tcase(s, "resume_same", 0, 300), resume_same);
 	return s;
 }
 

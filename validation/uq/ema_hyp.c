@@ -248,7 +248,11 @@ int ema_uq_hypotheses(uq_study *s)
 		return rc;
 	h->done = 1;
 	s->nhyp = 1;
-	size_t nalt = s->nmc / 2 > 16 ? s->nmc / 2 : 16;
+	/* an alternative's propagation: half the primary's points, at most
+	 * --samples (the primary's may be the 2N Sobol rows), at least 16 */
+	size_t nalt = s->nmc / 2 < s->o->samples ? s->nmc / 2 : s->o->samples;
+	if (nalt < 16)
+		nalt = 16;
 	for (int i = 0; i < na && s->nhyp < UQ_HYP_MAX; i++) {
 		h = &s->hyp[s->nhyp];
 		memset(h, 0, sizeof *h);
