@@ -335,9 +335,10 @@ conformance: $(PROG)
 	EMAREF=$(abspath $(PROG)) $(PROG) conformance --suite reference/suite \
 		--candidate-cmd 'sh reference/suite/adapters/emaref-adapter.sh {case} {out}' \
 		--out reports/conformance --junit reports/conformance/junit.xml
-# make conformance-mutants: the mutation study (reference/suite/mutants.sh;
-# MUTANT_CASES=id,id,... a subset) into build/mutants/mutants.md
+# make conformance-mutants: the mutation study (reference/suite/mutants.sh)
+# over every case into build/mutants/, its result reference/suite/mutants.json
+# and the tables of reference/suite/README.md (MUTANT_CASES=id,...
+# MUTANT_NAMES=name,...: a subset, build/mutants/ only)
 .PHONY: conformance-mutants
 conformance-mutants: $(PROG)
-	sh reference/suite/mutants.sh $(abspath $(PROG)) $(CURDIR) $(abspath $(BUILD))/mutants \
-		$(MUTANT_CASES)
+	sh reference/suite/mutants.sh $(abspath $(PROG)) $(CURDIR) $(abspath $(BUILD))/mutants

@@ -28,10 +28,11 @@ json_t *ema_conf_json(const ema_conf_result *r)
 			const ema_conf_qres *x = &c->q[q];
 			if (!x->asked)
 				continue;
-			json_array_append_new(qs, json_pack("{s:s,s:s,s:o,s:o,s:s,s:o,s:s}",
+			json_array_append_new(qs, json_pack("{s:s,s:s,s:o,s:o,s:o,s:s,s:o,s:s}",
 				"name", ema_conf_q_name(q), "status", ema_conf_status_name(x->status),
 				"digits", ema_json_finite(x->digits), "max_abs",
-				ema_json_finite(x->max_abs), "where", x->where,
+				ema_json_finite(x->max_abs), "margin", ema_json_finite(x->margin),
+				"where", x->where,
 				"pass", x->status == EMA_CONF_PASS ? json_true()
 					: x->status == EMA_CONF_NOT_ATTEMPTED ? json_null() : json_false(),
 				"message", x->message));

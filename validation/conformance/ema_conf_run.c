@@ -213,6 +213,7 @@ static void score(const ema_conf_case *cc, const char *refpath, json_t *refdoc, 
 		qr->max_abs = fmax(qr->max_abs, it->abs_err);
 	}
 	qr->digits = fmin(r->min_digits, cap);
+	qr->margin = w ? w->margin : NAN;
 	qr->status = r->all_pass ? EMA_CONF_PASS : EMA_CONF_FAIL;
 	if (w && isfinite(w->t_worst))
 		snprintf(qr->where, sizeof qr->where, "%s at t = %.9g s", w->name, w->t_worst);
@@ -247,6 +248,7 @@ static void score_case(const ema_conf_case *cc, const char *refpath, json_t *ref
 		qr->asked = cc->asks[q];
 		qr->digits = NAN;
 		qr->max_abs = NAN;
+		qr->margin = NAN;
 		if (!qr->asked)
 			continue;
 		n_asked++;

@@ -146,6 +146,7 @@ typedef struct ema_conf_qres {
 	ema_conf_status status;
 	double digits;		/* fewest correct digits, capped by the reference's */
 	double max_abs;		/* max |d| */
+	double margin;		/* the worst item's |d| / its limit (> 1 fails) */
 	char where[96];		/* item and time or harmonic of the worst error */
 	char message[512];	/* why it failed or is unusable */
 } ema_conf_qres;
