@@ -9,7 +9,12 @@
  *   the adapter with y_n P2 of the faulty case 10 x its tolerance off:
  *     exit 1, that case failing in harmonics only;
  *   a candidate writing nothing: every case "not attempted", exit 1;
- *   the mutant t_f x 1.01 (dop853): the faulty case's samples fail;
+ *   the quick form of the mutation study (reference/suite/mutants.sh on
+ *     this suite, the mutants t_f x 1.01 and k_n x (1 + 1e-4)): t_f caught
+ *     by the faulty case's samples only, k_n by both, the unmutated passes;
+ *   a failing case's diagnosis names the ingredients of a fixture
+ *     mutants.json beside the suite, says so when there is none or it
+ *     lacks the case, and refuses a malformed one (exit 2);
  *   a malformed output: "error", exit 2.
  */
 #include "ema_test.h"
@@ -131,29 +136,121 @@ START_TEST(perturbed_harmonic_fails)
 	ck_assert_str_eq(qstatus(j, "f600", "fc_fft"), "pass");
 	json_decref(j);
 	ck_assert_ptr_nonnull(strstr(out, "worst y_n P2"));
+	ck_assert_ptr_nonnull(strstr(out, "f600 sensitive to: not known: this suite has no "
+				       "mutation study"));
 	txt = ema_test_slurp(tpath("r2/conformance.md"));
-	ck_assert_msg(txt && strstr(txt, "**f600** (spall, 600 rpm); a failure here points at: "
-				    "as its normal companion, and the spall force"), "md: %s", txt);
+	ck_assert_msg(txt && strstr(txt, "### f600 (fail)") &&
+		      strstr(txt, "| harmonics | fail | y_n P2 |") &&
+		      strstr(txt, "Sensitive to: not known: this suite has no mutation study"),
+		      "md: %s", txt);
 	free(txt);
 }
 END_TEST
 
-/* the quick form of the mutation study (reference/suite/mutants.sh): the
- * impact time t_f x 1.01, which moves the exact FC by about 1e-8, is
- * caught by the faulty case's samples; the normal case does not see it */
-START_TEST(mutant_caught_by_samples)
+/* the quick form of the mutation study (reference/suite/mutants.sh) on the
+ * two-case suite: the impact time t_f x 1.01, which moves the exact FC by
+ * about 1e-8, is caught by the faulty case's samples and not by the normal
+ * case; k_n x (1 + 1e-4) by both; the unmutated model passes both */
+START_TEST(mutants_quick)
 {
-	char a[8192];
-	json_t *j;
+	char cmd[16384];
+	json_t *j, *m, *u;
+	size_t i;
+	int seen = 0;
 
-	snprintf(a, sizeof a, "conformance --suite s --candidate-cmd \"ADAPTER_SOLVER=dop853 "
-		 "ADAPTER_SET='--set spall.impact_time=3.03e-05' " ADAPTER "\" --out r10",
-		 ema_test_src());
-	expect(a, 1, "f600 samples fail");
-	j = load("r10/conformance.json");
-	ck_assert_str_eq(qstatus(j, "n600", NULL), "pass");
-	ck_assert_str_eq(qstatus(j, "f600", "samples"), "fail");
+	snprintf(cmd, sizeof cmd, "cd '%s' && MUTANT_SUITE=\"$PWD/s\" MUTANT_NAMES=none,"
+		 "impact-time,k_n MUTANT_CHECK_SOLVER= sh '%s/reference/suite/mutants.sh' '%s' "
+		 "'%s' \"$PWD/mq\" 2>&1", tmp, ema_test_src(), ema_test_bin(), ema_test_src());
+	ck_assert_msg(ema_test_run(cmd, out, sizeof out) == 0, "mutants.sh: %s", out);
+	j = load("mq/mutants.json");
+	ck_assert_str_eq(json_string_value(json_object_get(j, "schema")), EMA_MUTANTS_SCHEMA);
+	ck_assert(json_is_true(json_object_get(j, "all_caught")));
+	ck_assert(json_is_true(json_object_get(j, "unmutated_passes")));
+	u = json_array_get(json_object_get(j, "unmutated"), 0);
+	ck_assert_int_eq(json_integer_value(json_object_get(u, "passed")), 2);
+	json_array_foreach(json_object_get(j, "mutants"), i, m) {
+		const char *name = json_string_value(json_object_get(m, "name"));
+		json_t *by = json_object_get(m, "caught_by"), *c0 = json_array_get(by, 0);
+		if (!strcmp(name, "impact-time")) {
+			ck_assert_int_eq(json_array_size(by), 1);
+			ck_assert_str_eq(json_string_value(json_object_get(c0, "case")), "f600");
+			ck_assert_str_eq(json_string_value(json_object_get(c0, "first")), "samples");
+			ck_assert(json_number_value(json_object_get(c0, "margin")) > 1);
+			seen++;
+		} else if (!strcmp(name, "k_n")) {
+			ck_assert_int_eq(json_array_size(by), 2);
+			seen++;
+		}
+	}
+	ck_assert_int_eq(seen, 2);
 	json_decref(j);
+}
+END_TEST
+
+/* A failing case's diagnosis from the suite's mutation study: a fixture
+ * mutants.json beside a copy of the suite; the faulty case given the normal
+ * case's samples fails, and its report names the two ingredients whose
+ * mutants it catches (not the one it does not); a study without the case,
+ * and a malformed one */
+START_TEST(sensitivity_from_study)
+{
+	static const char fixture[] =
+		"{\"schema\": \"emaref-mutants/1\", \"revision\": \"fixture\", \"cases\": "
+		"[\"n600\", \"f600\"], \"mutants\": ["
+		"{\"name\": \"impact-time\", \"ingredient\": \"impact time t_f x 1.01\", "
+		"\"caught_by\": [{\"case\": \"f600\", \"first\": \"samples\", \"margin\": 12.5}]},"
+		"{\"name\": \"gravity\", \"ingredient\": \"gravity dropped\", \"caught_by\": ["
+		"{\"case\": \"n600\", \"first\": \"harmonics\", \"margin\": 300},"
+		"{\"case\": \"f600\", \"first\": \"harmonics_fft\", \"margin\": 250}]},"
+		"{\"name\": \"depth-cap\", \"ingredient\": \"spall depth cap removed\", "
+		"\"caught_by\": []}]}\n";
+	char cmd[16384], *txt;
+	json_t *j, *c, *sens;
+	size_t i;
+	FILE *f;
+
+	snprintf(cmd, sizeof cmd, "cd '%s' && rm -rf sm cm && cp -r s sm && mkdir -p cm/n600 "
+		 "cm/f600 && cp s/refs/n600/samples.csv cm/n600/ && cp s/refs/n600/samples.csv "
+		 "cm/f600/", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	ck_assert_ptr_nonnull(f = fopen(tpath("sm/mutants.json"), "w"));
+	fputs(fixture, f);
+	fclose(f);
+	expect("conformance --suite sm --candidate-dir cm --out rs", 1,
+	       "f600 sensitive to: impact-time (samples), gravity (harmonics_fft)\n");
+	ck_assert_ptr_null(strstr(out, "depth-cap"));
+	j = load("rs/conformance.json");
+	json_array_foreach(json_object_get(j, "cases"), i, c) {
+		if (strcmp(json_string_value(json_object_get(c, "id")), "f600"))
+			continue;
+		sens = json_object_get(c, "sensitive_to");
+		ck_assert_int_eq(json_array_size(sens), 2);
+		ck_assert_str_eq(json_string_value(json_object_get(json_array_get(sens, 1),
+								   "quantity")), "harmonics_fft");
+		ck_assert_double_eq(json_number_value(json_object_get(json_array_get(sens, 0),
+								      "margin")), 12.5);
+	}
+	json_decref(j);
+	txt = ema_test_slurp(tpath("rs/conformance.md"));
+	ck_assert_msg(txt && strstr(txt, "| impact-time | impact time t_f x 1.01 | samples | 12.5 |")
+		      && strstr(txt, "| gravity | gravity dropped | harmonics_fft | 250 |") &&
+		      !strstr(txt, "depth-cap"), "md: %s", txt);
+	free(txt);
+	txt = ema_test_slurp(tpath("rs/conformance.html"));
+	ck_assert_msg(txt && strstr(txt, "<td>impact time t_f x 1.01</td>"), "html: %s", txt);
+	free(txt);
+	/* a study without the case: said, not guessed */
+	snprintf(cmd, sizeof cmd, "cd '%s' && sed -i 's/\\[\"n600\", \"f600\"\\]/[\"n600\"]/' "
+		 "sm/mutants.json", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	expect("conformance --suite sm --candidate-dir cm --out rs2", 1,
+	       "f600 sensitive to: not known: case f600 is not in the mutation study");
+	/* a malformed study: the file and the key named */
+	snprintf(cmd, sizeof cmd, "cd '%s' && sed -i 's/\"harmonics_fft\"/\"bogus\"/' "
+		 "sm/mutants.json", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	expect("conformance --suite sm --candidate-dir cm --out rs3", 2,
+	       "mutants.json: mutants[1].caught_by[1].first = \"bogus\"");
 }
 END_TEST
 
@@ -271,7 +368,8 @@ Suite *make_suite(void)
 	tcase_add_test(tc, adapter_passes);
 	tcase_add_test(tc, perturbed_harmonic_fails);
 	tcase_add_test(tc, nothing_written_not_attempted);
-	tcase_add_test(tc, mutant_caught_by_samples);
+	tcase_add_test(tc, mutants_quick);
+	tcase_add_test(tc, sensitivity_from_study);
 	tcase_add_test(tc, candidate_dir);
 	tcase_add_test(tc, simulate_case);
 	tcase_add_test(tc, committed_reference_reproduced);

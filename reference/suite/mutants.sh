@@ -52,6 +52,9 @@ if [ "${1:-}" = --job ]; then
 			include) | (cd "$b" && tar xf -)
 		(cd "$(dirname "$E")" && tar cf - common reference solvers validation libemaref.a) |
 			(cd "$b/build" && tar xf -)
+		# EMAREF's objects are of these sources (make builds it first): newer
+		# than any of them, so that only the edited ema_model.c is compiled
+		find "$b/build" -type f -exec touch {} +
 		sed -i "$arg" "$b/reference/ema_model.c"
 		if cmp -s "$SRC/reference/ema_model.c" "$b/reference/ema_model.c"; then
 			echo "mutants: $name: the edit changed nothing" > "$OUT/error-$name"

@@ -6,6 +6,7 @@
  * unusable candidate or input. */
 #include "cli.h"
 #include "ema_conformance.h"
+#include "ema_data.h"
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_results.h"
@@ -110,14 +111,24 @@ static void print_summary(const ema_conf_result *r, const char *out)
 			if (c->q[q].status == EMA_CONF_FAIL || c->q[q].status == EMA_CONF_ERROR)
 				printf("  %s %s %s: %s\n", c->id, ema_conf_q_name(q),
 				       ema_conf_status_name(c->q[q].status), c->q[q].message);
+		if (!c->sens_known) {
+			printf("  %s sensitive to: %s\n", c->id, c->sens_note);
+			continue;
+		}
+		printf("  %s sensitive to:%s", c->id, c->n_sens ? "" : " none of the study's mutants");
+		for (size_t k = 0; k < c->n_sens; k++)
+			printf("%s %s (%s)", k ? "," : "", c->sens[k].mutant,
+			       ema_conf_q_name(c->sens[k].q));
+		printf("\n");
 	}
 	printf("  outputs: %s/conformance.json, .md, .html\n", out);
 }
 
 int cli_conformance(int argc, char **argv)
 {
-	conf_args c = { .o = { .suite = "reference/suite", .timeout_s = 600 } };
+	conf_args c = { .o = { .timeout_s = 600 } };
 	cli_args a;
+	char suite[4200];
 	ema_conf_result *r = NULL;
 	char work[4200];
 	const char *out;
@@ -132,6 +143,10 @@ int cli_conformance(int argc, char **argv)
 		return make_case(&c, &a);
 	if ((a.cfg.nsets || a.cfg.config))
 		return cli_usage_error("conformance", "--config and --set only with --make-case");
+	if (!c.o.suite && (c.make_reference || c.manifest))
+		c.o.suite = "reference/suite";	/* written: where the user stands */
+	else if (!c.o.suite)	/* read: the repository's suite, or the installed one */
+		c.o.suite = ema_data_path("reference/suite", suite, sizeof suite);
 	if (c.make_reference || c.manifest) {
 		if (c.make_reference &&
 		    (rc = ema_conf_make_references(c.o.suite, c.o.only, NULL, c.relax, &made)))

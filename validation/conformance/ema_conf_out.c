@@ -1,11 +1,14 @@
 /* ema_conf_out.c - the outputs of a conformance run (ema_conformance.h):
- * conformance.json (schema emaref-conformance/1), conformance.md and
- * conformance.html with the verdict first ("conforms on N of M cases, at
+ * conformance.json (schema emaref-conformance/1); conformance.md and
+ * conformance.html through ema_doc (validation/output/, whose tables refuse
+ * a misshapen row) with the verdict first ("conforms on N of M cases, at
  * least d digits"), then the case x quantity table and, per failing case,
- * where its worst error is; JUnit XML (one testcase per case and
- * quantity) for a candidate's own CI. */
+ * the place of each failing quantity's worst error and the ingredients the
+ * case is sensitive to (the suite's mutation study); JUnit XML (one
+ * testcase per case and quantity) for a candidate's own CI. */
 #include "ema_conformance.h"
 
+#include "ema_doc.h"
 #include "ema_error.h"
 #include "ema_io.h"
 #include "ema_json.h"
@@ -37,11 +40,17 @@ json_t *ema_conf_json(const ema_conf_result *r)
 					: x->status == EMA_CONF_NOT_ATTEMPTED ? json_null() : json_false(),
 				"message", x->message));
 		}
-		json_array_append_new(cases, json_pack("{s:s,s:s,s:s,s:o,s:f,s:i,s:s,s:s}", "id",
-			c->id, "description", c->description, "status",
+		json_t *sens = c->sens_known ? json_array() : json_null();
+		for (size_t k = 0; c->sens_known && k < c->n_sens; k++)
+			json_array_append_new(sens, json_pack("{s:s,s:s,s:s,s:o}", "mutant",
+				c->sens[k].mutant, "ingredient", c->sens[k].ingredient, "quantity",
+				ema_conf_q_name(c->sens[k].q), "margin",
+				ema_json_finite(c->sens[k].margin)));
+		json_array_append_new(cases, json_pack("{s:s,s:s,s:s,s:o,s:f,s:i,s:s,s:o,s:s}",
+			"id", c->id, "description", c->description, "status",
 			ema_conf_status_name(c->status), "quantities", qs, "wall_time_s", c->wall_s,
 			"candidate_exit", c->exit_code, "candidate_log", c->stderr_file,
-			"sensitive_to", c->sensitive));
+			"sensitive_to", sens, "sensitivity_note", c->sens_note));
 	}
 	json_object_set_new(j, "cases", cases);
 	json_object_set_new(j, "summary", json_pack("{s:I,s:I,s:I,s:I,s:I,s:o,s:b,s:i}",
@@ -65,19 +74,130 @@ static void verdict(const ema_conf_result *r, char *buf, size_t n)
 			 r->not_attempted, r->errors);
 }
 
-static void cell(FILE *f, const ema_conf_qres *x, int html)
+/* one cell of the case x quantity table */
+static void cell(ema_table *t, const ema_conf_qres *x)
 {
 	if (!x->asked)
-		fputs(html ? "<td></td>" : " |", f);
+		ema_table_cell(t, "-");
 	else if (x->status == EMA_CONF_PASS && !isfinite(x->digits))	/* the outcome */
-		fputs(html ? "<td class=\"pass\">pass</td>" : " pass |", f);
-	else if ((x->status == EMA_CONF_PASS || x->status == EMA_CONF_FAIL) && html)
-		fprintf(f, "<td class=\"%s\">%s %.1f</td>", ema_conf_status_name(x->status),
-			x->status == EMA_CONF_PASS ? "pass" : "FAIL", x->digits);
-	else if (x->status == EMA_CONF_PASS || x->status == EMA_CONF_FAIL)
-		fprintf(f, " %s %.1f |", x->status == EMA_CONF_PASS ? "pass" : "FAIL", x->digits);
+		ema_table_cell(t, "pass");
+	else if (x->status == EMA_CONF_PASS)
+		ema_table_cell(t, "pass %.1f", x->digits);
+	else if (x->status == EMA_CONF_FAIL && isfinite(x->digits))
+		ema_table_cell(t, "**FAIL** %.1f", x->digits);
+	else if (x->status == EMA_CONF_FAIL)
+		ema_table_cell(t, "**FAIL**");
 	else
-		fprintf(f, html ? "<td class=\"na\">%s</td>" : " %s |", ema_conf_status_name(x->status));
+		ema_table_cell(t, "%s", ema_conf_status_name(x->status));
+}
+
+static int failing(ema_conf_status s)
+{
+	return s == EMA_CONF_FAIL || s == EMA_CONF_ERROR;
+}
+
+/* A failing case: where each failing quantity's worst error is, and what
+ * the case is sensitive to. */
+static void doc_failing_case(ema_doc *d, const ema_conf_case_res *c)
+{
+	ema_table *t;
+	char cap[160];
+
+	ema_doc_h3(d, "%s (%s)", c->id, ema_conf_status_name(c->status));
+	ema_doc_p(d, "%s.", c->description);
+	snprintf(cap, sizeof cap, "%s: the worst error of each failing quantity", c->id);
+	t = ema_doc_table(d, 5, cap);
+	ema_table_cell(t, "quantity");
+	ema_table_cell(t, "status");
+	ema_table_cell(t, "worst error at");
+	ema_table_cell(t, "max |d|");
+	ema_table_cell(t, "times its limit");
+	ema_table_end_row(t);
+	for (int q = 0; q < EMA_CONF_NQ; q++) {
+		const ema_conf_qres *x = &c->q[q];
+		if (!failing(x->status))
+			continue;
+		ema_table_cell(t, "%s", ema_conf_q_name(q));
+		ema_table_cell(t, "%s", ema_conf_status_name(x->status));
+		ema_table_cell(t, "%s", x->where[0] ? x->where : "-");
+		if (isfinite(x->max_abs))
+			ema_table_cell(t, "%.3g", x->max_abs);
+		else
+			ema_table_cell(t, "-");
+		if (isfinite(x->margin))
+			ema_table_cell(t, "%.3g", x->margin);
+		else
+			ema_table_cell(t, "-");
+		ema_table_end_row(t);
+	}
+	for (int q = 0; q < EMA_CONF_NQ; q++)
+		if (failing(c->q[q].status) && c->q[q].message[0])
+			ema_doc_li(d, "%s: %s", ema_conf_q_name(q), c->q[q].message);
+	if (!c->sens_known) {
+		ema_doc_p(d, "Sensitive to: %s.", c->sens_note);
+		return;
+	}
+	if (c->n_sens == 0) {
+		ema_doc_p(d, "Sensitive to: none of the mutation study's ingredients (%s).",
+			  c->sens_note);
+		return;
+	}
+	snprintf(cap, sizeof cap, "%s is sensitive to (the mutants it catches)", c->id);
+	t = ema_doc_table(d, 4, cap);
+	ema_table_cell(t, "mutant");
+	ema_table_cell(t, "ingredient");
+	ema_table_cell(t, "caught first by");
+	ema_table_cell(t, "times its limit");
+	ema_table_end_row(t);
+	for (size_t k = 0; k < c->n_sens; k++) {
+		ema_table_cell(t, "%s", c->sens[k].mutant);
+		ema_table_cell(t, "%s", c->sens[k].ingredient);
+		ema_table_cell(t, "%s", ema_conf_q_name(c->sens[k].q));
+		if (isfinite(c->sens[k].margin))
+			ema_table_cell(t, "%.3g", c->sens[k].margin);
+		else
+			ema_table_cell(t, "-");
+		ema_table_end_row(t);
+	}
+	ema_table_note(t, "Sensitivity %s.", c->sens_note);
+}
+
+/* The report's document: the verdict first, the case x quantity table,
+ * then each failing or unusable case. */
+static ema_doc *doc_build(const ema_conf_result *r)
+{
+	ema_doc *d = ema_doc_new("emaref conformance");
+	ema_table *t;
+	char v[512];
+
+	if (!d)
+		return NULL;
+	verdict(r, v, sizeof v);
+	ema_doc_p(d, "**Verdict: %s.**", v);
+	ema_doc_p(d, "Per case and quantity: pass or FAIL and the significant correct digits "
+		  "(emaref compare's, capped by the reference's own agreeing digits); - not asked "
+		  "by the case.");
+	t = ema_doc_table(d, 2 + EMA_CONF_NQ, "Cases and quantities");
+	ema_table_cell(t, "case");
+	ema_table_cell(t, "status");
+	for (int q = 0; q < EMA_CONF_NQ; q++)
+		ema_table_cell(t, "%s", ema_conf_q_name(q));
+	ema_table_end_row(t);
+	for (size_t i = 0; i < r->n; i++) {
+		const ema_conf_case_res *c = &r->cases[i];
+		ema_table_cell(t, "%s", c->id);
+		ema_table_cell(t, "%s", ema_conf_status_name(c->status));
+		for (int q = 0; q < EMA_CONF_NQ; q++)
+			cell(t, &c->q[q]);
+		ema_table_end_row(t);
+	}
+	ema_doc_h2(d, "Failing and unusable cases");
+	if (!r->failed && !r->errors)
+		ema_doc_p(d, "None.");
+	for (size_t i = 0; i < r->n; i++)
+		if (failing(r->cases[i].status))
+			doc_failing_case(d, &r->cases[i]);
+	return d;
 }
 
 /* text for HTML and XML */
@@ -101,98 +221,6 @@ static int finish(ema_out *o, const char *path)
 		return EMA_ERROR(EMA_EIO, "%s: write failed", path);
 	}
 	return ema_out_commit(o);
-}
-
-static int write_md(const ema_conf_result *r, const char *path)
-{
-	ema_out o;
-	char v[512];
-	int rc;
-
-	if ((rc = ema_out_open(&o, path)))
-		return rc;
-	verdict(r, v, sizeof v);
-	fprintf(o.f, "# emaref conformance\n\n**Verdict: %s.**\n\n", v);
-	fprintf(o.f, "Per case and quantity: pass or FAIL and the significant correct digits "
-		"(emaref compare's, capped by the reference's own agreeing digits).\n\n");
-	fprintf(o.f, "| case | status |");
-	for (int q = 0; q < EMA_CONF_NQ; q++)
-		fprintf(o.f, " %s |", ema_conf_q_name(q));
-	fprintf(o.f, "\n|---|---|");
-	for (int q = 0; q < EMA_CONF_NQ; q++)
-		fprintf(o.f, "---|");
-	fputc('\n', o.f);
-	for (size_t i = 0; i < r->n; i++) {
-		const ema_conf_case_res *c = &r->cases[i];
-		fprintf(o.f, "| %s | %s |", c->id, ema_conf_status_name(c->status));
-		for (int q = 0; q < EMA_CONF_NQ; q++)
-			cell(o.f, &c->q[q], 0);
-		fputc('\n', o.f);
-	}
-	fprintf(o.f, "\n## Failing and unusable cases\n\n");
-	for (size_t i = 0; i < r->n; i++) {
-		const ema_conf_case_res *c = &r->cases[i];
-		if (c->status != EMA_CONF_FAIL && c->status != EMA_CONF_ERROR)
-			continue;
-		fprintf(o.f, "- **%s** (%s); a failure here points at: %s\n", c->id, c->description,
-			c->sensitive);
-		for (int q = 0; q < EMA_CONF_NQ; q++)
-			if (c->q[q].status == EMA_CONF_FAIL || c->q[q].status == EMA_CONF_ERROR)
-				fprintf(o.f, "  - %s: %s\n", ema_conf_q_name(q), c->q[q].message);
-	}
-	if (!r->failed && !r->errors)
-		fprintf(o.f, "None.\n");
-	return finish(&o, path);
-}
-
-static int write_html(const ema_conf_result *r, const char *path)
-{
-	ema_out o;
-	char v[512];
-	int rc;
-
-	if ((rc = ema_out_open(&o, path)))
-		return rc;
-	verdict(r, v, sizeof v);
-	fprintf(o.f, "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-		"<title>emaref conformance</title><style>body{font-family:sans-serif;margin:2em}"
-		"table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}"
-		".pass{background:#cfc}.fail{background:#fcc}.na{color:#777}"
-		".verdict{font-size:1.3em;font-weight:bold}.table-wrap{overflow-x:auto;max-width:100%%}"
-		"@media print{body{margin:0;font-size:10pt}.table-wrap{overflow:visible}"
-		"table{font-size:6.5pt;width:100%%}}</style></head><body>\n"
-		"<h1>emaref conformance</h1>\n<p class=\"verdict\" id=\"verdict\">");
-	esc(o.f, v);
-	fprintf(o.f, "</p>\n<div class=\"table-wrap\"><table id=\"cases\"><tr><th>case</th>"
-		"<th>status</th>");
-	for (int q = 0; q < EMA_CONF_NQ; q++)
-		fprintf(o.f, "<th>%s</th>", ema_conf_q_name(q));
-	fprintf(o.f, "</tr>\n");
-	for (size_t i = 0; i < r->n; i++) {
-		const ema_conf_case_res *c = &r->cases[i];
-		fprintf(o.f, "<tr><td title=\"");
-		esc(o.f, c->description);
-		fprintf(o.f, "\">%s</td><td>%s</td>", c->id, ema_conf_status_name(c->status));
-		for (int q = 0; q < EMA_CONF_NQ; q++)
-			cell(o.f, &c->q[q], 1);
-		fprintf(o.f, "</tr>\n");
-	}
-	fprintf(o.f, "</table></div>\n<h2>Failing and unusable cases</h2>\n<ul>\n");
-	for (size_t i = 0; i < r->n; i++) {
-		const ema_conf_case_res *c = &r->cases[i];
-		for (int q = 0; q < EMA_CONF_NQ; q++)
-			if (c->q[q].status == EMA_CONF_FAIL || c->q[q].status == EMA_CONF_ERROR) {
-				fprintf(o.f, "<li><b>%s</b> %s: ", c->id, ema_conf_q_name(q));
-				esc(o.f, c->q[q].message);
-				fprintf(o.f, " <i>(points at: ");
-				esc(o.f, c->sensitive);
-				fprintf(o.f, ")</i></li>\n");
-			}
-	}
-	if (!r->failed && !r->errors)
-		fprintf(o.f, "<li>None.</li>\n");
-	fprintf(o.f, "</ul>\n</body></html>\n");
-	return finish(&o, path);
 }
 
 static int write_junit(const ema_conf_result *r, const char *path)
@@ -244,6 +272,7 @@ static int write_junit(const ema_conf_result *r, const char *path)
 int ema_conf_write(const ema_conf_result *r, const char *dir, const char *junit)
 {
 	char p[4200];
+	ema_doc *d;
 	json_t *j;
 	int rc;
 
@@ -255,11 +284,17 @@ int ema_conf_write(const ema_conf_result *r, const char *dir, const char *junit)
 	json_decref(j);
 	if (rc)
 		return rc;
+	if (!(d = doc_build(r)) || ema_doc_failed(d)) {
+		ema_doc_free(d);
+		return EMA_ERROR(EMA_ENOMEM, "out of memory while building the conformance report");
+	}
 	snprintf(p, sizeof p, "%s/conformance.md", dir);
-	if ((rc = write_md(r, p)))
-		return rc;
-	snprintf(p, sizeof p, "%s/conformance.html", dir);
-	if ((rc = write_html(r, p)))
+	if (!(rc = ema_doc_write_md(d, p))) {
+		snprintf(p, sizeof p, "%s/conformance.html", dir);
+		rc = ema_doc_write_html(d, p);
+	}
+	ema_doc_free(d);
+	if (rc)
 		return rc;
 	return junit ? write_junit(r, junit) : 0;
 }

@@ -302,23 +302,140 @@ static void clear_outputs(const char *out)
 	}
 }
 
-/* The ingredients a failure of case c points at, from the mutation study
- * (reference/suite/README.md): every case sees the screw, nut, contact and
- * inertia parameters and the equations of motion; a faulty one also the
- * spall force, its direction and timing (the timing only in the samples
- * and the FFT-peak harmonics); a finite depth below delta_p the depth cap. */
-static void sensitivity(const ema_conf_case *c, char *buf, size_t n)
+/* The enum ema_conf_q of a quantity's name, or -1. */
+static int q_of(const char *name)
 {
-	if (c->diverges)
-		snprintf(buf, n, "the errata of the profile (MODEL_SPEC §12): a run that does not "
-			 "diverge here solves another model");
-	else if (!c->faulty)
-		snprintf(buf, n, "geometry, contact stiffness k_n, damping, masses, gravity and the "
-			 "preload deflection of the equations of motion");
-	else
-		snprintf(buf, n, "as its normal companion, and the spall force (its axial part, the "
-			 "direction phi_f, the impact time t_f: samples and FFT harmonics)%s",
-			 isfinite(c->p.h_f) ? ", and the depth cap of a finite spall depth" : "");
+	for (int q = 0; name && q < EMA_CONF_NQ; q++)
+		if (!strcmp(ema_conf_q_name(q), name))
+			return q;
+	return -1;
+}
+
+/* The mutation study of the suite, SUITE/mutants.json (schema
+ * emaref-mutants/1, written by reference/suite/mutants.py) into *doc: NULL
+ * and 0 when the file is absent; EMA_EIO or EMA_EINPUT (the file and key
+ * named) when it cannot be read or is not the study. */
+static int mutants_load(const char *suite, char *path, size_t n, json_t **doc)
+{
+	json_t *j, *m, *e, *c, *ids;
+	const char *s;
+	size_t i, k;
+
+	*doc = NULL;
+	snprintf(path, n, "%s/mutants.json", suite);
+	if (!exists(path))
+		return 0;
+	if (!(j = ema_json_load(path, JSON_REJECT_DUPLICATES, 0)))
+		return ema_error_status();
+	s = json_string_value(json_object_get(j, "schema"));
+	if (!s || strcmp(s, EMA_MUTANTS_SCHEMA)) {
+		json_decref(j);
+		return EMA_ERROR(EMA_EINPUT, "%s: schema: expected \"%s\"", path, EMA_MUTANTS_SCHEMA);
+	}
+	ids = json_object_get(j, "cases");
+	m = json_object_get(j, "mutants");
+	if (!json_is_array(ids) || !json_is_array(m)) {
+		json_decref(j);
+		return EMA_ERROR(EMA_EINPUT, "%s: %s: expected an array", path,
+				 json_is_array(ids) ? "mutants" : "cases");
+	}
+	json_array_foreach(ids, i, c)
+		if (!json_is_string(c)) {
+			json_decref(j);
+			return EMA_ERROR(EMA_EINPUT, "%s: cases[%zu]: expected a case id", path, i);
+		}
+	json_array_foreach(m, i, e) {
+		json_t *by = json_object_get(e, "caught_by");
+		if (!json_is_string(json_object_get(e, "name")) ||
+		    !json_is_string(json_object_get(e, "ingredient")) || !json_is_array(by)) {
+			json_decref(j);
+			return EMA_ERROR(EMA_EINPUT, "%s: mutants[%zu]: needs name and ingredient "
+					 "(strings) and caught_by (an array)", path, i);
+		}
+		json_array_foreach(by, k, c) {
+			json_t *mg = json_object_get(c, "margin");
+			const char *f = json_string_value(json_object_get(c, "first"));
+			if (!json_is_string(json_object_get(c, "case"))) {
+				json_decref(j);
+				return EMA_ERROR(EMA_EINPUT, "%s: mutants[%zu].caught_by[%zu].case: "
+						 "expected a case id", path, i, k);
+			}
+			if (q_of(f) < 0) {	/* f is j's: the message first */
+				int rc = EMA_ERROR(EMA_EINPUT, "%s: mutants[%zu].caught_by[%zu].first "
+						   "= \"%s\": expected a quantity (samples, harmonics, "
+						   "harmonics_fft, fc, fc_fft, outcome)", path, i, k,
+						   f ? f : "(not a string)");
+				json_decref(j);
+				return rc;
+			}
+			if (mg && !json_is_null(mg) && !json_is_number(mg)) {
+				json_decref(j);
+				return EMA_ERROR(EMA_EINPUT, "%s: mutants[%zu].caught_by[%zu].margin: "
+						 "expected a number or null", path, i, k);
+			}
+		}
+	}
+	*doc = j;
+	return 0;
+}
+
+/* What case id is sensitive to, from the mutation study doc read from path
+ * (NULL: there is none): the ingredients whose mutants it catches, each
+ * with the quantity that catches it first.  case_sha: the case file's
+ * SHA-256 in the manifest (NULL unknown), compared with the study's. */
+static void sensitivity(json_t *doc, const char *path, const char *id, const char *case_sha,
+			ema_conf_case_res *cr)
+{
+	json_t *e, *c, *sha;
+	const char *rev, *ssha;
+	size_t i, k, more = 0;
+	int in = 0;
+	int w;
+
+	if (!doc) {
+		snprintf(cr->sens_note, sizeof cr->sens_note, "not known: this suite has no "
+			 "mutation study (%s absent; reference/suite/mutants.sh makes it)", path);
+		return;
+	}
+	json_array_foreach(json_object_get(doc, "cases"), i, c)
+		in |= !strcmp(json_string_value(c), id);
+	if (!in) {
+		snprintf(cr->sens_note, sizeof cr->sens_note, "not known: case %s is not in the "
+			 "mutation study %s", id, path);
+		return;
+	}
+	cr->sens_known = 1;
+	json_array_foreach(json_object_get(doc, "mutants"), i, e)
+		json_array_foreach(json_object_get(e, "caught_by"), k, c) {
+			ema_conf_sens *x;
+			json_t *mg = json_object_get(c, "margin");
+			if (strcmp(json_string_value(json_object_get(c, "case")), id))
+				continue;
+			if (cr->n_sens == EMA_CONF_NSENS) {
+				more++;
+				continue;
+			}
+			x = &cr->sens[cr->n_sens++];
+			snprintf(x->mutant, sizeof x->mutant, "%s",
+				 json_string_value(json_object_get(e, "name")));
+			snprintf(x->ingredient, sizeof x->ingredient, "%s",
+				 json_string_value(json_object_get(e, "ingredient")));
+			x->q = q_of(json_string_value(json_object_get(c, "first")));
+			x->margin = json_is_number(mg) ? json_number_value(mg) : NAN;
+		}
+	rev = json_string_value(json_object_get(doc, "revision"));
+	w = snprintf(cr->sens_note, sizeof cr->sens_note, "from the mutation study %s (revision "
+		     "%s): %zu of its %zu mutants caught by this case", path, rev ? rev : "unknown",
+		     cr->n_sens + more, json_array_size(json_object_get(doc, "mutants")));
+	if (more && w > 0 && (size_t)w < sizeof cr->sens_note)
+		w += snprintf(cr->sens_note + w, sizeof cr->sens_note - (size_t)w, ", %zu not "
+			      "listed", more);
+	sha = json_object_get(json_object_get(doc, "case_sha256"), id);
+	ssha = json_string_value(sha);
+	if (case_sha && ssha && strcmp(case_sha, ssha) && w > 0 &&
+	    (size_t)w < sizeof cr->sens_note)
+		snprintf(cr->sens_note + w, sizeof cr->sens_note - (size_t)w, "; the study was made "
+			 "on another version of this case (its SHA-256 differs from the manifest's)");
 }
 
 /* 1 when id is one of the comma-separated ids of list */
@@ -346,8 +463,8 @@ static int join(char *buf, size_t n, const char *dir, const char *rel)
 int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res)
 {
 	char mpath[PATHN + 32], cpath[PATHN], rpath[PATHN], out[PATHN], cmd[16384];
-	char log[PATHN + 32];
-	json_t *man, *cases;
+	char log[PATHN + 32], mutpath[PATHN + 32];
+	json_t *man, *cases, *mut;
 	ema_conf_result *r;
 	size_t i;
 	int rc = 0;
@@ -365,10 +482,15 @@ int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res)
 		json_decref(man);
 		return EMA_ERROR(EMA_EINPUT, "%s: cases: expected a non-empty array", mpath);
 	}
+	if ((rc = mutants_load(o->suite, mutpath, sizeof mutpath, &mut))) {
+		json_decref(man);
+		return rc;
+	}
 	if (!(r = calloc(1, sizeof *r)) ||
 	    !(r->cases = calloc(json_array_size(cases), sizeof *r->cases))) {
 		free(r);
 		json_decref(man);
+		json_decref(mut);
 		return EMA_ERROR(EMA_ENOMEM, "out of memory");
 	}
 	r->require = o->require;
@@ -408,7 +530,8 @@ int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res)
 		snprintf(cr->id, sizeof cr->id, "%s", cc.id);
 		snprintf(cr->description, sizeof cr->description, "%s", cc.description);
 		cr->exit_code = -1;
-		sensitivity(&cc, cr->sensitive, sizeof cr->sensitive);
+		sensitivity(mut, mutpath, cc.id,
+			    json_string_value(json_object_get(e, "case_sha256")), cr);
 		t0 = now_s();
 		if (o->cmd) {
 			/* the one place the candidate's output folder is taken:
@@ -437,6 +560,7 @@ next_err:
 			break;
 	}
 	json_decref(man);
+	json_decref(mut);
 	if (!rc && r->n == 0)
 		rc = EMA_ERROR(EMA_ECONFIG, "--only %s: no case of that id in %s", o->only ? o->only : "",
 			       mpath);

@@ -151,15 +151,31 @@ typedef struct ema_conf_qres {
 	char message[512];	/* why it failed or is unusable */
 } ema_conf_qres;
 
+/* One ingredient a case is sensitive to: a mutant of the mutation study
+ * (SUITE/mutants.json, reference/suite/mutants.sh) that the case catches. */
+#define EMA_CONF_NSENS 32
+#define EMA_MUTANTS_SCHEMA "emaref-mutants/1"
+typedef struct ema_conf_sens {
+	char mutant[32];	/* the mutant's name ("k_n") */
+	char ingredient[160];	/* what it changes */
+	int q;			/* the quantity that catches it first (the
+				   largest margin), an enum ema_conf_q */
+	double margin;		/* that quantity's worst |d| / limit (NaN unknown) */
+} ema_conf_sens;
+
 typedef struct ema_conf_case_res {
 	char id[64];
 	char description[256];
 	ema_conf_status status;
 	ema_conf_qres q[EMA_CONF_NQ];
 	double wall_s;
-	/* what the case is sensitive to (the mutation study, README): the
-	 * model's ingredients a failure of it points at */
-	char sensitive[256];
+	/* what the case is sensitive to: the ingredients whose mutants it
+	 * catches in the mutation study (SUITE/mutants.json); sens_known 0
+	 * when the study is absent or lacks the case (sens_note says which) */
+	int sens_known;
+	size_t n_sens;
+	ema_conf_sens sens[EMA_CONF_NSENS];
+	char sens_note[4096 + 640];	/* the study's file, or why it is not known */
 	int exit_code;		/* the candidate command's (-1: none run) */
 	char stderr_file[4200];	/* its stderr kept ("" none) */
 } ema_conf_case_res;
@@ -184,8 +200,11 @@ typedef struct ema_conf_opts {
 } ema_conf_opts;
 
 /* Score a candidate on every case of o->suite (its manifest.json lists
- * them).  0 (see res), or an error that makes the candidate or the suite
- * unusable (EMA_ECONFIG, EMA_EINPUT, EMA_EIO). */
+ * them).  Each case's sensitivity is read from o->suite/mutants.json (the
+ * mutation study of that suite; absent: said in sens_note, not guessed; a
+ * malformed one is EMA_EINPUT naming the file and key).  0 (see res), or
+ * an error that makes the candidate or the suite unusable (EMA_ECONFIG,
+ * EMA_EINPUT, EMA_EIO). */
 int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res);
 void ema_conf_result_free(ema_conf_result *r);
 /* Exit code of a result: 0 all attempted pass and one was attempted; 1 a
