@@ -99,6 +99,7 @@ export E SRC OUT MUTANT_CASES MUTANT_SUITE MUTANT_SOLVER MUTANT_RTOL MUTANT_CHEC
 rm -rf "$OUT"
 mkdir -p "$OUT"
 start=$(date +%s)
+cut -d' ' -f1 /proc/loadavg > "$OUT/load-start" 2>/dev/null || :
 k_n=$("$E" params | awk '$1 == "stiffness.hertz" { print $2 }')
 k_mut=$(awk -v k="$k_n" 'BEGIN { printf "%.17g", k * (1 + 1e-4) }')
 # name | kind | ingredient | --set overrides or sed expression

@@ -73,7 +73,20 @@ fb = json.load(open(sys.argv[1]))["records"]["input"]["f_b_hz"]
 if not abs(fb - 107.64) <= 1.0:
     sys.exit("installcheck: f_b = %.17g Hz, not within 1 Hz of 107.64 Hz" % fb)
 PY
-	jobs="report, verify, uq and spectrum ran from $stage/run; "
+	# conformance on the installed suite (no --suite), its diagnosis from
+	# the installed mutation study: the normal case's samples as a faulty
+	# candidate fail, and the failing case is named with its ingredients
+	share="$prefix/share/emaref/reference/suite"
+	mkdir -p cf/faulty-paper
+	cp "$share/refs/normal-paper/samples.csv" cf/faulty-paper/
+	rc=0
+	"$emaref" conformance --candidate-dir cf --only faulty-paper --out c > conformance.log \
+		2>&1 || rc=$?
+	[ $rc = 1 ] || { tail -5 conformance.log >&2
+		fail "conformance on the installed suite: exit $rc, want 1"; }
+	grep -q "faulty-paper sensitive to: [a-z]" conformance.log ||
+		fail "the installed suite's mutation study was not read: $(grep sensitive conformance.log)"
+	jobs="report, verify, uq, spectrum and conformance ran from $stage/run; "
 else
 	jobs="(INSTALLCHECK_JOBS=no: the jobs were not run) "
 fi

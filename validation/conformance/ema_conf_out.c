@@ -109,9 +109,9 @@ static void doc_failing_case(ema_doc *d, const ema_conf_case_res *c)
 	t = ema_doc_table(d, 5, cap);
 	ema_table_cell(t, "quantity");
 	ema_table_cell(t, "status");
-	ema_table_cell(t, "worst error at");
-	ema_table_cell(t, "max |d|");
-	ema_table_cell(t, "times its limit");
+	ema_table_cell(t, "worst item (largest |d| / limit), where");
+	ema_table_cell(t, "its |d| / limit");
+	ema_table_cell(t, "max |d| of any item");
 	ema_table_end_row(t);
 	for (int q = 0; q < EMA_CONF_NQ; q++) {
 		const ema_conf_qres *x = &c->q[q];
@@ -120,12 +120,12 @@ static void doc_failing_case(ema_doc *d, const ema_conf_case_res *c)
 		ema_table_cell(t, "%s", ema_conf_q_name(q));
 		ema_table_cell(t, "%s", ema_conf_status_name(x->status));
 		ema_table_cell(t, "%s", x->where[0] ? x->where : "-");
-		if (isfinite(x->max_abs))
-			ema_table_cell(t, "%.3g", x->max_abs);
-		else
-			ema_table_cell(t, "-");
 		if (isfinite(x->margin))
 			ema_table_cell(t, "%.3g", x->margin);
+		else
+			ema_table_cell(t, "-");
+		if (isfinite(x->max_abs))
+			ema_table_cell(t, "%.3g", x->max_abs);
 		else
 			ema_table_cell(t, "-");
 		ema_table_end_row(t);
