@@ -156,8 +156,13 @@ def readme(path_json, path_md):
     P.append("The unmutated model: %s." % unm)
     L.extend(textwrap.wrap(" ".join(P), 96))
     L.append("")
-    L.append("| # | mutant | kind | ingredient | caught by | first (cases) | failing (cases) |")
-    L.append("|---|---|---|---|---|---|---|")
+    L.append("| # | mutant | kind | ingredient |")
+    L.append("|---|---|---|---|")
+    for i, m in enumerate(muts, 1):
+        L.append("| %d | %s | %s | %s |" % (i, m["name"], m["kind"], m["ingredient"]))
+    L.append("")
+    L.append("| # | mutant | caught by | first (cases) | failing (cases) |")
+    L.append("|---|---|---|---|---|")
     for i, m in enumerate(muts, 1):
         firsts, fails = {}, {}
         for b in m["caught_by"]:
@@ -167,8 +172,8 @@ def readme(path_json, path_md):
         fq = ", ".join("%s %d" % (SHORT[q], k) for q, k in
                        sorted(firsts.items(), key=lambda x: -x[1])) or "-"
         fl = ", ".join("%s %d" % (SHORT[q], fails[q]) for q in SHORT if q in fails) or "-"
-        L.append("| %d | %s | %s | %s | %d of %d | %s | %s |"
-                 % (i, m["name"], m["kind"], m["ingredient"], len(m["caught_by"]), n, fq, fl))
+        L.append("| %d | %s | %d of %d | %s | %s |"
+                 % (i, m["name"], len(m["caught_by"]), n, fq, fl))
     L.append("")
     L.extend(textwrap.wrap(
         "First: the failing quantity of the largest margin |d| / limit in that case (the one "
