@@ -190,13 +190,13 @@ END_TEST
 /* A failing case's diagnosis from the suite's mutation study: a fixture
  * mutants.json beside a copy of the suite; the faulty case given the normal
  * case's samples fails, and its report names the two ingredients whose
- * mutants it catches (not the one it does not); a study without the case,
- * and a malformed one */
+ * mutants it catches (not the one it does not) and that the study was made
+ * on another reference; a study without the case, and a malformed one */
 START_TEST(sensitivity_from_study)
 {
 	static const char fixture[] =
 		"{\"schema\": \"emaref-mutants/1\", \"revision\": \"fixture\", \"cases\": "
-		"[\"n600\", \"f600\"], \"mutants\": ["
+		"[\"n600\", \"f600\"], \"reference_sha256\": {\"f600\": \"00\"}, \"mutants\": ["
 		"{\"name\": \"impact-time\", \"ingredient\": \"impact time t_f x 1.01\", "
 		"\"caught_by\": [{\"case\": \"f600\", \"first\": \"samples\", \"margin\": 12.5}]},"
 		"{\"name\": \"gravity\", \"ingredient\": \"gravity dropped\", \"caught_by\": ["
@@ -234,7 +234,9 @@ START_TEST(sensitivity_from_study)
 	txt = ema_test_slurp(tpath("rs/conformance.md"));
 	ck_assert_msg(txt && strstr(txt, "| impact-time | impact time t_f x 1.01 | samples | 12.5 |")
 		      && strstr(txt, "| gravity | gravity dropped | harmonics_fft | 250 |") &&
-		      !strstr(txt, "depth-cap"), "md: %s", txt);
+		      !strstr(txt, "depth-cap") &&
+		      strstr(txt, "its reference (a SHA-256 differs from the manifest's): make "
+			     "conformance-mutants again"), "md: %s", txt);
 	free(txt);
 	txt = ema_test_slurp(tpath("rs/conformance.html"));
 	ck_assert_msg(txt && strstr(txt, "<td>impact time t_f x 1.01</td>"), "html: %s", txt);

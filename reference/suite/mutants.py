@@ -118,11 +118,13 @@ def study(out, wall, jobs, revision):
                   len(conf["cases"]), ", ".join(b["case"] + " " + SHORT[b["first"]]
                                                 for b in by) or "none"))
     doc["cases"] = cases or []
-    # the case files the study was made on (the runner notes a case changed since)
+    # the case files and references the study was made on (the runner notes
+    # a case or reference changed since: the study is then to be made again)
     man = os.path.join(os.environ.get("MUTANT_SUITE", ""), "manifest.json")
     if os.path.exists(man):
-        doc["case_sha256"] = {c["id"]: c.get("case_sha256") for c in
-                              json.load(open(man))["cases"] if c["id"] in doc["cases"]}
+        mc = [c for c in json.load(open(man))["cases"] if c["id"] in doc["cases"]]
+        doc["case_sha256"] = {c["id"]: c.get("case_sha256") for c in mc}
+        doc["reference_sha256"] = {c["id"]: c.get("reference_sha256") for c in mc}
     doc["all_caught"] = bool(doc["mutants"]) and all(m["caught_by"] for m in doc["mutants"])
     doc["unmutated_passes"] = bool(doc["unmutated"]) and all(
         u["passed"] == u["cases"] for u in doc["unmutated"])

@@ -379,15 +379,25 @@ static int mutants_load(const char *suite, char *path, size_t n, json_t **doc)
 	return 0;
 }
 
+/* 1 when the study doc records for case id a SHA-256 under key other than
+ * the manifest entry's (the study was made on another case or reference) */
+static int changed(json_t *doc, json_t *entry, const char *key, const char *id)
+{
+	const char *now = json_string_value(json_object_get(entry, key));
+	const char *then = json_string_value(json_object_get(json_object_get(doc, key), id));
+	return now && then && strcmp(now, then);
+}
+
 /* What case id is sensitive to, from the mutation study doc read from path
  * (NULL: there is none): the ingredients whose mutants it catches, each
- * with the quantity that catches it first.  case_sha: the case file's
- * SHA-256 in the manifest (NULL unknown), compared with the study's. */
-static void sensitivity(json_t *doc, const char *path, const char *id, const char *case_sha,
+ * with the quantity that catches it first.  entry: the case's manifest
+ * entry, whose SHA-256 of the case and reference are compared with the
+ * study's. */
+static void sensitivity(json_t *doc, const char *path, const char *id, json_t *entry,
 			ema_conf_case_res *cr)
 {
-	json_t *e, *c, *sha;
-	const char *rev, *ssha;
+	json_t *e, *c;
+	const char *rev;
 	size_t i, k, more = 0;
 	int in = 0;
 	int w;
@@ -430,12 +440,11 @@ static void sensitivity(json_t *doc, const char *path, const char *id, const cha
 	if (more && w > 0 && (size_t)w < sizeof cr->sens_note)
 		w += snprintf(cr->sens_note + w, sizeof cr->sens_note - (size_t)w, ", %zu not "
 			      "listed", more);
-	sha = json_object_get(json_object_get(doc, "case_sha256"), id);
-	ssha = json_string_value(sha);
-	if (case_sha && ssha && strcmp(case_sha, ssha) && w > 0 &&
-	    (size_t)w < sizeof cr->sens_note)
-		snprintf(cr->sens_note + w, sizeof cr->sens_note - (size_t)w, "; the study was made "
-			 "on another version of this case (its SHA-256 differs from the manifest's)");
+	if ((changed(doc, entry, "case_sha256", id) || changed(doc, entry, "reference_sha256", id))
+	    && w > 0 && (size_t)w < sizeof cr->sens_note)
+		snprintf(cr->sens_note + w, sizeof cr->sens_note - (size_t)w, "; made on another "
+			 "version of this case or its reference (a SHA-256 differs from the "
+			 "manifest's): make conformance-mutants again");
 }
 
 /* 1 when id is one of the comma-separated ids of list */
@@ -530,8 +539,7 @@ int ema_conf_run(const ema_conf_opts *o, ema_conf_result **res)
 		snprintf(cr->id, sizeof cr->id, "%s", cc.id);
 		snprintf(cr->description, sizeof cr->description, "%s", cc.description);
 		cr->exit_code = -1;
-		sensitivity(mut, mutpath, cc.id,
-			    json_string_value(json_object_get(e, "case_sha256")), cr);
+		sensitivity(mut, mutpath, cc.id, e, cr);
 		t0 = now_s();
 		if (o->cmd) {
 			/* the one place the candidate's output folder is taken:
