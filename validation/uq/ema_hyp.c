@@ -73,8 +73,8 @@ static int alternatives(const uq_study *s, enum ema_pos_set prim, hyp_alt *alt)
 	ema_params q = s->base;
 	if (ema_ranges_position(&s->R) >= 0) {
 		static const char *const why[EMA_POS_NSET] = {
-			"the paper does not say where the simulated spall sits: every valid position "
-			"on the loaded arc",
+			("the paper does not say where the simulated spall sits: every valid position "
+			 "on the loaded arc"),
 			"the rig's cut \"in the y direction\" read as +y (phi_f = 0)",
 			"the rig's cut \"in the y direction\" read as -y (phi_f = pi): the same words"
 		};
