@@ -59,6 +59,17 @@ CFLAGS_ALL = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARN) \
 	$(shell pkg-config --cflags $(PKGS)) $(CFLAGS)
 LIBS_ALL = $(shell pkg-config --libs $(PKGS)) -lm $(LDLIBS)
 CHECK_LIBS = $(shell pkg-config --libs check)
+# The program links MPFR and GMP statically where their archives are
+# installed (MPFR_STATIC=no: shared): in an executable MPFR's thread-local
+# flags and exponent range are reached without __tls_get_addr, which was
+# 17 % of an MPFR reference run (solvers/README.md, Speed of the MPFR
+# integrator).
+MPFR_STATIC ?= $(if $(wildcard $(shell pkg-config --variable=libdir mpfr)/libmpfr.a),yes,no)
+ifeq ($(MPFR_STATIC),yes)
+PROG_LIBS = $(filter-out -lmpfr -lgmp,$(LIBS_ALL)) -Wl,-Bstatic -lmpfr -lgmp -Wl,-Bdynamic
+else
+PROG_LIBS = $(LIBS_ALL)
+endif
 
 # The layout (README, "Architecture"): common <- reference <- solvers <-
 # validation/<job>/ <- validation/cli.
@@ -123,7 +134,7 @@ $(SHLIB): $(PIC_OBJ)
 	ln -sf $(SONAME) $(BUILD)/libemaref.so
 
 $(PROG): $(CLI_OBJ) $(LIB)
-	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(LIBS_ALL) $(MPI_LIBS)
+	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(PROG_LIBS) $(MPI_LIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) Makefile
 	@mkdir -p $(dir $@)

@@ -15,8 +15,9 @@
  *  - ball angles phi_j = phi_en + omega_bs t + j theta (§4) for the
  *    segment's fixed set j = j_lo .. j_lo + M - 1: one mpfr_sin_cos for the
  *    first ball, then the rotation recurrence (c, s) <- (c cos theta -
- *    s sin theta, s cos theta + c sin theta) at working precision (the
- *    rounding error grows by about one unit per ball, 119 units at most);
+ *    s sin theta, s cos theta + c sin theta) at working precision, each
+ *    product rounded (mp_dot2: the rounding error grows by about three
+ *    units per ball, 360 units at most, 2^-87 at 96 bits);
  *  - deformations Eqs. (20), (21), (25), the spall release of §6 in its
  *    cancellation-free form, the contact law Eqs. (18), (24) with
  *    delta(d) = delta_p + d cos b (2 l_p sin a + d cos b)/(D + l_p) (D - l_p
@@ -71,6 +72,7 @@ struct ema_mp_model {
 	/* temporaries */
 	mpfr_t dx, dy, dz, s0, cs, sn, u, da, dr, e, w, D, del, t1, t2, xi;
 	mpfr_t Fx, Fy, Fz, tm, x;
+	mpfr_t p1, p2;		/* the two products of mp_dot2() */
 	mpfr_t ev_c, ev_off, ev_r, nw_save, nw_step, nw_t0, nw_t1;
 	mpfr_ptr r8, F3, q8;
 	/* equilibrium */
@@ -123,6 +125,21 @@ static void mp_submul(mpfr_ptr r, mpfr_srcptr a, mpfr_srcptr b, mpfr_rnd_t rnd)
 {
 	mpfr_fms(r, a, b, r, rnd);
 	mpfr_neg(r, r, MPFR_RNDN);
+}
+
+/* r = a b + s c d (s = +1 or -1) with three roundings: mpfr_fmma and
+ * mpfr_fmms round once but form the products exactly (mpfr_ubf_mul_exact):
+ * 7.4 % of a reference run at 128 bits (perf; solvers/README.md).  The
+ * products go to m->p1, m->p2 first, so r may be any of a, b, c, d. */
+static void mp_dot2(ema_mp_model *m, mpfr_ptr r, mpfr_srcptr a, mpfr_srcptr b,
+		    int s, mpfr_srcptr c, mpfr_srcptr d)
+{
+	mpfr_mul(m->p1, a, b, MPFR_RNDN);
+	mpfr_mul(m->p2, c, d, MPFR_RNDN);
+	if (s > 0)
+		mpfr_add(r, m->p1, m->p2, MPFR_RNDN);
+	else
+		mpfr_sub(r, m->p1, m->p2, MPFR_RNDN);
 }
 
 /* ---- parameter sets ------------------------------------------------- */
@@ -762,7 +779,7 @@ int ema_mp_model_create(ema_mp_model **out, const ema_params *p,
 		    (mpfr_ptr)0);
 	mpfr_inits2(prec, m->dx, m->dy, m->dz, m->s0, m->cs, m->sn, m->u,
 		    m->da, m->dr, m->e, m->w, m->D, m->del, m->t1, m->t2, m->xi,
-		    m->Fx, m->Fy, m->Fz, m->tm, m->x, (mpfr_ptr)0);
+		    m->Fx, m->Fy, m->Fz, m->tm, m->x, m->p1, m->p2, (mpfr_ptr)0);
 	mpfr_inits2(prec, m->ev_c, m->ev_off, m->ev_r, m->nw_save, m->nw_step,
 		    m->nw_t0, m->nw_t1, (mpfr_ptr)0);
 	m->F0 = ema_mp_vec_new(N8, prec);
@@ -881,7 +898,7 @@ void ema_mp_model_free(ema_mp_model *m)
 		    m->imp_z, m->imp_x, m->imp_y, m->clearance, (mpfr_ptr)0);
 	mpfr_clears(m->dx, m->dy, m->dz, m->s0, m->cs, m->sn, m->u, m->da,
 		    m->dr, m->e, m->w, m->D, m->del, m->t1, m->t2, m->xi, m->Fx,
-		    m->Fy, m->Fz, m->tm, m->x, (mpfr_ptr)0);
+		    m->Fy, m->Fz, m->tm, m->x, m->p1, m->p2, (mpfr_ptr)0);
 	mpfr_clears(m->ev_c, m->ev_off, m->ev_r, m->nw_save, m->nw_step,
 		    m->nw_t0, m->nw_t1, (mpfr_ptr)0);
 	ema_mp_vec_free(m->pv, ema_param_count());
@@ -1107,9 +1124,9 @@ static void ball_kinematics(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr q)
 static void ball_projections(ema_mp_model *m, int i)
 {
 	/* Eq. (21): delta_x = dx sin phi, delta_y = dy cos phi */
-	mpfr_fmma(m->u, m->dx, m->sn, m->dy, m->cs, MPFR_RNDN);
-	mpfr_fmma(m->da, m->u, m->sb, m->dz, m->cb, MPFR_RNDN);	/* Eq. (20) */
-	mpfr_fmma(m->dr, m->u, m->cb, m->dz, m->sb, MPFR_RNDN);	/* Eq. (25) */
+	mp_dot2(m, m->u, m->dx, m->sn, 1, m->dy, m->cs);
+	mp_dot2(m, m->da, m->u, m->sb, 1, m->dz, m->cb);	/* Eq. (20) */
+	mp_dot2(m, m->dr, m->u, m->cb, 1, m->dz, m->sb);	/* Eq. (25) */
 	if (i == m->bs.spall_i) {
 		/* xi = (d_s/2)(s_j - s_f), §6 */
 		mpfr_mul_si(m->xi, m->theta, i, MPFR_RNDN);
@@ -1140,8 +1157,8 @@ static void ball_forces(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr q)
 		mpfr_fma(m->Fx, m->del, m->sn, m->Fx, MPFR_RNDN);
 		mpfr_fma(m->Fy, m->del, m->cs, m->Fy, MPFR_RNDN);
 		/* rotate by theta */
-		mpfr_fmms(m->t1, m->cs, m->cth, m->sn, m->sth, MPFR_RNDN);
-		mpfr_fmma(m->sn, m->sn, m->cth, m->cs, m->sth, MPFR_RNDN);
+		mp_dot2(m, m->t1, m->cs, m->cth, -1, m->sn, m->sth);
+		mp_dot2(m, m->sn, m->sn, m->cth, 1, m->cs, m->sth);
 		mpfr_set(m->cs, m->t1, MPFR_RNDN);
 	}
 	mpfr_mul(m->Fz, m->Fz, m->ksa, MPFR_RNDN);
@@ -1188,8 +1205,8 @@ int ema_mp_model_switches(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
 				mpfr_set(g + 3, m->del, MPFR_RNDN);
 			first = 0;
 		}
-		mpfr_fmms(m->t1, m->cs, m->cth, m->sn, m->sth, MPFR_RNDN);
-		mpfr_fmma(m->sn, m->sn, m->cth, m->cs, m->sth, MPFR_RNDN);
+		mp_dot2(m, m->t1, m->cs, m->cth, -1, m->sn, m->sth);
+		mp_dot2(m, m->sn, m->sn, m->cth, 1, m->cs, m->sth);
 		mpfr_set(m->cs, m->t1, MPFR_RNDN);
 	}
 	return 0;
