@@ -11,6 +11,7 @@
 #include "ema_results.h"
 
 #include <math.h>
+#include <mpi.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,7 +19,8 @@
 typedef struct conf_args {
 	ema_conf_opts o;
 	const char *junit, *id, *desc, *companion, *revision;
-	int make_case, diverges, method_required, no_reference, make_reference, manifest, relax;
+	int make_case, diverges, method_required, no_reference, make_reference, manifest, relax,
+	    mpfr_samples;
 } conf_args;
 
 static int option(void *ctx, int id, const cli_value *v)
@@ -45,6 +47,7 @@ static int option(void *ctx, int id, const cli_value *v)
 	case CONF_METHOD_REQUIRED: c->method_required = 1; return 0;
 	case CONF_NO_REFERENCE: c->no_reference = 1; return 0;
 	case CONF_MAKE_REFERENCE: c->make_reference = 1; return 0;
+	case CONF_MPFR_SAMPLES: c->mpfr_samples = 1; return 0;
 	case CONF_MANIFEST: c->manifest = 1; return 0;
 	case CONF_REVISION: c->revision = v->text; return 0;
 	case CONF_RELAX: c->relax = 1; return 0;
@@ -92,6 +95,44 @@ static int make_case(conf_args *c, cli_args *a)
 	return 0;
 }
 
+/* --mpfr-samples: this rank's share of the cases (MPI a singleton when
+ * started alone), then, once every rank is done, the manifest by rank 0.
+ * The exit code is the same on every rank. */
+static int mpfr_samples(const conf_args *c, const cli_args *a)
+{
+	ema_conf_mp_opts mo;
+	int rank = 0, nranks = 1, made = 0, failed = 0, rc, ex, worst;
+	double t0;
+
+	if (a->cfg.nsets || a->cfg.config)
+		return cli_usage_error("conformance", "--config and --set only with --make-case");
+	if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
+		fprintf(stderr, "emaref conformance: MPI_Init failed\n");
+		return 1;
+	}
+	MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+	MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+	t0 = MPI_Wtime();
+	ema_conf_mp_opts_default(&mo);
+	mo.revision = c->revision;
+	rc = ema_conf_mp_references(c->o.suite, c->o.only, &mo, rank, nranks, &made, &failed);
+	ex = rc ? cli_fail("conformance", rc) : 0;
+	if (!a->quiet)
+		printf("emaref conformance: rank %d of %d: %d case%s with MPFR samples, %d failed, "
+		       "%.1f s wall\n", rank, nranks, made, made == 1 ? "" : "s", failed,
+		       MPI_Wtime() - t0);
+	fflush(stdout);
+	MPI_Allreduce(&ex, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+	if (rank == 0 && (rc = ema_conf_manifest(c->o.suite, c->revision)))
+		worst = worst > 0 ? worst : cli_fail("conformance", rc);
+	MPI_Bcast(&worst, 1, MPI_INT, 0, MPI_COMM_WORLD);
+	if (rank == 0 && !a->quiet)
+		printf("emaref conformance: MPFR samples on %d rank%s: %.1f s wall; %s/manifest.json\n",
+		       nranks, nranks == 1 ? "" : "s", MPI_Wtime() - t0, c->o.suite);
+	MPI_Finalize();
+	return worst;
+}
+
 static void print_summary(const ema_conf_result *r, const char *out)
 {
 	size_t att = r->n - r->not_attempted;
@@ -125,13 +166,15 @@ int cli_conformance(int argc, char **argv)
 
 	if ((rc = cli_parse("conformance", option, &c, argc, argv, &a)))
 		return rc == CLI_HELP ? 0 : rc;
-	if (c.make_case + c.make_reference + c.manifest > 1)
+	if (c.make_case + c.make_reference + c.mpfr_samples + c.manifest > 1)
 		return cli_usage_error("conformance", "give one of --make-case, --make-reference, "
-				       "--manifest");
+				       "--mpfr-samples, --manifest");
 	if (c.make_case)
 		return make_case(&c, &a);
 	if ((a.cfg.nsets || a.cfg.config))
 		return cli_usage_error("conformance", "--config and --set only with --make-case");
+	if (c.mpfr_samples)
+		return mpfr_samples(&c, &a);
 	if (c.make_reference || c.manifest) {
 		if (c.make_reference &&
 		    (rc = ema_conf_make_references(c.o.suite, c.o.only, NULL, c.relax, &made)))

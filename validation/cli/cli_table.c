@@ -143,6 +143,8 @@ CLI_TEXT(conformance,
 	"                          [--set S.K=V]... [--no-reference] --out DIR\n"
 	"       emaref conformance --make-reference [--suite DIR] [--only ID] [--revision R]\n"
 	"                          [--relax-tolerances]\n"
+	"       [mpirun -np N] emaref conformance --mpfr-samples [--suite DIR]\n"
+	"                          [--only ID[,ID...]] [--revision R]\n"
 	"       emaref conformance --manifest [--suite DIR] [--revision R]\n",
 	"Scores a candidate implementation on every case of the suite (default\n"
 	"reference/suite; protocol and formats: reference/suite/README.md).  With\n"
@@ -161,7 +163,11 @@ CLI_TEXT(conformance,
 	"and the manifest; --manifest only the manifest.  A case tolerance finer than\n"
 	"twice the reference's u_ref is refused, or with --relax-tolerances raised to\n"
 	"the next decade that the reference resolves (stated in the case's\n"
-	"tolerance_notes).\n",
+	"tolerance_notes).  --mpfr-samples then replaces each reference's samples\n"
+	"by those of the MPFR integrator (120 bits, rtol 1e-21), with u_ref and\n"
+	"agreeing digits from a coarser MPFR run (96 bits, rtol 1e-19): fewer than\n"
+	"15 digits fails; under mpirun the cases are shared among the ranks (the\n"
+	"result does not depend on their number) and rank 0 writes the manifest.\n",
 	"Exit: 0 all attempted cases pass (one at least), 1 a case fails or none\n"
 	"was attempted, 2 usage, an unusable candidate or input.\n")
 

@@ -187,6 +187,8 @@
 	X(CONF_NO_REFERENCE, "no-reference", FLAG, 0, NULL, "--make-case: write no references") \
 	X(CONF_MAKE_REFERENCE, "make-reference", FLAG, 0, NULL, \
 	  "regenerate the suite's references and manifest") \
+	X(CONF_MPFR_SAMPLES, "mpfr-samples", FLAG, 0, NULL, \
+	  "replace the references' samples by the MPFR integrator's (under mpirun: shared)") \
 	X(CONF_MANIFEST, "manifest", FLAG, 0, NULL, "regenerate only the manifest") \
 	X(CONF_REVISION, "revision", STRING, 0, "R", "the revision recorded in the manifest") \
 	X(CONF_RELAX, "relax-tolerances", FLAG, 0, NULL, \

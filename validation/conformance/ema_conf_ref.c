@@ -43,7 +43,7 @@ static double now_s(void)
 }
 
 /* the samples with t < t_samples as the candidate protocol's samples.csv */
-static int write_samples(const ema_case *c, double t_samples, const char *path)
+int ema_conf_write_samples(const ema_case *c, double t_samples, const char *path)
 {
 	ema_out o;
 	int rc;
@@ -178,8 +178,8 @@ static json_t *run_json(const ema_case *c, double wall)
 /* Compare the check run's file cand (quantity q) with the reference ref:
  * its u_ref and digits into u (an object per quantity); the tolerance
  * of the case checked against EMA_CONF_TOL_UREF u_ref. */
-static int measure_u(ema_conf_case *cc, ema_cmp_ref *ref, int q, const char *cand,
-		     json_t *u)
+int ema_conf_measure_u(ema_conf_case *cc, ema_cmp_ref *ref, int q, const char *cand,
+		       json_t *u)
 {
 	ema_cmp_opts o;
 	ema_cmp_result *r = NULL;
@@ -317,7 +317,7 @@ int ema_conf_reference(ema_conf_case *cc, const char *companion_ref,
 		goto out;
 	w2 = c2.wall_s;
 	snprintf(path, sizeof path, "%s/samples.csv", dir);
-	if ((rc = write_samples(&c1, cc->t_samples, path)))
+	if ((rc = ema_conf_write_samples(&c1, cc->t_samples, path)))
 		goto out;
 	j = json_object();
 	json_object_set_new(j, "schema", json_string(EMA_CONF_REF_SCHEMA));
@@ -358,12 +358,12 @@ int ema_conf_reference(ema_conf_case *cc, const char *companion_ref,
 	u = json_object();
 	json_object_set_new(j, "uncertainty", u);
 	snprintf(f, sizeof f, "%s/samples.csv", tmp);
-	if ((rc = write_samples(&c2, cc->t_samples, f)) ||
-	    (rc = measure_u(cc, ref, EMA_CONF_SAMPLES, f, u)))
+	if ((rc = ema_conf_write_samples(&c2, cc->t_samples, f)) ||
+	    (rc = ema_conf_measure_u(cc, ref, EMA_CONF_SAMPLES, f, u)))
 		goto out;
 	snprintf(f, sizeof f, "%s/harmonics.json", tmp);
 	if ((rc = write_harm(f, (const double (*)[EMA_NHARM])c2.P)) ||
-	    (rc = measure_u(cc, ref, EMA_CONF_HARMONICS, f, u)))
+	    (rc = ema_conf_measure_u(cc, ref, EMA_CONF_HARMONICS, f, u)))
 		goto out;
 	snprintf(f, sizeof f, "%s/harmonics_fft.json", tmp);
 	if ((rc = write_harm(f, (const double (*)[EMA_NHARM])r2.fft_P)))
@@ -375,18 +375,18 @@ int ema_conf_reference(ema_conf_case *cc, const char *companion_ref,
 		ema_cmp_opts_default(&fo);
 		fo.fft = 1;
 		if ((rc = ema_cmp_ref_open(path, &fo, &ref)) ||
-		    (rc = measure_u(cc, ref, EMA_CONF_HARMONICS_FFT, f, u)))
+		    (rc = ema_conf_measure_u(cc, ref, EMA_CONF_HARMONICS_FFT, f, u)))
 			goto out;
 		if (cc->asks[EMA_CONF_FC]) {
 			snprintf(f, sizeof f, "%s/fc_fft.json", tmp);
 			if ((rc = write_fc(f, fc[1][1])) ||
-			    (rc = measure_u(cc, ref, EMA_CONF_FC_FFT, f, u)))
+			    (rc = ema_conf_measure_u(cc, ref, EMA_CONF_FC_FFT, f, u)))
 				goto out;
 			ema_cmp_ref_close(ref);
 			ref = NULL;
 			snprintf(f, sizeof f, "%s/fc.json", tmp);
 			if ((rc = ema_cmp_ref_open(path, NULL, &ref)) || (rc = write_fc(f, fc[1][0])) ||
-			    (rc = measure_u(cc, ref, EMA_CONF_FC, f, u)))
+			    (rc = ema_conf_measure_u(cc, ref, EMA_CONF_FC, f, u)))
 				goto out;
 		}
 	}

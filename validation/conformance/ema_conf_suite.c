@@ -175,6 +175,34 @@ static int scan(const char *suite, case_ent **out, size_t *n)
 	return 0;
 }
 
+int ema_conf_suite_files(const char *suite, char ***files, size_t *n)
+{
+	case_ent *v;
+	size_t k;
+	int rc;
+
+	*files = NULL;
+	*n = 0;
+	if ((rc = scan(suite, &v, &k)))
+		return rc;
+	if (!(*files = calloc(k ? k : 1, sizeof **files))) {
+		free(v);
+		return EMA_ERROR(EMA_ENOMEM, "%s: out of memory", suite);
+	}
+	for (size_t i = 0; i < k; i++)
+		if (!((*files)[i] = strdup(v[i].file))) {
+			for (size_t m = 0; m < i; m++)
+				free((*files)[m]);
+			free(*files);
+			*files = NULL;
+			free(v);
+			return EMA_ERROR(EMA_ENOMEM, "%s: out of memory", suite);
+		}
+	*n = k;
+	free(v);
+	return 0;
+}
+
 int ema_conf_make_references(const char *suite, const char *only,
 			     const ema_conf_ref_opts *o, int relax, int *made)
 {
@@ -260,8 +288,17 @@ int ema_conf_manifest(const char *suite, const char *revision)
 		json_object_set_new(e, "agreeing_digits", dig);
 		json_object_set(e, "wall_time_s", json_object_get(ref, "wall_time_s"));
 		json_object_set(e, "runs", json_object_get(ref, "runs"));
-		json_object_set_new(e, "command", json_pack("s+", "emaref conformance "
-			"--make-reference --suite SUITE --only ", v[i].id));
+		if (json_object_get(json_object_get(ref, "samples"), "method")) {
+			/* the samples from MPFR (ema_conf_mpfr.c), after the rest */
+			json_object_set(e, "samples_method",
+					json_object_get(json_object_get(ref, "samples"), "method"));
+			json_object_set_new(e, "command", json_pack("s+++", "emaref conformance "
+				"--make-reference --suite SUITE --only ", v[i].id, "; emaref "
+				"conformance --mpfr-samples --suite SUITE --only ", v[i].id));
+		} else {
+			json_object_set_new(e, "command", json_pack("s+", "emaref conformance "
+				"--make-reference --suite SUITE --only ", v[i].id));
+		}
 		json_decref(ref);
 		json_array_append_new(arr, e);
 	}
@@ -272,9 +309,12 @@ int ema_conf_manifest(const char *suite, const char *revision)
 	}
 	m = json_pack("{s:s,s:s,s:s,s:o}", "schema", "emaref-suite-manifest/1", "revision",
 		      revision ? revision : "unknown", "method",
-		      "references: two emaref integrators (primary dop853, check rk45, rtol 1e-12 "
-		      "unless a case requires its method); u_ref = max |primary - check|, an "
-		      "estimate. MPFR references of record are not yet generated (README).",
+		      "harmonics, FFT-peak harmonics and FC: two emaref integrators (primary "
+		      "dop853, check rk45, rtol 1e-13 unless a case requires its method); u_ref = "
+		      "max |primary - check|, an estimate. Samples: where a case has "
+		      "samples_method, the MPFR integrator (reference 120 bits rtol 1e-21, check "
+		      "96 bits rtol 1e-19, u_ref = max |reference - check|, an estimate); "
+		      "elsewhere the two double integrators (README).",
 		      "cases", arr);
 	snprintf(path, sizeof path, "%s/manifest.json", suite);
 	rc = ema_json_write(m, path);

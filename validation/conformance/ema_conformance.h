@@ -30,6 +30,7 @@
 #ifndef EMA_CONFORMANCE_H
 #define EMA_CONFORMANCE_H
 
+#include "ema_compare.h"
 #include "ema_params.h"
 #include "ema_run.h"
 
@@ -130,6 +131,51 @@ int ema_conf_reference(ema_conf_case *c, const char *companion_ref,
 int ema_conf_make_references(const char *suite, const char *only,
 			     const ema_conf_ref_opts *o, int relax, int *made);
 int ema_conf_manifest(const char *suite, const char *revision);
+/* The case files of the suite in manifest order into *files (n strings;
+ * the caller frees each and the array).  0 or an error. */
+int ema_conf_suite_files(const char *suite, char ***files, size_t *n);
+
+/* ---- MPFR samples (ema_conf_mpfr.c) ---------------------------------- */
+
+/* The samples of record from the MPFR integrator (solvers/ema_mp_ode.h,
+ * "mpfr-gbs", binary64 parameter set): two runs over the samples window,
+ * the reference at (bits, rtol) and a coarser check at (bits_check,
+ * rtol_check); the reference's samples replace dir/samples.csv (the
+ * exact and FFT harmonics and FC stay those of ema_conf_reference, made
+ * first), and the samples' u_ref and agreeing digits are compare's of the
+ * check against the reference (an estimate, not a bound).  min_digits:
+ * fewer agreeing digits is EMA_ETOL. */
+typedef struct ema_conf_mp_opts {
+	long bits, bits_check;		/* 120, 96 */
+	double rtol, rtol_check;	/* 1e-21, 1e-19 */
+	double min_digits;		/* 15 */
+	const char *revision;		/* recorded with the samples; NULL "unknown" */
+} ema_conf_mp_opts;
+void ema_conf_mp_opts_default(ema_conf_mp_opts *o);
+/* Whether case c has MPFR samples (it has samples, does not diverge and
+ * does not require its method). */
+int ema_conf_mp_applies(const ema_conf_case *c);
+/* The MPFR samples of case c into dir, which holds its reference.json
+ * (ema_conf_reference); reference.json gains samples.method, its runs
+ * and uncertainty.samples from the MPFR runs.  0 or an error. */
+int ema_conf_mp_samples(ema_conf_case *c, const ema_conf_mp_opts *o, const char *dir,
+			double *wall_s);
+/* Every case of the suite to which ema_conf_mp_applies (only: those ids,
+ * comma-separated; NULL all), shared among nranks ranks: the cases by
+ * decreasing number of samples, each to the rank with the fewest samples
+ * so far (the same assignment on every rank; the result does not depend
+ * on nranks).  This rank's cases are made; *made counts them, *failed
+ * those that failed (the first error is returned, the others still run). */
+int ema_conf_mp_references(const char *suite, const char *only, const ema_conf_mp_opts *o,
+			   int rank, int nranks, int *made, int *failed);
+
+/* Shared by ema_conf_ref.c and ema_conf_mpfr.c: the samples of c with
+ * t < t_samples as the protocol's samples.csv at path; and the u_ref and
+ * agreeing digits of candidate file cand (quantity q) against ref into
+ * the object u (the case's tolerance checked, as ema_conf_reference). */
+int ema_conf_write_samples(const ema_case *c, double t_samples, const char *path);
+int ema_conf_measure_u(ema_conf_case *cc, ema_cmp_ref *ref, int q, const char *cand,
+		       json_t *u);
 
 /* ---- the runner ---------------------------------------------------- */
 
