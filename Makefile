@@ -336,19 +336,18 @@ clean:
 # ---- the conformance suite (issue 23; reference/suite/README.md) ----
 # make suite: every case of reference/suite/suite.def, its references and
 # the manifest, regenerated (prints its wall time; not in CI): the double
-# references serially, the MPFR samples under $(SUITE_MPIRUN).
+# references serially, the MPFR samples under mpirun -np $(SUITE_NP).
 # make suite-quick: the 600 rpm cases regenerated into build/suite-quick and
 # compared with the committed references (CI).
 # make conformance: emaref itself (radau5, the repository's adapter)
 # through the suite, into reports/conformance.
 .PHONY: suite suite-quick conformance
 SUITE_NP ?= 2
-SUITE_MPIRUN ?= mpirun --oversubscribe -np $(SUITE_NP)
 suite: $(PROG)
-	MPIRUN='$(SUITE_MPIRUN)' sh reference/suite/make-suite.sh $(abspath $(PROG)) \
+	SUITE_NP=$(SUITE_NP) sh reference/suite/make-suite.sh $(abspath $(PROG)) \
 		reference/suite "$$(git describe --always --dirty 2>/dev/null || echo unknown)"
 suite-quick: $(PROG)
-	MPIRUN='$(SUITE_MPIRUN)' sh reference/suite/suite-quick.sh $(abspath $(PROG)) $(CURDIR) \
+	SUITE_NP=$(SUITE_NP) sh reference/suite/suite-quick.sh $(abspath $(PROG)) $(CURDIR) \
 		$(abspath $(BUILD))/suite-quick
 conformance: $(PROG)
 	EMAREF=$(abspath $(PROG)) $(PROG) conformance --suite reference/suite \

@@ -16,6 +16,8 @@
 #include "ema_conformance.h"
 #include "ema_error.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -55,6 +57,12 @@ static void setup(void)
 	expect("conformance --make-case --quiet --id f600 --description 'spall, 600 rpm' "
 	       "--set operation.speed_rpm=600 --set simulation.t_settle=0.05 "
 	       "--set model.fault=spall --companion n600 --out s", 0, NULL);
+}
+
+static void mp_setup(void)
+{
+	tmp = ema_test_tmpdir();
+	ck_assert_ptr_nonnull(tmp);
 }
 
 static void teardown(void)
@@ -262,6 +270,139 @@ START_TEST(committed_reference_reproduced)
 }
 END_TEST
 
+/* ---- MPFR samples (ema_conf_mpfr.c) ---- */
+
+/* the rows of a samples.csv (header skipped) into v (ncol values each,
+ * at most cap rows); the row count */
+static size_t read_rows(const char *path, double *v, size_t ncol, size_t cap)
+{
+	FILE *f = fopen(path, "r");
+	char line[8192];
+	size_t n = 0;
+
+	ck_assert_msg(f != NULL, "%s: cannot open", path);
+	ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+	while (n < cap && fgets(line, sizeof line, f)) {
+		char *p = line, *e;
+		for (size_t k = 0; k < ncol; k++) {
+			v[n * ncol + k] = strtod(p, &e);
+			ck_assert_msg(e != p, "%s: row %zu column %zu unreadable", path, n, k);
+			p = *e == ',' ? e + 1 : e;
+		}
+		n++;
+	}
+	fclose(f);
+	return n;
+}
+
+/* a case of 600 rpm with its samples window cut to t_end (so that the
+ * MPFR runs take about a second), and its double references */
+static void short_case(const char *suite, const char *id, double t_end)
+{
+	char a[1024], path[512];
+	json_t *j;
+
+	snprintf(a, sizeof a, "conformance --make-case --quiet --no-reference --id %s "
+		 "--description 'normal, 600 rpm' --set operation.speed_rpm=600 "
+		 "--set simulation.t_settle=0.05 --out %s", id, suite);
+	expect(a, 0, NULL);
+	snprintf(path, sizeof path, "%s/cases/%s.json", suite, id);
+	j = load(path);
+	json_object_set_new(json_object_get(json_object_get(j, "ask"), "samples"), "t_end",
+			    json_real(t_end));
+	ck_assert_int_eq(json_dump_file(j, tpath(path), JSON_INDENT(1)), 0);
+	json_decref(j);
+	snprintf(a, sizeof a, "conformance --make-reference --suite %s --only %s --quiet", suite,
+		 id);
+	expect(a, 0, NULL);
+}
+
+/* --mpfr-samples: the samples from two MPFR runs agreeing to >= 15
+ * digits, recorded in reference.json and the manifest; the same files on
+ * one rank and under mpirun on two (the cases shared among them) */
+START_TEST(mpfr_samples_rank_independent)
+{
+	char cmd[16384];
+	json_t *r, *m, *s, *e;
+	size_t i;
+	int seen = 0;
+
+	short_case("m1", "na", 0.0006);
+	short_case("m1", "nb", 0.0004);
+	snprintf(cmd, sizeof cmd, "cd '%s' && cp -r m1 m2", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	expect("conformance --mpfr-samples --suite m1 --revision test", 0,
+	       "rank 0 of 1: 2 cases with MPFR samples, 0 failed");
+	r = load("m1/refs/na/reference.json");
+	s = json_object_get(json_object_get(r, "samples"), "method");
+	ck_assert_str_eq(json_string_value(json_object_get(s, "integrator")), "mpfr-gbs");
+	ck_assert_int_eq(json_integer_value(json_object_get(s, "bits")), 120);
+	ck_assert_msg(json_number_value(json_object_get(json_object_get(json_object_get(r,
+		"uncertainty"), "samples"), "agreeing_digits")) >= 15, "agreeing digits");
+	ck_assert_ptr_nonnull(json_object_get(json_object_get(r, "runs"), "samples_check"));
+	json_decref(r);
+	m = load("m1/manifest.json");
+	json_array_foreach(json_object_get(m, "cases"), i, e) {
+		ck_assert_ptr_nonnull(json_object_get(e, "samples_method"));
+		ck_assert_ptr_nonnull(strstr(json_string_value(json_object_get(e, "command")),
+					     "--mpfr-samples"));
+		seen++;
+	}
+	ck_assert_int_eq(seen, 2);
+	json_decref(m);
+	snprintf(cmd, sizeof cmd, "cd '%s' && mpirun --allow-run-as-root --oversubscribe -np 2 "
+		 "'%s' conformance --mpfr-samples --suite m2 --revision test > np2.txt 2>&1 && "
+		 "cmp m1/refs/na/samples.csv m2/refs/na/samples.csv && "
+		 "cmp m1/refs/nb/samples.csv m2/refs/nb/samples.csv && "
+		 "grep -q 'rank 1 of 2: 1 case' np2.txt", tmp, ema_test_bin());
+	ck_assert_msg(ema_test_run(cmd, out, sizeof out) == 0, "np 2: %s", out);
+}
+END_TEST
+
+/* the committed MPFR samples of normal-600rpm reproduced: its first 21
+ * samples by emaref simulate --solver mpfr at the reference's precision
+ * and tolerance, within 1e-14 of each column's RMS over the committed
+ * window (the committed ones agree with their check run to >= 15 digits) */
+START_TEST(committed_mpfr_samples_reproduced)
+{
+	enum { NC = 25, NR = 21, NFULL = 400 };
+	static double a[NFULL * NC], b[NR * NC];
+	char cmd[16384], ref[4200];
+	double rms[NC] = { 0 };
+	size_t na, nb;
+	json_t *r;
+
+	snprintf(ref, sizeof ref, "%s/reference/suite/refs/normal-600rpm/reference.json",
+		 ema_test_src());
+	r = json_load_file(ref, 0, NULL);
+	ck_assert_ptr_nonnull(r);
+	ck_assert_msg(json_object_get(json_object_get(r, "samples"), "method") != NULL,
+		      "%s: its samples are not the MPFR integrator's", ref);
+	json_decref(r);
+	snprintf(cmd, sizeof cmd, "simulate --case '%s/reference/suite/cases/normal-600rpm.json' "
+		 "--solver mpfr --bits 120 --rtol 1e-22 --set simulation.t_end=0.0008 --out sim "
+		 "--quiet", ema_test_src());
+	expect(cmd, 0, NULL);
+	snprintf(ref, sizeof ref, "%s/reference/suite/refs/normal-600rpm/samples.csv",
+		 ema_test_src());
+	na = read_rows(ref, a, NC, NFULL);
+	nb = read_rows(tpath("sim/samples.csv"), b, NC, NR);
+	ck_assert_msg(na > NR && nb == NR, "rows: committed %zu, simulated %zu", na, nb);
+	for (size_t k = 1; k < NC; k++) {
+		for (size_t n = 0; n < na; n++)
+			rms[k] += a[n * NC + k] * a[n * NC + k];
+		rms[k] = sqrt(rms[k] / (double)na);
+	}
+	for (size_t n = 0; n < NR; n++)
+		for (size_t k = 0; k < NC; k++) {
+			double d = fabs(a[n * NC + k] - b[n * NC + k]);
+			ck_assert_msg(d <= (k ? 1e-14 * rms[k] : 0), "sample %zu column %zu: "
+				      "%.17g against the committed %.17g", n, k, b[n * NC + k],
+				      a[n * NC + k]);
+		}
+}
+END_TEST
+
 Suite *make_suite(void)
 {
 	Suite *s = suite_create("conformance");
@@ -275,6 +416,10 @@ Suite *make_suite(void)
 	tcase_add_test(tc, candidate_dir);
 	tcase_add_test(tc, simulate_case);
 	tcase_add_test(tc, committed_reference_reproduced);
+	tc = ema_tcase(s, "mpfr", 0, 120);
+	tcase_add_checked_fixture(tc, mp_setup, teardown);
+	tcase_add_test(tc, mpfr_samples_rank_independent);
+	tcase_add_test(tc, committed_mpfr_samples_reproduced);
 	tc = ema_tcase(s, "case", 1, 120);
 	tcase_add_unchecked_fixture(tc, setup, teardown);
 	tcase_add_test(tc, case_reader_errors);

@@ -10,10 +10,11 @@
  * in the absolute frame (ema_mp_run.h).  The reference's samples are the
  * case's samples.csv; the check's are compared with them by compare
  * itself (ema_conf_measure_u), so that the agreeing digits are compare's
- * (each column's error relative to its RMS).  The defaults (120 and 96
- * bits: both below 128, where MPFR has its two-limb fast paths; rtol
- * 1e-21 and 1e-19) gave at least 16.0 agreeing digits on normal-600rpm
- * (solvers/README.md, Speed of the MPFR integrator).
+ * (each column's error relative to its RMS).  The defaults: 120 and 96
+ * bits (both below 128, where MPFR has its two-limb fast paths), rtol
+ * 1e-22 and 1e-20; with rtol 1e-21 and 1e-19 normal-600rpm had 15.90
+ * agreeing digits and faulty-600rpm 14.97, short of 15
+ * (reference/suite/README.md).
  *
  * The exact and FFT-peak harmonics and FC are not touched: they stay the
  * two double integrators' of ema_conf_reference, whose u_ref the
@@ -37,8 +38,8 @@ void ema_conf_mp_opts_default(ema_conf_mp_opts *o)
 {
 	o->bits = 120;
 	o->bits_check = 96;
-	o->rtol = 1e-21;
-	o->rtol_check = 1e-19;
+	o->rtol = 1e-22;
+	o->rtol_check = 1e-20;
 	o->min_digits = 15;
 	o->revision = NULL;
 }
