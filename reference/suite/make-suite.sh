@@ -4,16 +4,22 @@
 # the references SUITE/refs/<id>/ (emaref conformance --make-reference:
 # two double integrators, serial, a few minutes), then their samples from
 # the MPFR integrator (emaref conformance --mpfr-samples under $MPIRUN,
-# default "mpirun --oversubscribe -np 2"; MPIRUN= runs it in one process;
-# the cases are shared among the ranks, the result does not depend on
-# their number) and SUITE/manifest.json.  SUITE_ONLY=id,id,... makes only
+# default "mpirun --bind-to none --oversubscribe -np $SUITE_NP" (2), or one
+# process without mpirun; MPIRUN= runs it in one process; the cases are
+# shared among the ranks, the result does not depend on their number) and SUITE/manifest.json.  SUITE_ONLY=id,id,... makes only
 # those cases (companions listed before their faulty cases).  Prints its
 # wall time.  `make suite`, `make suite-quick`.
 set -eu
 E=$1
 D=$2
 R=${3:-unknown}
-MPIRUN=${MPIRUN-mpirun --oversubscribe -np 2}
+if [ -z "${MPIRUN+set}" ]; then
+	MPIRUN=
+	if command -v mpirun >/dev/null 2>&1; then
+		MPIRUN="mpirun --bind-to none --oversubscribe -np ${SUITE_NP:-2}"
+		[ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
+	fi
+fi
 ONLY=${SUITE_ONLY:-}
 start=$(date +%s)
 mkdir -p "$D/cases"
