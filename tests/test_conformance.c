@@ -359,6 +359,16 @@ START_TEST(mpfr_samples_rank_independent)
 }
 END_TEST
 
+/* --mpfr-samples on a case without its double references: refused, the
+ * remedy named */
+START_TEST(mpfr_samples_need_references)
+{
+	expect("conformance --make-case --quiet --no-reference --id nr --description x "
+	       "--set operation.speed_rpm=600 --out m3", 0, NULL);
+	expect("conformance --mpfr-samples --suite m3 --quiet", 2, "--make-reference");
+}
+END_TEST
+
 /* the committed MPFR samples of normal-600rpm reproduced: its first 21
  * samples by emaref simulate --solver mpfr at the reference's precision
  * and tolerance, within 1e-14 of each column's RMS over the committed
@@ -419,6 +429,7 @@ Suite *make_suite(void)
 	tc = ema_tcase(s, "mpfr", 0, 120);
 	tcase_add_checked_fixture(tc, mp_setup, teardown);
 	tcase_add_test(tc, mpfr_samples_rank_independent);
+	tcase_add_test(tc, mpfr_samples_need_references);
 	tcase_add_test(tc, committed_mpfr_samples_reproduced);
 	tc = ema_tcase(s, "case", 1, 120);
 	tcase_add_unchecked_fixture(tc, setup, teardown);

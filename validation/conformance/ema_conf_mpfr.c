@@ -107,8 +107,18 @@ int ema_conf_mp_samples(ema_conf_case *cc, const ema_conf_mp_opts *o, const char
 	memset(&ck, 0, sizeof ck);
 	tmp[0] = '\0';
 	snprintf(path, sizeof path, "%s/reference.json", dir);
+	if (access(path, R_OK) != 0)
+		return EMA_ERROR(EMA_EINPUT, "%s: missing: make the case's references first "
+				 "(emaref conformance --make-reference)", path);
 	if (!(j = ema_json_load(path, JSON_REJECT_DUPLICATES, 0)))
 		return ema_error_status();
+	if (!json_is_object(json_object_get(j, "uncertainty")) ||
+	    !json_is_object(json_object_get(j, "runs")) ||
+	    !json_is_object(json_object_get(j, "samples"))) {
+		json_decref(j);
+		return EMA_ERROR(EMA_EINPUT, "%s: no uncertainty, runs or samples: make the "
+				 "case's references first (emaref conformance --make-reference)", path);
+	}
 	if ((rc = mp_run(cc, o->bits, o->rtol, &cr)) ||
 	    (rc = mp_run(cc, o->bits_check, o->rtol_check, &ck)))
 		goto out;
