@@ -359,6 +359,37 @@ START_TEST(mpfr_samples_rank_independent)
 }
 END_TEST
 
+/* ema_conf_mp_references in process: two cases shared between two ranks,
+ * the longer window to rank 0 and the other to rank 1, each rank making
+ * only its own; a rank outside the communicator refused */
+START_TEST(mpfr_references_shared)
+{
+	char suite[4200];
+	int made = -1, failed = -1;
+	json_t *r;
+
+	short_case("m4", "na", 0.00012);
+	short_case("m4", "nb", 0.00006);
+	snprintf(suite, sizeof suite, "%s", tpath("m4"));
+	ck_assert_int_eq(ema_conf_mp_references(suite, NULL, NULL, 1, 2, &made, &failed), 0);
+	ck_assert_int_eq(made, 1);
+	ck_assert_int_eq(failed, 0);
+	r = load("m4/refs/nb/reference.json");
+	ck_assert_ptr_nonnull(json_object_get(json_object_get(r, "samples"), "method"));
+	json_decref(r);
+	r = load("m4/refs/na/reference.json");
+	ck_assert_ptr_null(json_object_get(json_object_get(r, "samples"), "method"));
+	json_decref(r);
+	ck_assert_int_eq(ema_conf_mp_references(suite, "na", NULL, 0, 2, &made, &failed), 0);
+	ck_assert_int_eq(made, 1);
+	r = load("m4/refs/na/reference.json");
+	ck_assert_ptr_nonnull(json_object_get(json_object_get(r, "samples"), "method"));
+	json_decref(r);
+	ck_assert_int_eq(ema_conf_mp_references(suite, NULL, NULL, 2, 2, &made, &failed),
+			 EMA_ECONFIG);
+}
+END_TEST
+
 /* --mpfr-samples on a case without its double references: refused, the
  * remedy named */
 START_TEST(mpfr_samples_need_references)
@@ -431,6 +462,9 @@ Suite *make_suite(void)
 	tcase_add_test(tc, mpfr_samples_rank_independent);
 	tcase_add_test(tc, mpfr_samples_need_references);
 	tcase_add_test(tc, committed_mpfr_samples_reproduced);
+	tc = ema_tcase(s, "mpfr-lib", 1, 300);
+	tcase_add_checked_fixture(tc, mp_setup, teardown);
+	tcase_add_test(tc, mpfr_references_shared);
 	tc = ema_tcase(s, "case", 1, 120);
 	tcase_add_unchecked_fixture(tc, setup, teardown);
 	tcase_add_test(tc, case_reader_errors);
