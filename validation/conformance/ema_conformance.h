@@ -16,7 +16,9 @@
  * it, schema emaref-suite-reference/1) come from two emaref integrators
  * (primary and check); each quantity's u_ref is max |primary - check|, an
  * estimate of the reference's own error, and a case tolerance tighter than
- * EMA_CONF_TOL_UREF u_ref is refused.
+ * EMA_CONF_TOL_UREF u_ref is refused.  The samples are then replaced by
+ * those of the MPFR integrator, with their u_ref from a coarser MPFR run
+ * (ema_conf_mp_samples, `make suite`).
  *
  * The candidate writes into its output folder any of samples.csv,
  * harmonics.json, harmonics_fft.json, fc.json, fc_fft.json and status.json
