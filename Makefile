@@ -59,6 +59,17 @@ CFLAGS_ALL = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARN) \
 	$(shell pkg-config --cflags $(PKGS)) $(CFLAGS)
 LIBS_ALL = $(shell pkg-config --libs $(PKGS)) -lm $(LDLIBS)
 CHECK_LIBS = $(shell pkg-config --libs check)
+# The program links MPFR and GMP statically where their archives are
+# installed (MPFR_STATIC=no: shared): in an executable MPFR's thread-local
+# flags and exponent range are reached without __tls_get_addr, which was
+# 17 % of an MPFR reference run (solvers/README.md, Speed of the MPFR
+# integrator).
+MPFR_STATIC ?= $(if $(wildcard $(shell pkg-config --variable=libdir mpfr)/libmpfr.a),yes,no)
+ifeq ($(MPFR_STATIC),yes)
+PROG_LIBS = $(filter-out -lmpfr -lgmp,$(LIBS_ALL)) -Wl,-Bstatic -lmpfr -lgmp -Wl,-Bdynamic
+else
+PROG_LIBS = $(LIBS_ALL)
+endif
 
 # The layout (README, "Architecture"): common <- reference <- solvers <-
 # validation/<job>/ <- validation/cli.
@@ -123,7 +134,7 @@ $(SHLIB): $(PIC_OBJ)
 	ln -sf $(SONAME) $(BUILD)/libemaref.so
 
 $(PROG): $(CLI_OBJ) $(LIB)
-	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(LIBS_ALL) $(MPI_LIBS)
+	$(CC) $(CFLAGS_ALL) -o $@ $(CLI_OBJ) $(LIB) $(PROG_LIBS) $(MPI_LIBS)
 
 $(BUILD)/tests/%: tests/%.c $(TEST_AUX_OBJ) $(LIB) Makefile
 	@mkdir -p $(dir $@)
@@ -324,13 +335,20 @@ clean:
 
 # ---- the conformance suite (issue 23; reference/suite/README.md) ----
 # make suite: every case of reference/suite/suite.def, its references and
-# the manifest, regenerated (prints its wall time; minutes, not in CI).
+# the manifest, regenerated (prints its wall time; not in CI): the double
+# references serially, the MPFR samples under mpirun -np $(SUITE_NP).
+# make suite-quick: the 600 rpm cases regenerated into build/suite-quick and
+# compared with the committed references (CI).
 # make conformance: emaref itself (radau5, the repository's adapter)
 # through the suite, into reports/conformance.
-.PHONY: suite conformance
+.PHONY: suite suite-quick conformance
+SUITE_NP ?= 2
 suite: $(PROG)
-	sh reference/suite/make-suite.sh $(abspath $(PROG)) reference/suite \
-		"$$(git describe --always --dirty 2>/dev/null || echo unknown)"
+	SUITE_NP=$(SUITE_NP) sh reference/suite/make-suite.sh $(abspath $(PROG)) \
+		reference/suite "$$(git describe --always --dirty 2>/dev/null || echo unknown)"
+suite-quick: $(PROG)
+	SUITE_NP=$(SUITE_NP) sh reference/suite/suite-quick.sh $(abspath $(PROG)) $(CURDIR) \
+		$(abspath $(BUILD))/suite-quick
 conformance: $(PROG)
 	EMAREF=$(abspath $(PROG)) $(PROG) conformance --suite reference/suite \
 		--candidate-cmd 'sh reference/suite/adapters/emaref-adapter.sh {case} {out}' \
