@@ -489,6 +489,30 @@ START_TEST(mpfr_references_shared)
 }
 END_TEST
 
+/* a case whose MPFR runs fall short of the digits asked: EMA_ETOL, and its
+ * earlier references (samples.csv, reference.json) kept byte for byte,
+ * no temporary left */
+START_TEST(mpfr_short_keeps_earlier)
+{
+	char suite[4200], cmd[8192];
+	ema_conf_mp_opts o;
+	int made = -1, failed = -1;
+
+	short_case("m5", "na", 0.00006);
+	snprintf(cmd, sizeof cmd, "cd '%s' && cp m5/refs/na/samples.csv s.keep && "
+		 "cp m5/refs/na/reference.json r.keep", tmp);
+	ck_assert_int_eq(ema_test_run(cmd, NULL, 0), 0);
+	snprintf(suite, sizeof suite, "%s", tpath("m5"));
+	ema_conf_mp_opts_default(&o);
+	o.min_digits = 40;	/* more than 120 bits can agree to */
+	ck_assert_int_eq(ema_conf_mp_references(suite, NULL, &o, 0, 1, &made, &failed), EMA_ETOL);
+	ck_assert_int_eq(failed, 1);
+	snprintf(cmd, sizeof cmd, "cd '%s' && cmp s.keep m5/refs/na/samples.csv && "
+		 "cmp r.keep m5/refs/na/reference.json && ! test -e m5/refs/na/.mpfr-check", tmp);
+	ck_assert_msg(ema_test_run(cmd, out, sizeof out) == 0, "earlier references: %s", out);
+}
+END_TEST
+
 /* --mpfr-samples on a case without its double references: refused, the
  * remedy named */
 START_TEST(mpfr_samples_need_references)
@@ -565,6 +589,7 @@ Suite *make_suite(void)
 	tc = ema_tcase(s, "mpfr-lib", 1, 300);
 	tcase_add_checked_fixture(tc, mp_setup, teardown);
 	tcase_add_test(tc, mpfr_references_shared);
+	tcase_add_test(tc, mpfr_short_keeps_earlier);
 	tc = ema_tcase(s, "case", 1, 120);
 	tcase_add_unchecked_fixture(tc, setup, teardown);
 	tcase_add_test(tc, case_reader_errors);

@@ -28,6 +28,7 @@
 #include "ema_mp_run.h"
 #include "ema_results.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,7 +87,7 @@ int ema_conf_mp_samples(ema_conf_case *cc, const ema_conf_mp_opts *o, const char
 	ema_case cr, ck;
 	ema_cmp_ref *ref = NULL;
 	json_t *j = NULL, *u, *s, *runs, *w;
-	char path[4200], tmp[4200], f[4300];
+	char path[4200], tmp[4200], f[4300], dst[4300], keep[4300];
 	double t0 = now_s(), digits;
 	int rc;
 
@@ -106,6 +107,7 @@ int ema_conf_mp_samples(ema_conf_case *cc, const ema_conf_mp_opts *o, const char
 	memset(&cr, 0, sizeof cr);
 	memset(&ck, 0, sizeof ck);
 	tmp[0] = '\0';
+	keep[0] = '\0';
 	snprintf(path, sizeof path, "%s/reference.json", dir);
 	if (access(path, R_OK) != 0)
 		return EMA_ERROR(EMA_EINPUT, "%s: missing: make the case's references first "
@@ -122,12 +124,24 @@ int ema_conf_mp_samples(ema_conf_case *cc, const ema_conf_mp_opts *o, const char
 	if ((rc = mp_run(cc, o->bits, o->rtol, &cr)) ||
 	    (rc = mp_run(cc, o->bits_check, o->rtol_check, &ck)))
 		goto out;
-	snprintf(f, sizeof f, "%s/samples.csv", dir);
-	if ((rc = ema_conf_write_samples(&cr, cc->t_samples, f)))
+	/* the earlier samples are kept aside until the new ones are proven:
+	 * a case short of the digits keeps its earlier references whole */
+	snprintf(tmp, sizeof tmp, "%s/.mpfr-check", dir);
+	snprintf(dst, sizeof dst, "%s/samples.csv", dir);
+	if ((rc = ema_mkdir_p(tmp)))
+		goto out;
+	if (access(dst, F_OK) == 0) {
+		snprintf(keep, sizeof keep, "%s/samples.keep", tmp);
+		if (rename(dst, keep) != 0) {
+			rc = EMA_ERROR(EMA_EIO, "%s: cannot set aside: %s", dst, strerror(errno));
+			keep[0] = '\0';
+			goto out;
+		}
+	}
+	if ((rc = ema_conf_write_samples(&cr, cc->t_samples, dst)))
 		goto out;
 	/* the check as a candidate against the reference's samples */
-	snprintf(tmp, sizeof tmp, "%s/.mpfr-check", dir);
-	if ((rc = ema_mkdir_p(tmp)) || (rc = ema_cmp_ref_open(path, NULL, &ref)))
+	if ((rc = ema_cmp_ref_open(path, NULL, &ref)))
 		goto out;
 	u = json_object_get(j, "uncertainty");
 	snprintf(f, sizeof f, "%s/samples.csv", tmp);
@@ -151,15 +165,22 @@ int ema_conf_mp_samples(ema_conf_case *cc, const ema_conf_mp_opts *o, const char
 	json_object_set_new(j, "wall_time_s",
 			    json_real((json_is_number(w) ? json_number_value(w) : 0) +
 				      now_s() - t0));
+	if (!(digits >= o->min_digits)) {
+		rc = EMA_ERROR(EMA_ETOL, "case %s: the MPFR samples agree to %.2f digits, fewer "
+			       "than %g (reference %ld bits rtol %g, check %ld bits rtol %g); its "
+			       "earlier references are kept", cc->id, digits, o->min_digits,
+			       o->bits, o->rtol, o->bits_check, o->rtol_check);
+		goto out;
+	}
 	if ((rc = ema_json_write(j, path)))
 		goto out;
-	if (digits < o->min_digits)
-		rc = EMA_ERROR(EMA_ETOL, "case %s: the MPFR samples agree to %.2f digits, fewer "
-			       "than %g (reference %ld bits rtol %g, check %ld bits rtol %g)",
-			       cc->id, digits, o->min_digits, o->bits, o->rtol, o->bits_check,
-			       o->rtol_check);
+	if (keep[0])	/* proven and recorded: the earlier samples go */
+		unlink(keep);
 out:
 	ema_cmp_ref_close(ref);
+	/* on any failure the earlier samples come back */
+	if (keep[0] && access(keep, F_OK) == 0 && rename(keep, dst) != 0 && !rc)
+		rc = EMA_ERROR(EMA_EIO, "%s: cannot restore: %s", dst, strerror(errno));
 	if (tmp[0] && access(tmp, F_OK) == 0) {
 		snprintf(f, sizeof f, "%s/samples.csv", tmp);
 		unlink(f);
