@@ -162,18 +162,7 @@ static int keep_prop(uq_hyp *h, const double *Q, size_t n, const char *design)
 			h->prop_fc[r * UQ_SCAN_NCH + ch] = Q[r * UQ_NQ + EMA_UQ_Q_FC(ch)];
 	for (int ch = 0; ch < UQ_SCAN_NCH; ch++) {
 		ema_gsa_moments(h->prop_fc, n, UQ_SCAN_NCH, (size_t)ch, &h->mom[ch]);
-		size_t yes = 0, all = 0;
-		for (size_t r = 0; r < n; r++) {
-			const double *q = Q + r * UQ_NQ;
-			double n1 = q[EMA_UQ_Q_P(0, ch, 0)], f1 = q[EMA_UQ_Q_P(1, ch, 0)];
-			double n2 = q[EMA_UQ_Q_P(0, ch, 1)], f2 = q[EMA_UQ_Q_P(1, ch, 1)];
-			double n3 = q[EMA_UQ_Q_P(0, ch, 2)], f3 = q[EMA_UQ_Q_P(1, ch, 2)];
-			if (!isfinite(n1 + f1 + n2 + f2 + n3 + f3))
-				continue;
-			all++;
-			yes += f1 < n1 && f2 < n2 && f3 > n3;
-		}
-		h->prop_pattern[ch] = all ? (double)yes / (double)all : NAN;
+		h->prop_pattern[ch] = ema_uq_pattern_fraction(Q, n, ch);
 	}
 	return 0;
 }

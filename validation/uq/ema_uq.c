@@ -238,6 +238,22 @@ static int eval_batch(batch_ctx b)
 }
 
 /* one point; its status (0, or the failure, the message in fail_msg) */
+double ema_uq_pattern_fraction(const double *Q, size_t n, int ch)
+{
+	size_t yes = 0, all = 0;
+	for (size_t r = 0; r < n; r++) {
+		const double *q = Q + r * UQ_NQ;
+		double n1 = q[EMA_UQ_Q_P(0, ch, 0)], f1 = q[EMA_UQ_Q_P(1, ch, 0)];
+		double n2 = q[EMA_UQ_Q_P(0, ch, 1)], f2 = q[EMA_UQ_Q_P(1, ch, 1)];
+		double n3 = q[EMA_UQ_Q_P(0, ch, 2)], f3 = q[EMA_UQ_Q_P(1, ch, 2)];
+		if (!isfinite(n1 + f1 + n2 + f2 + n3 + f3))
+			continue;
+		all++;
+		yes += f1 < n1 && f2 < n2 && f3 > n3;
+	}
+	return all ? (double)yes / (double)all : NAN;
+}
+
 int ema_uq_eval_point(uq_study *s, const ema_params *p, double *q)
 {
 	int st = 0;
@@ -439,20 +455,8 @@ static int run_mc(uq_study *s)
 	}
 	for (size_t q = 0; q < UQ_NQ; q++)
 		ema_gsa_moments(s->mc_Q, s->nmc, UQ_NQ, q, &s->mc[q]);
-	for (int ch = 0; ch < EMA_NDOF; ch++) {
-		size_t yes = 0, all = 0;
-		for (size_t r = 0; r < s->nmc; r++) {
-			const double *q = s->mc_Q + r * UQ_NQ;
-			double n1 = q[EMA_UQ_Q_P(0, ch, 0)], f1 = q[EMA_UQ_Q_P(1, ch, 0)];
-			double n2 = q[EMA_UQ_Q_P(0, ch, 1)], f2 = q[EMA_UQ_Q_P(1, ch, 1)];
-			double n3 = q[EMA_UQ_Q_P(0, ch, 2)], f3 = q[EMA_UQ_Q_P(1, ch, 2)];
-			if (!isfinite(n1 + f1 + n2 + f2 + n3 + f3))
-				continue;
-			all++;
-			yes += f1 < n1 && f2 < n2 && f3 > n3;
-		}
-		s->pattern[ch] = all ? (double)yes / all : NAN;
-	}
+	for (int ch = 0; ch < EMA_NDOF; ch++)
+		s->pattern[ch] = ema_uq_pattern_fraction(s->mc_Q, s->nmc, ch);
 	return 0;
 }
 

@@ -131,7 +131,8 @@ json_t *ema_uq_screening_json(const uq_study *s)
 			      "a range is retained when, on some published FC, its Morris mu* >= "
 			      "fraction x the largest mu* on that FC, or its sigma >= fraction x the "
 			      "largest sigma there; the ranges screened out are held at their nominal "
-			      "values in every Sobol row (and so in the propagation over those rows)");
+			      "values in every Sobol row (the propagation has its own design over every "
+			      "range)");
 	json_t *fcs = json_array(), *thr = json_object();
 	for (int ch = 0; ch < EMA_NDOF; ch++) {
 		if (!pub[ch])
@@ -183,7 +184,7 @@ void ema_uq_screening_doc(const uq_study *s, ema_doc *d)
 	ema_doc_p(d, "Screening: a range is a Sobol input when, on some published FC, its Morris mu* "
 		  "is at least %g of the largest mu* on that FC or its sigma at least %g of the largest "
 		  "sigma there; the %zu ranges screened out are held at their nominal values in every "
-		  "Sobol row (and in the propagation over those rows). The ratio is the largest of "
+		  "Sobol row (the propagation then has its own design over every range). The ratio is the largest of "
 		  "mu*/max mu* and sigma/max sigma over the published FC.", s->scr_frac, s->scr_frac,
 		  s->k - s->sob_k);
 	ema_table *t = ema_doc_table(d, 3, "Morris screening of the Sobol inputs");

@@ -230,6 +230,10 @@ typedef struct uq_study {
 void ema_uq_say(const uq_study *s, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 int ema_uq_eval_point(uq_study *s, const ema_params *p, double *q);
+/* The fraction of the n quantity rows Q (UQ_NQ each) where channel ch
+ * shows the paper's pattern (P1 and P2 fall, P3 rises from normal to
+ * faulty), over the rows where all six are finite; NaN when none is. */
+double ema_uq_pattern_fraction(const double *Q, size_t n, int ch);
 int ema_uq_eval_batch(uq_study *s, const char *what, const ema_params *P,
 		      const double *U, size_t n, double *Q, int *status);
 /* n unit rows U of nidx columns, the ranges idx[0..nidx) (the others at
