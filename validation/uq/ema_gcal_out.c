@@ -73,7 +73,8 @@ void ema_uq_gcal_doc(const uq_study *s, const uq_gcal *G, ema_doc *d)
 		  "among them (so its crossing and angle together). Targets are grouped by "
 		  "direction, since under the exact harmonics FC of one direction is one number "
 		  "(see the identities). Each group starts a bounded Nelder-Mead from the scan's "
-		  "best distinct points; converged means the simplex size fell below %g within %zu "
+		  "best distinct points inside the hypothesis's position set (the scan FC range is "
+		  "over those points too); converged means the simplex size fell below %g within %zu "
 		  "iterations. Reachable: |S - D| <= 2 sqrt(u_num^2 + u_D^2) for every datum.",
 		  G->np, G->size_tol, G->max_iter);
 	ema_table *t = ema_doc_table(d, 8, "The global calibration per target group");

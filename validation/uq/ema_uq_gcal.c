@@ -208,11 +208,15 @@ static double gcal_objective(void *ctx, const double *u)
 }
 
 /* the best scan points of a group as unit starts (distinct: no two
- * within 3 base steps of each other in one slice) */
-static size_t scan_starts(const uq_study *s, const uq_gcal *G, const uq_gcal_group *g,
+ * within 3 base steps of each other in one slice), taken from the points
+ * inside the hypothesis's position set; *best_f is the best of those, and
+ * g's scan_min/scan_max the FC range of its channel over them (the whole
+ * scan without a position range) */
+static size_t scan_starts(const uq_study *s, const uq_gcal *G, uq_gcal_group *g,
 			  size_t want, double *U, double *best_f)
 {
 	const uq_scan *sc = &s->scan;
+	int pr = ema_ranges_position(&s->R);
 	size_t *ord = malloc((sc->npt ? sc->npt : 1) * sizeof *ord), nu = 0;
 	double *f = malloc((sc->npt ? sc->npt : 1) * sizeof *f);
 	size_t chosen[16];
@@ -223,8 +227,22 @@ static size_t scan_starts(const uq_study *s, const uq_gcal *G, const uq_gcal_gro
 		return 0;
 	}
 	size_t n = 0;
+	g->scan_min = INFINITY;
+	g->scan_max = -INFINITY;
 	for (size_t i = 0; i < sc->npt; i++) {
 		double q[UQ_NQ];
+		if (pr >= 0) {	/* outside the hypothesis's set: not its space */
+			ema_params ps = s->base;
+			ps.theta_pr = sc->theta[sc->pt[i].slice];
+			const ema_range *r = &s->R.r[pr];
+			if (isnan(ema_pos_unit(&ps, r->pos_set, r->pos_window, sc->pt[i].s_f)))
+				continue;
+		}
+		double fc = sc->pt[i].fc[g->rep];
+		if (isfinite(fc)) {
+			g->scan_min = fmin(g->scan_min, fc);
+			g->scan_max = fmax(g->scan_max, fc);
+		}
 		for (int ch = 0; ch < EMA_NDOF; ch++)
 			q[EMA_UQ_Q_FC(ch)] = sc->pt[i].fc[ch];
 		double v = group_objective(g, q);
@@ -241,7 +259,6 @@ static size_t scan_starts(const uq_study *s, const uq_gcal *G, const uq_gcal_gro
 		}
 	if (n)
 		*best_f = f[ord[0]];
-	int pr = ema_ranges_position(&s->R);
 	for (size_t a = 0; a < n && nu < want && nu < 16; a++) {
 		const uq_scan_point *p = &sc->pt[ord[a]];
 		/* the position's unit coordinate in the hypothesis's set at the
@@ -294,8 +311,6 @@ int ema_uq_gcal_run(uq_study *s, uq_gcal *G)
 		uq_gcal_group *g = &G->g[gi];
 		double U[16 * UQ_GCAL_MAXP];
 		g->starts = scan_starts(s, G, g, want, U, &g->start_f);
-		g->scan_min = s->scan.ext[g->rep].min;
-		g->scan_max = s->scan.ext[g->rep].max;
 		if (!g->starts)
 			continue;
 		gctx x = { .s = s, .G = G, .g = g };
