@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifndef M_PI
@@ -167,6 +168,23 @@ static int keep_prop(uq_hyp *h, const double *Q, size_t n, const char *design)
 	return 0;
 }
 
+/* the continuous range whose key an alternative's setting "key=value"
+ * sets (a number), or -1 */
+static int held_range(const uq_study *s, const char *set)
+{
+	const char *eq = strchr(set, '=');
+	if (!eq)
+		return -1;
+	for (size_t i = 0; i < s->R.n; i++) {
+		const ema_range *r = &s->R.r[i];
+		size_t n = (size_t)(eq - set);
+		if (r->param >= 0 && r->dist != EMA_DIST_DISCRETE && strlen(r->key) == n &&
+		    !strncmp(r->key, set, n))
+			return (int)i;
+	}
+	return -1;
+}
+
 /* an alternative's QMC propagation over every assumed range (the study's
  * base and ranges are the hypothesis's when called) */
 static int propagate(uq_study *s, uq_hyp *h, size_t n)
@@ -255,6 +273,16 @@ int ema_uq_hypotheses(uq_study *s)
 		ema_params base = s->base;
 		if (alt[i].set[0] && (rc = ema_params_set(&s->base, alt[i].set, "uq hypothesis")))
 			return rc;
+		/* a range of the parameter the hypothesis sets is held at the
+		 * hypothesis's value within it (the depth cap is not sampled or
+		 * fitted away by its own range); restored after */
+		int held = held_range(s, alt[i].set);
+		ema_range keep_r;
+		if (held >= 0) {
+			ema_range *r = &s->R.r[held];
+			keep_r = *r;
+			r->lo = r->hi = r->nominal = strtod(strchr(alt[i].set, '=') + 1, NULL);
+		}
 		if (pr >= 0)
 			ema_range_position_select(&s->R.r[pr], h->pos, &s->base);
 		ema_uq_say(s, "hypothesis '%s' (%s)", h->name, h->choice);
@@ -283,6 +311,8 @@ int ema_uq_hypotheses(uq_study *s)
 		s->scan = keep;
 		s->gcal = keepg;
 		s->base = base;
+		if (held >= 0)
+			s->R.r[held] = keep_r;
 		if (pr >= 0)
 			ema_range_position_select(&s->R.r[pr], prim, &s->base);
 		s->nhyp++;

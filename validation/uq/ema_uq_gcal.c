@@ -115,7 +115,8 @@ static void choose_params(uq_study *s, uq_gcal *G)
 	for (size_t i = 0; i < s->k; i++) {
 		size_t ri = (size_t)s->idx[i];
 		const ema_range *r = &s->R.r[ri];
-		if (r->dist == EMA_DIST_DISCRETE || r->param < 0 || !strcmp(r->key, "spall.angle") ||
+		if (r->dist == EMA_DIST_DISCRETE || r->param < 0 || !(r->hi > r->lo) ||
+		    !strcmp(r->key, "spall.angle") ||
 		    !strcmp(r->key, "spall.crossing") || !strcmp(r->key, "geometry.return_tube_angle"))
 			continue;
 		double v = 0;

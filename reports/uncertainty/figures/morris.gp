@@ -25,25 +25,24 @@ set style data lines
 set ylabel 'sigma'
 set yrange [9.9999999999999995e-08:10]
 set logscale y
-set xrange [9.9999999999999995e-08:1000]
+set xrange [9.9999999999999995e-08:100]
 set logscale x
 set xtics mirror
 set format x '%g'
 set xlabel 'mu*'
 set key
-set label 'geometry.conformity_screw' at first 0.19938247998959882, first 0.19203090318065141 left offset character 0.6, 0.0 noenhanced front
-set label 'geometry.conformity_nut' at first 0.12798800041259339, first 0.11123564967374236 left offset character 0.6, -1.0 noenhanced front
-set label 'geometry.return_tube_angle' at first 2.7209402191991554, first 2.5435515494337615 left offset character 0.6, -1.0 noenhanced front
-set label 'inertia.motor_inertia' at first 4.4648590603417005e-07, first 9.3117431417270988e-07 left offset character 0.6, -1.0 noenhanced front
-set label 'stiffness.bearing' at first 7.1168974392100514e-07, first 1.4400774261900291e-06 left offset character 0.6, 0.0 noenhanced front
-set label 'stiffness.coupling' at first 4.3947312562686591e-07, first 9.0430023488679338e-07 left offset character 0.6, 2.0 noenhanced front
-set label 'stiffness.damping_ratio' at first 0.0034609879556166479, first 0.0028152388093718992 left offset character 0.6, 0.0 noenhanced front
-set label 'material.youngs_modulus' at first 0.08072004975125506, first 0.077086952414794768 right offset character -0.6, 0.0 noenhanced front
-set label 'material.poisson_ratio' at first 0.028908424415711342, first 0.031077419501575929 right offset character -0.6, 0.0 noenhanced front
-set label 'material.ball_density' at first 9.0478573105009382e-05, first 0.00011152119488133288 right offset character -0.6, 0.0 noenhanced front
-set label 'spall.angle' at first 3.3696186215822101, first 3.7724189949418703 left offset character 0.6, 0.0 noenhanced front
-set label 'spall.crossing' at first 2.1477536847470589, first 2.891083415367032 right offset character -0.6, 0.0 noenhanced front
-set label 'spall.depth' at first 11.394249213912151, first 8.4193779949844156 left offset character 0.6, 0.0 noenhanced front
-set label 'spall.impact_time' at first 9.9606297218700777e-05, first 0.00012586906698157285 left offset character 0.6, 0.0 noenhanced front
+set label 'geometry.conformity_screw' at first 0.32323043348980429, first 0.3850778826418258 right offset character -0.6, 0.0 noenhanced front
+set label 'geometry.conformity_nut' at first 0.34923571499900319, first 0.3505921424688922 left offset character 0.6, 0.0 noenhanced front
+set label 'geometry.return_tube_angle' at first 0.45955436772023256, first 0.57017438143487209 left offset character 0.6, 1.0 noenhanced front
+set label 'inertia.motor_inertia' at first 6.0810706189740053e-07, first 1.810131234734564e-06 left offset character 0.6, 0.0 noenhanced front
+set label 'stiffness.bearing' at first 1.80953342861917e-07, first 2.6516063735024247e-07 left offset character 0.6, 1.0 noenhanced front
+set label 'stiffness.coupling' at first 1.8589588310774506e-07, first 2.9118219321776106e-07 left offset character 0.6, -1.0 noenhanced front
+set label 'stiffness.damping_ratio' at first 0.0028439954854064986, first 0.0026485659033372863 left offset character 0.6, 0.0 noenhanced front
+set label 'material.youngs_modulus' at first 0.1103724928362864, first 0.11742176117067109 left offset character 0.6, 0.0 noenhanced front
+set label 'material.poisson_ratio' at first 0.052694991457883547, first 0.05433472522349693 left offset character 0.6, 0.0 noenhanced front
+set label 'material.ball_density' at first 4.0824163499562915e-05, first 2.9243064514855624e-05 left offset character 0.6, 0.0 noenhanced front
+set label 'spall.position' at first 2.1629263751092691, first 2.3222607258947621 left offset character 0.6, 0.0 noenhanced front
+set label 'spall.depth' at first 8.6041893451377245, first 5.2388025082300524 left offset character 0.6, 0.0 noenhanced front
+set label 'spall.impact_time' at first 6.7625165043120464e-05, first 8.8846779743842813e-05 left offset character 0.6, 0.0 noenhanced front
 plot emaref_data index 0 using 1:2 with points pt 7 ps 0.5 notitle
 unset output
