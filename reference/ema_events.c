@@ -15,7 +15,8 @@
 
 static const char *const event_names[EMA_EV_NKIND] = {
 	"ball enters", "ball leaves", "ball reaches the spall",
-	"impact starts", "impact ends", "ball leaves the spall"
+	"impact starts", "impact ends", "ball leaves the spall",
+	"the release reaches the depth cap", "the release leaves the depth cap"
 };
 
 const char *ema_event_name(enum ema_event_kind k)
@@ -31,7 +32,9 @@ static double event_phase(const ema_derived *d, int kind)
 	case EMA_EV_SPALL_IN: return d->ph_spall_in;
 	case EMA_EV_IMPACT: return d->ph_impact;
 	case EMA_EV_IMPACT_END: return d->ph_impact_end;
-	default: return d->ph_spall_out;
+	case EMA_EV_SPALL_OUT: return d->ph_spall_out;
+	case EMA_EV_CAP_IN: return d->ph_cap_in;
+	default: return d->ph_cap_out;
 	}
 }
 
@@ -43,9 +46,12 @@ double ema_event_next(const ema_derived *d, enum ema_fault fault, double t,
 	int best_kind = EMA_EV_ENTER;
 
 	for (int k = 0; k < nk; k++) {
-		double ph = event_phase(d, k);
-		double m = floor((t * d->omega_bs - ph) / d->theta) - 1.0;
-		double tm = (ph + m * d->theta) / d->omega_bs;
+		double ph = event_phase(d, k), m, tm;
+
+		if (isnan(ph))
+			continue;	/* the depth cap does not act */
+		m = floor((t * d->omega_bs - ph) / d->theta) - 1.0;
+		tm = (ph + m * d->theta) / d->omega_bs;
 
 		while (tm <= t) {
 			m += 1.0;

@@ -56,6 +56,7 @@ struct ema_mp_model {
 	enum ema_mp_paramset set;
 	ema_mp_system sys;
 	ema_mp_ballset bs;
+	size_t nswitch;		/* 2 + 2 (the most balls a segment loads) */
 	int abs_dx;		/* profile literal: |x_n - x_s|, |y_n - y_s| (E2) */
 	/* the parameter set in MPFR: primaries by ema_param index, derived
 	 * quantities by ema_derived index (ema_derived_key) */
@@ -66,6 +67,8 @@ struct ema_mp_model {
 	mpfr_t eta, wbs, theta, Phi, cth, sth, phi_en, s_f, half_span, tf;
 	mpfr_t half_lf, half_db, qdb2, h_f, half_ds, imp_z, imp_x, imp_y;
 	mpfr_t clearance;
+	mpfr_t cap_half;	/* half the capped arc, rad (§7), where cap */
+	int cap;		/* the depth cap acts: h_f < delta_fmax */
 	mpfr_ptr F0;		/* constant part of F (8) */
 	mpfr_ptr L;		/* Cholesky factor of M, 8 x 8 row-major */
 	mpfr_ptr C, K;		/* 8 x 8 row-major */
@@ -776,7 +779,7 @@ int ema_mp_model_create(ema_mp_model **out, const ema_params *p,
 		    m->theta, m->Phi, m->cth, m->sth, m->phi_en, m->s_f,
 		    m->half_span, m->tf, m->half_lf, m->half_db, m->qdb2, m->h_f,
 		    m->half_ds, m->imp_z, m->imp_x, m->imp_y, m->clearance,
-		    (mpfr_ptr)0);
+		    m->cap_half, (mpfr_ptr)0);
 	mpfr_inits2(prec, m->dx, m->dy, m->dz, m->s0, m->cs, m->sn, m->u,
 		    m->da, m->dr, m->e, m->w, m->D, m->del, m->t1, m->t2, m->xi,
 		    m->Fx, m->Fy, m->Fz, m->tm, m->x, m->p1, m->p2, (mpfr_ptr)0);
@@ -842,6 +845,17 @@ int ema_mp_model_create(ema_mp_model **out, const ema_params *p,
 	mpfr_sqr(m->qdb2, m->half_db, MPFR_RNDN);
 	mpfr_set(m->h_f, PV(m, "spall.depth"), MPFR_RNDN);	/* +Inf: no cap */
 	mpfr_div_2ui(m->half_ds, PV(m, "geometry.pitch_diameter"), 1, MPFR_RNDN);
+	/* the release reaches h_f at a_c^2 = h_f (d_b - h_f): capped while
+	 * |s - s_f| < Delta_f/2 - a_c/(d_s/2) (§7, as ema_params_derive) */
+	m->cap = mpfr_less_p(m->h_f, DV(m, "delta_fmax"));
+	mpfr_set_nan(m->cap_half);
+	if (m->cap) {
+		mpfr_sub(m->t1, PV(m, "geometry.ball_diameter"), m->h_f, MPFR_RNDN);
+		mpfr_mul(m->t1, m->t1, m->h_f, MPFR_RNDN);
+		mpfr_sqrt(m->t1, m->t1, MPFR_RNDN);
+		mpfr_div(m->t1, m->t1, m->half_ds, MPFR_RNDN);
+		mpfr_sub(m->cap_half, m->half_span, m->t1, MPFR_RNDN);
+	}
 	/* Eq. (28): F_f along the contact normal at phi_f */
 	mpfr_mul(m->imp_z, DV(m, "F_f"), m->sa, MPFR_RNDN);
 	mpfr_mul(m->t1, DV(m, "F_f"), m->ca, MPFR_RNDN);
@@ -870,8 +884,10 @@ int ema_mp_model_create(ema_mp_model **out, const ema_params *p,
 		ema_mp_model_free(m);
 		return rc;
 	}
+	/* a segment loads M = ceil((Phi - psi)/theta) <= ceil(n_loaded) balls (§4) */
+	m->nswitch = 2 + 2 * ((size_t)ceil(m->d.n_loaded) + 1);
 	m->sys = (ema_mp_system){ EMA_MP_NSTATE, m, sys_rhs, sys_segment, sys_next,
-				  EMA_MP_NSWITCH, sys_switches };
+				  m->nswitch, sys_switches };
 	m->bs = (ema_mp_ballset){ 0, 0, -1, 0 };
 	{	/* default segment: the one after t = 0 */
 		mpfr_set_zero(m->tm, 1);
@@ -895,7 +911,8 @@ void ema_mp_model_free(ema_mp_model *m)
 		    m->lpsa, m->lpca2, m->two_lpsa, m->eta, m->wbs, m->theta,
 		    m->Phi, m->cth, m->sth, m->phi_en, m->s_f, m->half_span,
 		    m->tf, m->half_lf, m->half_db, m->qdb2, m->h_f, m->half_ds,
-		    m->imp_z, m->imp_x, m->imp_y, m->clearance, (mpfr_ptr)0);
+		    m->imp_z, m->imp_x, m->imp_y, m->clearance, m->cap_half,
+		    (mpfr_ptr)0);
 	mpfr_clears(m->dx, m->dy, m->dz, m->s0, m->cs, m->sn, m->u, m->da,
 		    m->dr, m->e, m->w, m->D, m->del, m->t1, m->t2, m->xi, m->Fx,
 		    m->Fy, m->Fz, m->tm, m->x, m->p1, m->p2, (mpfr_ptr)0);
@@ -1015,7 +1032,7 @@ static void next_crossing(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr c,
 int ema_mp_model_next_event(ema_mp_model *m, mpfr_srcptr t, mpfr_ptr t_next,
 			    int *kind)
 {
-	int nk = m->p.fault == EMA_FAULT_SPALL ? EMA_EV_NKIND : 2;
+	int nk = m->p.fault != EMA_FAULT_SPALL ? 2 : m->cap ? EMA_EV_NKIND : EMA_EV_CAP_IN;
 	mpfr_ptr c = m->ev_c, off = m->ev_off, r = m->ev_r;
 
 	mpfr_set_inf(t_next, 1);
@@ -1032,7 +1049,9 @@ int ema_mp_model_next_event(ema_mp_model *m, mpfr_srcptr t, mpfr_ptr t_next,
 			mpfr_set(c, m->s_f, MPFR_RNDN);
 			mpfr_set(off, m->tf, MPFR_RNDN);
 			break;
-		default: mpfr_add(c, m->s_f, m->half_span, MPFR_RNDN); break;
+		case EMA_EV_SPALL_OUT: mpfr_add(c, m->s_f, m->half_span, MPFR_RNDN); break;
+		case EMA_EV_CAP_IN: mpfr_sub(c, m->s_f, m->cap_half, MPFR_RNDN); break;
+		default: mpfr_add(c, m->s_f, m->cap_half, MPFR_RNDN); break;
 		}
 		next_crossing(m, t, c, off, r);
 		if (mpfr_less_p(r, t_next)) {
@@ -1179,32 +1198,29 @@ int ema_mp_model_forces(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr q,
 	return 0;
 }
 
+size_t ema_mp_model_nswitch(const ema_mp_model *m)
+{
+	return m->nswitch;
+}
+
 int ema_mp_model_switches(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
 			  mpfr_ptr g)
 {
 	const ema_mp_ballset *bs = &m->bs;
-	int first = 1;
 
-	for (int k = 0; k < EMA_MP_NSWITCH; k++)
+	for (size_t k = 0; k < m->nswitch; k++)
 		mpfr_set(g + k, m->dp, MPFR_RNDN);
 	/* the deformations exactly as ball_forces() forms them */
 	ball_kinematics(m, t, y);
 	for (int i = 0; i < bs->M; i++) {
+		/* the spall ball in g[0], g[1]; ball i in g[2 + 2i], g[3 + 2i] */
+		size_t k = i == bs->spall_i ? 0 : 2 + 2 * (size_t)i;
+
 		ball_projections(m, i);
-		if (i == bs->spall_i) {
-			deform(m, m->da);
-			mpfr_set(g + 0, m->del, MPFR_RNDN);
-			deform(m, m->dr);
-			mpfr_set(g + 1, m->del, MPFR_RNDN);
-		} else {
-			deform(m, m->da);
-			if (first || mpfr_less_p(m->del, g + 2))
-				mpfr_set(g + 2, m->del, MPFR_RNDN);
-			deform(m, m->dr);
-			if (first || mpfr_less_p(m->del, g + 3))
-				mpfr_set(g + 3, m->del, MPFR_RNDN);
-			first = 0;
-		}
+		deform(m, m->da);
+		mpfr_set(g + k, m->del, MPFR_RNDN);
+		deform(m, m->dr);
+		mpfr_set(g + k + 1, m->del, MPFR_RNDN);
 		mp_dot2(m, m->t1, m->cs, m->cth, -1, m->sn, m->sth);
 		mp_dot2(m, m->sn, m->sn, m->cth, 1, m->cs, m->sth);
 		mpfr_set(m->cs, m->t1, MPFR_RNDN);

@@ -90,16 +90,17 @@ static double fmod_pos(double x, double y)
  * its start: t_f > 0 is one impact of its own length, however short. */
 static void merge_phases(ema_derived *x, double eps)
 {
-	enum { IMPACT = 3, IMPACT_END = 4, NPH = 6 };	/* §7's rows */
+	enum { IMPACT = 3, IMPACT_END = 4, NPH = 8 };	/* §7's rows */
 	double *ph[NPH] = { &x->ph_enter, &x->ph_leave, &x->ph_spall_in,
-			    &x->ph_impact, &x->ph_impact_end, &x->ph_spall_out };
+			    &x->ph_impact, &x->ph_impact_end, &x->ph_spall_out,
+			    &x->ph_cap_in, &x->ph_cap_out };
 
 	for (int k = 1; k < NPH; k++)
 		for (int j = 0; j < k; j++) {
 			double dist = fabs(*ph[k] - *ph[j]);
 
-			if (j == IMPACT && k == IMPACT_END)
-				continue;
+			if ((j == IMPACT && k == IMPACT_END) || isnan(dist))
+				continue;	/* NaN: the cap does not act */
 			if (fmin(dist, x->theta - dist) <= eps) {
 				*ph[k] = *ph[j];
 				break;
@@ -268,6 +269,15 @@ int ema_params_derive(ema_params *p, ema_derived *d)
 	x.ph_impact = fmod_pos(x.s_f, theta);
 	x.ph_impact_end = fmod_pos(x.ph_impact + x.omega_bs * p->t_f, theta);
 	x.ph_spall_out = fmod_pos(x.s_f + x.span_f / 2, theta);
+	x.ph_cap_in = x.ph_cap_out = NAN;
+	if (p->h_f < x.delta_fmax) {
+		/* delta_f(a) = h_f at a_c^2 = h_f (d_b - h_f) (§6's sphere over
+		 * the gap): capped while |s - s_f| < Delta_f/2 - 2 a_c/d_s */
+		double half = x.span_f / 2 - 2 * sqrt(p->h_f * (p->d_b - p->h_f)) / p->d_s;
+
+		x.ph_cap_in = fmod_pos(x.s_f - half, theta);
+		x.ph_cap_out = fmod_pos(x.s_f + half, theta);
+	}
 	merge_phases(&x, arc_eps);
 
 	/* every derived quantity finite, magnitudes physical, a run within

@@ -41,10 +41,11 @@ typedef struct mp_drive {
 	mpfr_prec_t prec;
 	size_t itstop;		/* next tstop index */
 	mpfr_ptr yn, yr, fz;	/* step end, dense value, sample derivative */
+	size_t nsw;		/* switching functions (0: none) */
 	mpfr_ptr g0, g1, gr;	/* switching values at t, t + H, a trial */
 	mpfr_t hstep, tnext, tev, tsamp, tstop, rem, tmp;
 	mpfr_t ra, rb, rs, fa, fb, fs, tcr, tnew, rtmp, best;
-	int s0[EMA_MP_MAX_SWITCHES];	/* signs at t (0: not yet known) */
+	int *s0;		/* signs at t (0: not yet known) */
 } mp_drive;
 
 int ema_mp_step_eval(const ema_mp_step_view *v, mpfr_srcptr t, mpfr_ptr y)
@@ -55,29 +56,34 @@ int ema_mp_step_eval(const ema_mp_step_view *v, mpfr_srcptr t, mpfr_ptr y)
 static int drive_init(mp_drive *c)
 {
 	mpfr_prec_t p = c->prec;
+	size_t ns = c->nsw ? c->nsw : 1;
 
 	c->yn = ema_mp_vec_new(c->dim, p);
 	c->yr = ema_mp_vec_new(c->dim, p);
 	c->fz = ema_mp_vec_new(c->dim, p);
-	c->g0 = ema_mp_vec_new(EMA_MP_MAX_SWITCHES, p);
-	c->g1 = ema_mp_vec_new(EMA_MP_MAX_SWITCHES, p);
-	c->gr = ema_mp_vec_new(EMA_MP_MAX_SWITCHES, p);
+	c->g0 = ema_mp_vec_new(ns, p);
+	c->g1 = ema_mp_vec_new(ns, p);
+	c->gr = ema_mp_vec_new(ns, p);
+	c->s0 = calloc(ns, sizeof *c->s0);
 	mpfr_inits2(p, c->hstep, c->tnext, c->tev, c->tsamp, c->tstop, c->rem,
 		    c->tmp, c->ra, c->rb, c->rs, c->fa, c->fb, c->fs, c->tcr,
 		    c->tnew, c->rtmp, c->best, (mpfr_ptr)0);
-	if (!c->yn || !c->yr || !c->fz || !c->g0 || !c->g1 || !c->gr)
+	if (!c->yn || !c->yr || !c->fz || !c->g0 || !c->g1 || !c->gr || !c->s0)
 		return EMA_ERROR(EMA_ENOMEM, "mpfr driver: out of memory");
 	return 0;
 }
 
 static void drive_clear(mp_drive *c)
 {
+	size_t ns = c->nsw ? c->nsw : 1;
+
 	ema_mp_vec_free(c->yn, c->dim);
 	ema_mp_vec_free(c->yr, c->dim);
 	ema_mp_vec_free(c->fz, c->dim);
-	ema_mp_vec_free(c->g0, EMA_MP_MAX_SWITCHES);
-	ema_mp_vec_free(c->g1, EMA_MP_MAX_SWITCHES);
-	ema_mp_vec_free(c->gr, EMA_MP_MAX_SWITCHES);
+	ema_mp_vec_free(c->g0, ns);
+	ema_mp_vec_free(c->g1, ns);
+	ema_mp_vec_free(c->gr, ns);
+	free(c->s0);
 	mpfr_clears(c->hstep, c->tnext, c->tev, c->tsamp, c->tstop, c->rem,
 		    c->tmp, c->ra, c->rb, c->rs, c->fa, c->fb, c->fs, c->tcr,
 		    c->tnew, c->rtmp, c->best, (mpfr_ptr)0);
@@ -275,9 +281,6 @@ int ema_mp_drive(const ema_mp_stepper_type *type, const ema_mp_system *sys,
 	if (!mpfr_less_p(o->t0, o->t1))
 		return EMA_ERROR(EMA_ECONFIG, "mpfr driver: t1 = %.17g must exceed t0 = %.17g",
 				 mpfr_get_d(o->t1, MPFR_RNDN), mpfr_get_d(o->t0, MPFR_RNDN));
-	if (nsw > EMA_MP_MAX_SWITCHES)
-		return EMA_ERROR(EMA_ECONFIG, "mpfr driver: %zu switching functions, at most %d",
-				 nsw, EMA_MP_MAX_SWITCHES);
 	for (size_t i = 1; i < o->n_tstops; i++)
 		if (mpfr_less_p(o->tstops + i, o->tstops + i - 1))
 			return EMA_ERROR(EMA_ECONFIG, "mpfr driver: tstops not sorted at %zu", i);
@@ -287,6 +290,7 @@ int ema_mp_drive(const ema_mp_stepper_type *type, const ema_mp_system *sys,
 	c.st = st;
 	c.dim = sys->dim;
 	c.prec = mpfr_get_prec(y);
+	c.nsw = nsw;
 	if ((rc = type->alloc(&c.state, c.dim, c.prec)))
 		return rc;
 	mpfr_init2(t, c.prec);

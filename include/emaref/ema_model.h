@@ -31,7 +31,8 @@ EMAREF_API extern const char *const ema_channel_names[EMA_NDOF];
 /* Event kinds of §7. */
 enum ema_event_kind {
 	EMA_EV_ENTER, EMA_EV_LEAVE, EMA_EV_SPALL_IN, EMA_EV_IMPACT,
-	EMA_EV_IMPACT_END, EMA_EV_SPALL_OUT, EMA_EV_NKIND
+	EMA_EV_IMPACT_END, EMA_EV_SPALL_OUT, EMA_EV_CAP_IN, EMA_EV_CAP_OUT,
+	EMA_EV_NKIND	/* the cap's two only where it acts (ph_cap_in) */
 };
 EMAREF_API const char *ema_event_name(enum ema_event_kind k);
 

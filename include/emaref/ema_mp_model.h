@@ -141,14 +141,18 @@ EMAREF_API int ema_mp_model_rhs(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
 				mpfr_ptr dydt);
 
 /* Switching functions of the current segment (§7: where a ball loses or
- * regains contact the force is only C^1), EMA_MP_NSWITCH values in m (the
- * signed contact deformation delta(d) of §5 before the clip at 0):
- *   g[0], g[1]  the ball over the spall, axial (d = delta_a - delta_f) and
- *               radial (delta_r - delta_f); delta_p when no ball is over it;
- *   g[2], g[3]  the smallest axial and radial delta(d) of all other loaded
- *               balls (continuous; its zeros are contact losses too).
- * Also the system's switches() callback (nswitch = EMA_MP_NSWITCH). */
-#define EMA_MP_NSWITCH 4
+ * regains contact the force is only C^1), ema_mp_model_nswitch(m) values
+ * (the signed contact deformation delta(d) of §5 before the clip at 0):
+ *   g[0], g[1]          the ball over the spall, axial (d = delta_a -
+ *                       delta_f) and radial (delta_r - delta_f);
+ *   g[2 + 2i], g[3 + 2i] loaded ball i of the segment (i = 0 .. M-1, s =
+ *                       psi + i theta), axial and radial, each ball on its
+ *                       own: a minimum over the balls changes sign only
+ *                       when the first ball loses contact or the last
+ *                       regains it, and misses every crossing in between;
+ * delta_p where no ball is (no ball over the spall, the spall ball's own
+ * pair, i >= M).  Also the system's switches() callback. */
+EMAREF_API size_t ema_mp_model_nswitch(const ema_mp_model *m);
 EMAREF_API int ema_mp_model_switches(ema_mp_model *m, mpfr_srcptr t, mpfr_srcptr y,
 				     mpfr_ptr g);
 

@@ -19,7 +19,7 @@
 #include <stddef.h>
 #include <mpfr.h>
 
-#include "ema_system.h"		/* EMA_MAX_SWITCHES */
+#include "ema_system.h"		/* the double system this one mirrors */
 
 #ifdef __cplusplus
 extern "C" {
@@ -38,7 +38,7 @@ typedef struct ema_mp_system {
 	/* optional: smallest switching time strictly greater than t into
 	 * t_next (+Inf if none); a pure function of t */
 	int (*next_event)(void *params, mpfr_srcptr t, mpfr_ptr t_next);
-	/* optional state events: nswitch (<= EMA_MP_MAX_SWITCHES) switching
+	/* optional state events: nswitch (any number) switching
 	 * functions of the current segment, written to g[0..nswitch-1]; each
 	 * must be continuous in t along a solution inside a segment, and the
 	 * right-hand side smooth wherever every g_i != 0.  nswitch = 0 or
@@ -46,8 +46,6 @@ typedef struct ema_mp_system {
 	size_t nswitch;
 	int (*switches)(void *params, mpfr_srcptr t, mpfr_srcptr y, mpfr_ptr g);
 } ema_mp_system;
-
-#define EMA_MP_MAX_SWITCHES EMA_MAX_SWITCHES
 
 /* n values at prec bits, all +0 (NULL on failure); free them (NULL
  * accepted). */

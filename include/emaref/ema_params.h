@@ -132,6 +132,11 @@ typedef struct ema_derived {
 	/* §7 phases in [0, theta), rad of arc (t = (phase + k theta)/omega_bs) */
 	double ph_enter, ph_leave, ph_spall_in, ph_impact, ph_impact_end,
 	       ph_spall_out;
+	/* where the spall ball's release reaches and leaves the depth cap
+	 * h_f (§6, §7: a kink of delta_f in t), NaN when the cap never acts
+	 * (h_f >= delta_fmax); not in the derived table (ema_derived_key):
+	 * they follow from spall.depth, and run.json lists them */
+	double ph_cap_in, ph_cap_out;
 } ema_derived;
 
 /* One row of the parameter table. */

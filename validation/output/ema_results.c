@@ -87,18 +87,21 @@ static json_t *events_json(const ema_case *c)
 {
 	const ema_derived *d = &c->d;
 	const double ph[EMA_EV_NKIND] = { d->ph_enter, d->ph_leave, d->ph_spall_in,
-		d->ph_impact, d->ph_impact_end, d->ph_spall_out };
+		d->ph_impact, d->ph_impact_end, d->ph_spall_out, d->ph_cap_in,
+		d->ph_cap_out };
 	static const char *const key[EMA_EV_NKIND] = {
-		"enter", "leave", "spall_in", "impact", "impact_end", "spall_out"
+		"enter", "leave", "spall_in", "impact", "impact_end", "spall_out",
+		"cap_in", "cap_out"
 	};
 	json_t *o = json_object(), *p = json_object();
 	int nk = c->p.fault == EMA_FAULT_SPALL ? EMA_EV_NKIND : 2;
 
 	json_object_set_new(o, "period_s", json_real(d->T_b));
 	for (int k = 0; k < nk; k++)
-		json_object_set_new(p, key[k], json_pack("{s:f,s:f,s:s}",
-			"phase_rad", ph[k], "fraction_of_T_b", ph[k] / d->theta,
-			"what", ema_event_name((enum ema_event_kind)k)));
+		if (!isnan(ph[k]))	/* the cap's only where it acts */
+			json_object_set_new(p, key[k], json_pack("{s:f,s:f,s:s}",
+				"phase_rad", ph[k], "fraction_of_T_b", ph[k] / d->theta,
+				"what", ema_event_name((enum ema_event_kind)k)));
 	json_object_set_new(o, "phases", p);
 	json_object_set_new(o, "rule", json_string(
 		"t = (phase + k theta) / omega_bs, k integer (MODEL_SPEC §7)"));

@@ -190,7 +190,8 @@ int ema_report_fig_time(report *r, const char *dir)
 			break;
 		if (kind != EMA_EV_IMPACT_END) {	/* t_f after the impact */
 			static const char *const lab[EMA_EV_NKIND] = {
-				"in", "out", "spall in", "impact", "", "spall out" };
+				"in", "out", "spall in", "impact", "", "spall out",
+				"cap in", "cap out" };
 			int both = kind == EMA_EV_ENTER || kind == EMA_EV_LEAVE;
 			if ((rc = ema_plot_add_vline(fig, both ? -1 : 1, te, lab[kind])))
 				goto out;
