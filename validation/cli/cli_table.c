@@ -169,7 +169,7 @@ CLI_TEXT(conformance,
 	"the next decade that the reference resolves (stated in the case's\n"
 	"tolerance_notes).  --mpfr-samples then replaces each reference's samples\n"
 	"by those of the MPFR integrator (120 bits, rtol 1e-22), with u_ref and\n"
-	"agreeing digits from a coarser MPFR run (96 bits, rtol 1e-20): fewer than\n"
+	"agreeing digits from a coarser MPFR run (96 bits, rtol 1e-21): fewer than\n"
 	"15 digits fails; under mpirun the cases are shared among the ranks (the\n"
 	"result does not depend on their number) and rank 0 writes the manifest.\n",
 	"Exit: 0 all attempted cases pass (one at least), 1 a case fails or none\n"

@@ -12,9 +12,11 @@
  * itself (ema_conf_measure_u), so that the agreeing digits are compare's
  * (each column's error relative to its RMS).  The defaults: 120 and 96
  * bits (both below 128, where MPFR has its two-limb fast paths), rtol
- * 1e-22 and 1e-20; with rtol 1e-21 and 1e-19 normal-600rpm had 15.90
- * agreeing digits and faulty-600rpm 14.97, short of 15
- * (reference/suite/README.md).
+ * 1e-22 and 1e-21; with rtol 1e-21 and 1e-19 normal-600rpm had 15.90
+ * agreeing digits and faulty-600rpm 14.97, short of 15, and with 1e-22
+ * and 1e-20 normal-preload-low (balls losing contact) 14.51, where the
+ * check alone was short: 15.35 at 1e-21, and the reference agrees with
+ * a run at 160 bits, rtol 1e-24, to 15.52 (reference/suite/README.md).
  *
  * The exact and FFT-peak harmonics and FC are not touched: they stay the
  * two double integrators' of ema_conf_reference, whose u_ref the
@@ -40,7 +42,7 @@ void ema_conf_mp_opts_default(ema_conf_mp_opts *o)
 	o->bits = 120;
 	o->bits_check = 96;
 	o->rtol = 1e-22;
-	o->rtol_check = 1e-20;
+	o->rtol_check = 1e-21;
 	o->min_digits = 15;
 	o->revision = NULL;
 }

@@ -313,7 +313,7 @@ int ema_conf_manifest(const char *suite, const char *revision)
 		      "dop853, check rk45, rtol 1e-13 unless a case requires its method); u_ref = "
 		      "max |primary - check|, an estimate. Samples: where a case has "
 		      "samples_method, the MPFR integrator (reference 120 bits rtol 1e-22, check "
-		      "96 bits rtol 1e-20, u_ref = max |reference - check|, an estimate); "
+		      "96 bits rtol 1e-21, u_ref = max |reference - check|, an estimate); "
 		      "elsewhere the two double integrators (README).",
 		      "cases", arr);
 	snprintf(path, sizeof path, "%s/manifest.json", suite);

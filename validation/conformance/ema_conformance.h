@@ -149,7 +149,7 @@ int ema_conf_suite_files(const char *suite, char ***files, size_t *n);
  * fewer agreeing digits is EMA_ETOL. */
 typedef struct ema_conf_mp_opts {
 	long bits, bits_check;		/* 120, 96 */
-	double rtol, rtol_check;	/* 1e-22, 1e-20 */
+	double rtol, rtol_check;	/* 1e-22, 1e-21 */
 	double min_digits;		/* 15 */
 	const char *revision;		/* recorded with the samples; NULL "unknown" */
 } ema_conf_mp_opts;
