@@ -69,6 +69,8 @@ static void make_params(ema_params *p, ema_derived *d, const char *profile,
 	ck_assert_msg(ema_params_derive(p, d) == 0, "derive: %s", ema_error_message());
 }
 
+/* _i = 0: the paper's spall; 1: capped at 0.1 um (h_f < delta_fmax),
+ * whose two cap events (§7) both sets give in the same order */
 START_TEST(test_events_ballsets)
 {
 	ema_params p;
@@ -76,9 +78,13 @@ START_TEST(test_events_ballsets)
 	ema_mp_model *m;
 	mpfr_t t, tn, tm;
 	double td = 0;
-	int n = 0;
+	int n = 0, ncap = 0;
 
 	make_params(&p, &d, "paper", 1);
+	if (_i) {
+		ck_assert_int_eq(ema_params_set(&p, "spall.depth=1e-7", "test"), 0);
+		ck_assert_int_eq(ema_params_derive(&p, &d), 0);
+	}
 	ck_assert_int_eq(ema_mp_model_create(&m, &p, &d, 128, EMA_MP_PARAMS_BINARY64), 0);
 	mpfr_inits2(128, t, tn, tm, (mpfr_ptr)0);
 	mpfr_set_zero(t, 1);
@@ -90,6 +96,7 @@ START_TEST(test_events_ballsets)
 		ema_mp_ballset bsm;
 		ck_assert_int_eq(ema_mp_model_next_event(m, t, tn, &km), 0);
 		ck_assert_int_eq(km, (int)kd);
+		ncap += kd == EMA_EV_CAP_IN || kd == EMA_EV_CAP_OUT;
 		/* the double phases carry an absolute rounding error of about
 		 * ulp(s_f + Phi): compare times to that over omega_bs */
 		ck_assert_abs(mpfr_get_d(tn, MPFR_RNDN), te,
@@ -106,6 +113,10 @@ START_TEST(test_events_ballsets)
 		n++;
 	}
 	ck_assert_int_ge(n, 40);
+	if (_i)
+		ck_assert_int_ge(ncap, 2 * (int)floor(0.2 / d.T_b));
+	else
+		ck_assert_int_eq(ncap, 0);
 	mpfr_clears(t, tn, tm, (mpfr_ptr)0);
 	ema_mp_model_free(m);
 	ema_mp_model_free(NULL);
@@ -671,6 +682,108 @@ START_TEST(test_contact_crossings)
 }
 END_TEST
 
+/* Contact losses of the other balls (MODEL_SPEC §7: one switching pair
+ * per loaded ball, ema_mp_model_nswitch): at 5 N preload, normal, two or
+ * more balls are out of radial contact at once in the equilibrium, so the
+ * smallest deformation over the balls is negative at both ends of the
+ * window and never changes sign; one pair per ball locates crossings of
+ * at least two different balls over [0, 0.4 T_b], none of them the
+ * spall pair's (g[0], g[1]), and two runs (precision and tolerance
+ * tightened) locate the same ones within 1e-12 s. */
+static void run_low_preload(mpfr_prec_t prec, double rtol, cross_log *cl,
+			    int *out0, int *out1, double *min0, double *min1)
+{
+	ema_params p;
+	ema_derived d;
+	ema_mp_model *m;
+	ema_mp_gbs *w;
+	ema_stats st;
+	mpfr_ptr y = ema_mp_vec_new(16, prec), g;
+	double scale[16], atol[16];
+	size_t ns;
+	mpfr_t t0, t1;
+
+	ema_params_default(&p);
+	ck_assert_int_eq(ema_params_set(&p, "operation.preload=5", "test"), 0);
+	ck_assert_msg(ema_params_derive(&p, &d) == 0, "derive: %s", ema_error_message());
+	ck_assert_int_eq(ema_mp_model_create(&m, &p, &d, prec, EMA_MP_PARAMS_BINARY64), 0);
+	ns = ema_mp_model_nswitch(m);
+	ck_assert_uint_eq(ns, 2 + 2 * ((size_t)ceil(d.n_loaded) + 1));
+	ck_assert_uint_eq(ema_mp_model_system(m)->nswitch, ns);
+	g = ema_mp_vec_new(ns, prec);
+	ck_assert_int_eq(ema_mp_model_initial(m, y), 0);
+	ema_mp_model_scales(m, scale);
+	for (int i = 0; i < 16; i++)
+		atol[i] = rtol * scale[i];
+	mpfr_inits2(prec, t0, t1, (mpfr_ptr)0);
+	mpfr_set_zero(t0, 1);
+	mpfr_set_d(t1, 0.4 * d.T_b, MPFR_RNDN);
+	for (int end = 0; end < 2; end++) {
+		/* out-of-contact balls and the smallest deformation of all
+		 * balls at t0 (before the run) and t1 (after it) */
+		int *out = end ? out1 : out0;
+		double *mn = end ? min1 : min0;
+
+		if (end) {
+			ema_tol tol = { rtol, atol };
+			ema_mp_drive_opts o = { .t0 = t0, .t1 = t1, .h0 = 1e-6,
+						.on_crossing = log_crossing, .ctx = cl };
+			cl->n = 0;
+			ck_assert_int_eq(ema_mp_gbs_create(&w, 16, prec, NULL), 0);
+			ck_assert_msg(ema_mp_drive(&ema_mp_gbs_type, ema_mp_model_system(m), &tol,
+						   &o, y, &st) == 0, "%s", ema_error_message());
+			ck_assert_int_eq((int)st.crossings, cl->n);
+			ema_mp_gbs_free(w);
+		}
+		/* the segment that ends (starts) at t1 (t0) */
+		ck_assert_int_eq(ema_mp_model_segment(m, t0, t1), 0);
+		ck_assert_int_eq(ema_mp_model_switches(m, end ? t1 : t0, y, g), 0);
+		*out = 0;
+		*mn = INFINITY;
+		for (size_t k = 2; k < ns; k++) {
+			double v = mpfr_get_d(g + k, MPFR_RNDN);
+			*out += v < 0;
+			*mn = fmin(*mn, v);
+		}
+	}
+	mpfr_clears(t0, t1, (mpfr_ptr)0);
+	ema_mp_vec_free(g, ns);
+	ema_mp_vec_free(y, 16);
+	ema_mp_model_free(m);
+}
+
+START_TEST(test_ball_contact_losses)
+{
+	cross_log la, lb;
+	int oa0, oa1, ob0, ob1, balls = 0;
+	double ma0, ma1, mb0, mb1;
+
+	run_low_preload(96, 1e-14, &la, &oa0, &oa1, &ma0, &ma1);
+	run_low_preload(128, 1e-18, &lb, &ob0, &ob1, &mb0, &mb1);
+	fprintf(stderr, "mpfr 5 N preload over 0.4 T_b: %d crossings, balls out of contact "
+		"%d at the start and %d at the end (smallest deformation %.3g, %.3g m)\n",
+		la.n, oa0, oa1, ma0, ma1);
+	ck_assert_int_ge(oa0, 2);
+	ck_assert_msg(ma0 < 0 && ma1 < 0, "the smallest deformation changes sign: %g %g",
+		      ma0, ma1);
+	ck_assert_int_eq(la.n, lb.n);
+	ck_assert_int_eq(oa0, ob0);
+	ck_assert_int_eq(oa1, ob1);
+	for (int i = 0; i < la.n && i < 8; i++) {
+		int seen = 0;
+
+		ck_assert_int_ge(la.which[i], 2);	/* not the spall pair */
+		ck_assert_int_eq(la.which[i], lb.which[i]);
+		ck_assert_int_eq(la.dir[i], lb.dir[i]);
+		ck_assert_abs(la.t[i], lb.t[i], 1e-12);
+		for (int j = 0; j < i; j++)
+			seen |= (la.which[j] - 2) / 2 == (la.which[i] - 2) / 2;
+		balls += !seen;
+	}
+	ck_assert_int_ge(balls, 2);
+}
+END_TEST
+
 /* The decimal parameter set (issue 5): every derived quantity at 256 bits
  * against the double ema_params_derive() values (1e-14 relative, k_n
  * 1e-12; the phases, which carry the absolute rounding of s_f + Phi in
@@ -927,7 +1040,7 @@ Suite *make_suite(void)
 	TCase *tc;
 
 	tc = ema_tcase(s, "events_ballsets", 0, 60);
-	tcase_add_test(tc, test_events_ballsets);
+	tcase_add_loop_test(tc, test_events_ballsets, 0, 2);
 	tc = ema_tcase(s, "preload", 0, 60);
 	tcase_add_test(tc, test_preload);
 	tc = ema_tcase(s, "equilibrium", 0, 60);
@@ -940,6 +1053,8 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_vs_double_trajectory);
 	tc = ema_tcase(s, "contact_crossings", 1, 300);
 	tcase_add_test(tc, test_contact_crossings);
+	tc = ema_tcase(s, "ball_contact_losses", 0, 300);
+	tcase_add_test(tc, test_ball_contact_losses);
 	tc = ema_tcase(s, "decimal_derived", 0, 60);
 	tcase_add_test(tc, test_decimal_derived);
 	tc = ema_tcase(s, "binary64_period", 0, 60);

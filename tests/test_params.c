@@ -14,6 +14,7 @@
 #include "ema_test.h"
 
 #include "ema_error.h"
+#include "ema_model.h"
 #include "ema_params.h"
 
 #include <float.h>
@@ -171,6 +172,56 @@ START_TEST(test_event_phases)
 	/* all in [0, theta) */
 	ck_assert(d.ph_leave >= 0 && d.ph_leave < th);
 	ck_assert(d.ph_spall_out >= 0 && d.ph_spall_out < th);
+}
+END_TEST
+
+/* §7's depth-cap events: none where the cap never acts (h_f = inf, or
+ * h_f >= delta_fmax); with h_f = 0.1 um (below delta_p) the release of
+ * §6 computed at the cap's phases is h_f, they lie inside the spall's
+ * (spall_in < cap_in < impact < cap_out < spall_out), symmetric about the
+ * centre, and the event sequence of a period has them in that order. */
+START_TEST(test_cap_phases)
+{
+	ema_params p;
+	ema_derived d;
+	const char *none[] = { "spall.depth=inf", "spall.depth=8.1e-5", "spall.depth=1e-3" };
+	static const enum ema_event_kind order[] = { EMA_EV_SPALL_IN, EMA_EV_CAP_IN,
+		EMA_EV_IMPACT, EMA_EV_IMPACT_END, EMA_EV_CAP_OUT, EMA_EV_SPALL_OUT,
+		EMA_EV_LEAVE, EMA_EV_ENTER };
+	double off_in, off_out, t;
+
+	for (size_t i = 0; i < sizeof none / sizeof none[0]; i++) {
+		defaults(&p, &d);
+		ck_assert_int_eq(ema_params_set(&p, "model.fault=spall", "test"), 0);
+		ck_assert_int_eq(ema_params_set(&p, none[i], "test"), 0);
+		ck_assert_int_eq(ema_params_derive(&p, &d), 0);
+		ck_assert_msg(isnan(d.ph_cap_in) && isnan(d.ph_cap_out), "%s: cap phases %g %g",
+			      none[i], d.ph_cap_in, d.ph_cap_out);
+	}
+	defaults(&p, &d);
+	ck_assert_int_eq(ema_params_set(&p, "model.fault=spall", "test"), 0);
+	ck_assert_int_eq(ema_params_set(&p, "spall.depth=1e-7", "test"), 0);
+	ck_assert_int_eq(ema_params_derive(&p, &d), 0);
+	ck_assert(d.ph_spall_in < d.ph_cap_in && d.ph_cap_in < d.ph_impact);
+	ck_assert(d.ph_impact_end < d.ph_cap_out && d.ph_cap_out < d.ph_spall_out);
+	off_in = d.ph_impact - d.ph_cap_in;
+	off_out = d.ph_cap_out - d.ph_impact;
+	ck_assert_abs(off_in, off_out, 16 * DBL_EPSILON * d.s_f);
+	for (int side = 0; side < 2; side++) {
+		double a = p.l_f / 2 - p.d_s / 2 * (side ? off_out : off_in);
+		double R = p.d_b / 2, rel = a * a / (R + sqrt(R * R - a * a));
+
+		ck_assert_rel(rel, p.h_f, 1e-9);
+	}
+	t = 0;
+	for (size_t k = 0; k < sizeof order / sizeof order[0]; k++) {
+		enum ema_event_kind kind;
+
+		t = ema_event_next(&d, EMA_FAULT_SPALL, t, &kind);
+		ck_assert_msg(kind == order[k], "event %zu: %s, expected %s", k,
+			      ema_event_name(kind), ema_event_name(order[k]));
+	}
+	ck_assert_str_eq(ema_event_name(EMA_EV_CAP_IN), "the release reaches the depth cap");
 }
 END_TEST
 
@@ -760,6 +811,7 @@ Suite *make_suite(void)
 	tcase_add_test(tc, test_spec3_values);
 	tcase_add_test(tc, test_extra_derived);
 	tcase_add_test(tc, test_event_phases);
+	tcase_add_test(tc, test_cap_phases);
 	tcase_add_test(tc, test_spall_at_arc_ends);
 	tcase_add_test(tc, test_json);
 	tc = ema_tcase(s, "hertz", 0, 0);
