@@ -57,6 +57,7 @@ struct ema_model {
 	int by_time;
 	ema_ballset bs;
 	unsigned long ball_evals;
+	size_t nswitch;		/* 2 + 2 nmax (ema_model_switches) */
 	/* equilibrium residuals */
 	double res_force, res_torque;
 	/* the equilibrium of §9, solved once by set_scales() at create time
@@ -526,29 +527,49 @@ static int sys_check(void *p, double t, const double *y)
 	return ema_model_check(p, t, y);
 }
 
+size_t ema_model_nswitch(const ema_model *m)
+{
+	return m->nswitch;
+}
+
 int ema_model_switches(ema_model *m, double t, const double *y, double *g)
 {
 	ema_ballset tmp;
 	const ema_ballset *bs = current_set(m, t, &tmp);
-	const int i = bs->spall_ball;
-	double dx, dy, dz;
+	const int isp = bs->spall_ball;
+	const double psi = m->d.omega_bs * (t - bs->t_ref);
+	const double cps = cos(psi), sps = sin(psi);
+	double dx, dy, dz, r, za, zr;
+	int all;
 
-	g[0] = g[1] = m->d.delta_p;
-	if (i < 0)
+	for (size_t k = 0; k < m->nswitch; k++)
+		g[k] = m->d.delta_p;
+	relative(m, y, &dx, &dy, &dz);
+	/* every ball in contact for sure: delta(d) grows with d, and |u| <= r
+	 * bounds each ball's projections, |delta_a| <= r sb + |dz| cb and
+	 * |delta_r| <= r cb + |dz| sb; then delta_p has their sign, and the
+	 * ball loop is not needed (the paper case at every step end) */
+	r = hypot(dx, dy);
+	za = ema_model_delta(m, -(r * m->sb + fabs(dz) * m->cb));
+	zr = ema_model_delta(m, -(r * m->cb + fabs(dz) * m->sb));
+	all = !(za > 0 && zr > 0);
+	if (isp < 0 && !all)
 		return EMA_OK;
-	{	/* the deformations exactly as forces() forms them */
-		const double psi = m->d.omega_bs * (t - bs->t_ref);
-		const double cps = cos(psi), sps = sin(psi);
-		const double sp = m->S[i] * cps + m->C[i] * sps;
-		const double cp = m->C[i] * cps - m->S[i] * sps;
-		const double df = spall_release(m, 0.5 * m->p.d_s *
-						(psi + i * m->d.theta - m->d.s_f));
-		double u;
+	/* the deformations exactly as forces() forms them: the spall ball in
+	 * g[0], g[1], ball i in g[2 + 2i], g[3 + 2i] */
+	for (int i = 0; i < bs->M; i++) {
+		const size_t k = i == isp ? 0 : 2 + 2 * (size_t)i;
+		double sp, cp, u, df = 0;
 
-		relative(m, y, &dx, &dy, &dz);
+		if (i != isp && !all)
+			continue;
+		sp = m->S[i] * cps + m->C[i] * sps;
+		cp = m->C[i] * cps - m->S[i] * sps;
+		if (i == isp)
+			df = spall_release(m, 0.5 * m->p.d_s * (psi + i * m->d.theta - m->d.s_f));
 		u = dx * sp + dy * cp;
-		g[0] = ema_model_delta(m, u * m->sb + dz * m->cb - df);
-		g[1] = ema_model_delta(m, u * m->cb + dz * m->sb - df);
+		g[k] = ema_model_delta(m, u * m->sb + dz * m->cb - df);
+		g[k + 1] = ema_model_delta(m, u * m->cb + dz * m->sb - df);
 	}
 	return EMA_OK;
 }
@@ -699,8 +720,10 @@ static int model_init(ema_model **out, ema_model *m)
 	m->sys = (ema_system){
 		.dim = EMA_NSTATE, .params = m, .rhs = sys_rhs, .jac = sys_jac,
 		.segment = sys_segment, .next_event = sys_next_event,
-		.check = sys_check, .nswitch = EMA_NSWITCH, .switches = sys_switches,
+		.check = sys_check, .nswitch = 2 + 2 * (size_t)m->nmax,
+		.switches = sys_switches,
 	};
+	m->nswitch = m->sys.nswitch;
 	rc = ema_model_segment(m, 0.0, ema_event_next(&m->d, m->p.fault, 0.0, NULL));
 	if (rc) {
 		ema_model_free(m);

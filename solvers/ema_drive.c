@@ -90,6 +90,7 @@ typedef struct drive_ctx {
 	void *state;
 	ema_stats *st;
 	double *ys, *fs;	/* sample workspace */
+	double *gx;		/* switching values of a root search */
 	long n_next;		/* index of the next sample */
 	double rate;
 } drive_ctx;
@@ -222,8 +223,8 @@ static double find_crossing(drive_ctx *c, double t0, double t1,
 {
 	const ema_system *sys = c->sys;
 	const double tiny = EMA_DRIVE_CROSS_TINY * fmax(fabs(t0), fabs(t1 - t0));
-	double g[EMA_MAX_SWITCHES], best = NAN;
-	cross_ctx x = { c, 0, g, 0 };
+	double best = NAN;
+	cross_ctx x = { c, 0, c->gx, 0 };
 	gsl_function F = { switch_at, &x };
 	gsl_root_fsolver *s = NULL;
 	gsl_error_handler_t *old = gsl_set_error_handler_off();
@@ -313,15 +314,16 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 	      const ema_tol *tol, const ema_drive_opts *o, double *y,
 	      ema_stats *st)
 {
-	drive_ctx c = { type, sys, o, NULL, st, NULL, NULL, 0, o->sample_rate };
+	drive_ctx c = { type, sys, o, NULL, st, NULL, NULL, NULL, 0, o->sample_rate };
 	const size_t n = sys->dim;
 	const double hmax = o->hmax > 0 ? o->hmax : o->t1 - o->t0;
 	const double hmin_rel = o->hmin_rel > 0 ? o->hmin_rel : EMA_DRIVE_HMIN_REL;
 	const unsigned long max_steps = o->max_steps ? o->max_steps : EMA_DRIVE_MAX_STEPS;
-	double *work, *ynew, *f0, *y1, *f1;
+	const size_t nsw = sys->switches && !o->no_switches ? sys->nswitch : 0;
+	double *work, *ynew, *f0, *y1, *f1, *g0, *g1;
 	double t = o->t0, h;
 	size_t it = 0;
-	int rc, use_sw;
+	int rc, use_sw = nsw > 0;
 
 	memset(st, 0, sizeof *st);
 	st->h_min_used = INFINITY;
@@ -330,13 +332,14 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 				 o->t0, o->t1);
 	if ((rc = type->alloc(&c.state, n)))
 		return rc;
-	work = calloc(6 * n, sizeof(double));
+	work = calloc(6 * n + 3 * nsw, sizeof(double));
 	if (!work) {
 		type->free(c.state);
 		return EMA_ERROR(EMA_ENOMEM, "driver: cannot allocate workspace");
 	}
 	ynew = work; f0 = work + n; y1 = work + 2 * n; f1 = work + 3 * n;
 	c.ys = work + 4 * n; c.fs = work + 5 * n;
+	g0 = work + 6 * n; g1 = g0 + nsw; c.gx = g1 + nsw;
 	if (c.rate > 0) {
 		c.n_next = (long)ceil(o->t0 * c.rate);
 		while (c.n_next > 0 && sample_time(&c, c.n_next - 1) >= o->t0)
@@ -349,15 +352,8 @@ int ema_drive(const ema_stepper_type *type, const ema_system *sys,
 		goto out;
 	}
 	h = 0;
-	use_sw = sys->switches && sys->nswitch > 0 && !o->no_switches;
-	if (use_sw && sys->nswitch > EMA_MAX_SWITCHES) {
-		rc = EMA_ERROR(EMA_ECONFIG, "%zu switching functions, at most %d",
-			       sys->nswitch, EMA_MAX_SWITCHES);
-		goto out;
-	}
 	while (t < o->t1) {
 		double t_b = next_stop(sys, o, t, &it), t_goal = t_b;
-		double g0[EMA_MAX_SWITCHES], g1[EMA_MAX_SWITCHES];
 		int last, sliver, to_cross = 0;
 
 		if (sys->segment && (rc = sys->segment(sys->params, t, t_b)))

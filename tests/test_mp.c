@@ -689,9 +689,12 @@ END_TEST
  * window and never changes sign; one pair per ball locates crossings of
  * at least two different balls over [0, 0.4 T_b], none of them the
  * spall pair's (g[0], g[1]), and two runs (precision and tolerance
- * tightened) locate the same ones within 1e-12 s. */
+ * tightened) locate the same ones within 1e-12 s.  The double model
+ * (ema_model_switches: every ball once the bound on the projections
+ * cannot exclude a loss) locates as many, and its dop853 end state is
+ * closer to MPFR's than without locating them. */
 static void run_low_preload(mpfr_prec_t prec, double rtol, cross_log *cl,
-			    int *out0, int *out1, double *min0, double *min1)
+			    int *out0, int *out1, double *min0, double *min1, double *yend)
 {
 	ema_params p;
 	ema_derived d;
@@ -746,20 +749,66 @@ static void run_low_preload(mpfr_prec_t prec, double rtol, cross_log *cl,
 			*mn = fmin(*mn, v);
 		}
 	}
+	for (int i = 0; i < 16; i++)
+		yend[i] = mpfr_get_d(y + i, MPFR_RNDN) / scale[i];
 	mpfr_clears(t0, t1, (mpfr_ptr)0);
 	ema_mp_vec_free(g, ns);
 	ema_mp_vec_free(y, 16);
 	ema_mp_model_free(m);
 }
 
+/* The same window in the double model (dop853, rtol 1e-12), the other
+ * balls' crossings located (off: not): crossings into *ncross, the end
+ * state in the model's scales into yend. */
+static void run_low_preload_double(int off, unsigned long *ncross, double *yend)
+{
+	ema_params p;
+	ema_model *m;
+	double y[16], scale[16], atol[16];
+	ema_stats st;
+
+	ema_params_default(&p);
+	ck_assert_int_eq(ema_params_set(&p, "operation.preload=5", "test"), 0);
+	ck_assert_msg(ema_model_create(&m, &p) == 0, "%s", ema_error_message());
+	ck_assert_uint_eq(ema_model_nswitch(m), 2 + 2 * ((size_t)ceil(ema_model_derived(m)->n_loaded) + 2));
+	ck_assert_int_eq(ema_model_initial(m, y), 0);
+	ema_model_scales(m, scale);
+	for (int i = 0; i < 16; i++)
+		atol[i] = 1e-12 * scale[i];
+	{
+		ema_tol tol = { 1e-12, atol };
+		ema_drive_opts o = { .t0 = 0, .t1 = 0.4 * ema_model_derived(m)->T_b,
+				     .no_switches = off };
+		ck_assert_msg(ema_drive(&ema_dop853_type, ema_model_system(m), &tol, &o, y, &st) == 0,
+			      "%s", ema_error_message());
+	}
+	*ncross = st.crossings;
+	for (int i = 0; i < 16; i++)
+		yend[i] = y[i] / scale[i];
+	ema_model_free(m);
+}
+
 START_TEST(test_ball_contact_losses)
 {
 	cross_log la, lb;
 	int oa0, oa1, ob0, ob1, balls = 0;
-	double ma0, ma1, mb0, mb1;
+	double ma0, ma1, mb0, mb1, ya[16], yb[16], yon[16], yoff[16], eon = 0, eoff = 0;
+	unsigned long con, coff;
 
-	run_low_preload(96, 1e-14, &la, &oa0, &oa1, &ma0, &ma1);
-	run_low_preload(128, 1e-18, &lb, &ob0, &ob1, &mb0, &mb1);
+	run_low_preload(96, 1e-14, &la, &oa0, &oa1, &ma0, &ma1, ya);
+	run_low_preload(128, 1e-18, &lb, &ob0, &ob1, &mb0, &mb1, yb);
+	run_low_preload_double(0, &con, yon);
+	run_low_preload_double(1, &coff, yoff);
+	for (int i = 0; i < 16; i++) {
+		eon = fmax(eon, fabs(yon[i] - yb[i]));
+		eoff = fmax(eoff, fabs(yoff[i] - yb[i]));
+	}
+	fprintf(stderr, "double dop853 rtol 1e-12 against MPFR: %lu crossings located, %.3g of "
+		"the scales (%.3g without locating them)\n", con, eon, eoff);
+	ck_assert_int_eq((int)con, lb.n);
+	ck_assert_uint_eq(coff, 0);
+	ck_assert_msg(eon <= 1e-11 && eon <= 0.5 * eoff, "double %.3g, without crossings %.3g",
+		      eon, eoff);
 	fprintf(stderr, "mpfr 5 N preload over 0.4 T_b: %d crossings, balls out of contact "
 		"%d at the start and %d at the end (smallest deformation %.3g, %.3g m)\n",
 		la.n, oa0, oa1, ma0, ma1);

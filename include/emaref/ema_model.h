@@ -92,12 +92,16 @@ EMAREF_API int ema_model_initial(ema_model *m, double *y0);
  * torque row (N m), max norms. */
 EMAREF_API void ema_model_residual(const ema_model *m, double *force, double *torque);
 
-/* Switching functions of the current segment (§7: where the ball over
- * the spall loses or regains contact its force is only C^1): g[0], g[1]
- * are its signed axial and radial contact deformations delta(d) of §5
- * before the clip at 0 (delta_p when no ball is over the spall).  Other
- * balls keep contact in the paper case; their losses are not located. */
-#define EMA_NSWITCH 2
+/* Switching functions of the current segment (§7: where a ball loses or
+ * regains contact its force is only C^1), ema_model_nswitch(m) values, the
+ * signed contact deformations delta(d) of §5 before the clip at 0:
+ * g[0], g[1] the ball over the spall's, axial and radial (delta_p when no
+ * ball is over it); g[2 + 2i], g[3 + 2i] loaded ball i's (s = psi +
+ * i theta), each ball on its own, once any right-hand side of this model
+ * has found a ball other than the spall's out of contact (before that,
+ * and for i >= M, delta_p: in the paper case no ball loses contact, and
+ * the ball loop is not repeated at every step end). */
+EMAREF_API size_t ema_model_nswitch(const ema_model *m);
 EMAREF_API int ema_model_switches(ema_model *m, double t, const double *y, double *g);
 
 /* Physical range of §12: EMA_EDIVERGE naming the quantity, else 0. */

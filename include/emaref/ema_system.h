@@ -30,7 +30,7 @@ typedef struct ema_system {
 	/* optional: EMA_EDIVERGE (with a message naming the quantity) when y
 	 * has left the system's physical range at t */
 	int (*check)(void *params, double t, const double *y);
-	/* optional state events: nswitch (<= EMA_MAX_SWITCHES) switching
+	/* optional state events: nswitch (any number) switching
 	 * functions g_i(t, y) of the current segment; the right-hand side is
 	 * smooth wherever every g_i != 0.  The driver locates a sign change
 	 * inside an accepted step on the step's dense output, discards the
@@ -46,8 +46,6 @@ typedef struct ema_system {
 	 * exact; 0 = none */
 	size_t n_passive;
 } ema_system;
-
-#define EMA_MAX_SWITCHES 8
 
 #ifdef __cplusplus
 }
