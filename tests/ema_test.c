@@ -1,5 +1,6 @@
 /* ema_test.c - helpers of ema_test.h. */
 #include "ema_test.h"
+#include "ema_params.h"
 
 #include <gsl/gsl_fit.h>
 #include <string.h>
@@ -127,4 +128,26 @@ double ema_test_order(const double *h, const double *e, int n)
 	}
 	gsl_fit_linear(x, 1, y, 1, (size_t)n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
 	return c1;
+}
+
+void ema_test_arc_end(ema_params *p, double theta_pr, int end, double inward)
+{
+	const double pi = 3.14159265358979323846;
+	ema_derived d;
+	double s, k, phi;
+	char set[48];
+
+	ema_params_default(p);
+	ck_assert_int_eq(ema_params_set(p, "model.fault=spall", "test"), 0);
+	ck_assert_int_eq(ema_params_derive(p, &d), 0);
+	s = end ? d.loaded_arc - d.span_f / 2 - inward : d.span_f / 2 + inward;
+	k = floor(s / (2 * pi));
+	phi = (s - 2 * pi * k) - theta_pr;
+	if (phi > pi)
+		phi -= 2 * pi;
+	snprintf(set, sizeof set, "spall.crossing=%d", (int)k);
+	ck_assert_int_eq(ema_params_set(p, set, "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(p, "geometry.return_tube_angle", theta_pr,
+					       "test"), 0);
+	ck_assert_int_eq(ema_params_set_number(p, "spall.angle", phi, "test"), 0);
 }

@@ -62,6 +62,14 @@ char *ema_test_slurp(const char *path);
  * (gsl_fit_linear) of log e[i] against log h[i], i < n. */
 double ema_test_order(const double *h, const double *e, int n);
 
+/* The spall centre at an end of the loaded arc (MODEL_SPEC §6's closed
+ * range), moved inward by `inward` rad: end 0 s_f = Delta_f/2 + inward,
+ * end 1 s_f = Phi - Delta_f/2 - inward, at return-tube angle theta_pr
+ * (spall.crossing and spall.angle for that s_f); p from the defaults
+ * with the spall, not derived. */
+struct ema_params;
+void ema_test_arc_end(struct ema_params *p, double theta_pr, int end, double inward);
+
 Suite *make_suite(void);
 
 #define EMA_TEST_MAIN() \

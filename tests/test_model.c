@@ -294,24 +294,7 @@ END_TEST
  * point is th 0, end 0. */
 static void arc_end_params(ema_params *p, int th, int end, double inward)
 {
-	const double pi = 3.14159265358979323846, theta_pr = (th ? 0.9 : 0.7) * pi;
-	ema_derived d;
-	double s, k, phi;
-	char set[48];
-
-	ema_params_default(p);
-	ck_assert_int_eq(ema_params_set(p, "model.fault=spall", "test"), 0);
-	ck_assert_int_eq(ema_params_derive(p, &d), 0);
-	s = end ? d.loaded_arc - d.span_f / 2 - inward : d.span_f / 2 + inward;
-	k = floor(s / (2 * pi));
-	phi = (s - 2 * pi * k) - theta_pr;
-	if (phi > pi)
-		phi -= 2 * pi;
-	snprintf(set, sizeof set, "spall.crossing=%d", (int)k);
-	ck_assert_int_eq(ema_params_set(p, set, "test"), 0);
-	ck_assert_int_eq(ema_params_set_number(p, "geometry.return_tube_angle", theta_pr,
-					       "test"), 0);
-	ck_assert_int_eq(ema_params_set_number(p, "spall.angle", phi, "test"), 0);
+	ema_test_arc_end(p, (th ? 0.9 : 0.7) * 3.14159265358979323846, end, inward);
 }
 
 /* Regression (issue 22): at an end of the arc the spall's edge event is

@@ -69,6 +69,22 @@ static void make_params(ema_params *p, ema_derived *d, const char *profile,
 	ck_assert_msg(ema_params_derive(p, d) == 0, "derive: %s", ema_error_message());
 }
 
+/* The MPFR model's ball set of the segment [t, tn] (double times td, te)
+ * is the double one's at its mid point (§4, §6). */
+static void check_segment(ema_mp_model *m, const ema_params *p, const ema_derived *d,
+			  mpfr_srcptr t, mpfr_srcptr tn, double td, double te)
+{
+	ema_ballset bsd;
+	ema_mp_ballset bsm;
+
+	ck_assert_int_eq(ema_mp_model_segment(m, t, tn), 0);
+	ema_mp_model_ballset(m, &bsm);
+	ema_ballset_at(d, p->fault, 0.5 * (td + te), &bsd);
+	ck_assert_int_eq(bsm.M, bsd.M);
+	ck_assert_int_eq(bsm.spall_i, bsd.spall_ball);
+	ck_assert_int_eq(bsm.impact, bsd.impact);
+}
+
 /* _i = 0: the paper's spall; 1: capped at 0.1 um (h_f < delta_fmax),
  * whose two cap events (§7) both sets give in the same order */
 START_TEST(test_events_ballsets)
@@ -92,8 +108,6 @@ START_TEST(test_events_ballsets)
 		enum ema_event_kind kd;
 		int km;
 		double te = ema_event_next(&d, p.fault, td, &kd);
-		ema_ballset bsd;
-		ema_mp_ballset bsm;
 		ck_assert_int_eq(ema_mp_model_next_event(m, t, tn, &km), 0);
 		ck_assert_int_eq(km, (int)kd);
 		ncap += kd == EMA_EV_CAP_IN || kd == EMA_EV_CAP_OUT;
@@ -101,13 +115,7 @@ START_TEST(test_events_ballsets)
 		 * ulp(s_f + Phi): compare times to that over omega_bs */
 		ck_assert_abs(mpfr_get_d(tn, MPFR_RNDN), te,
 			      8 * DBL_EPSILON * (te + (d.s_f + d.loaded_arc) / d.omega_bs));
-		/* the segment [t, tn] */
-		ck_assert_int_eq(ema_mp_model_segment(m, t, tn), 0);
-		ema_mp_model_ballset(m, &bsm);
-		ema_ballset_at(&d, p.fault, 0.5 * (td + te), &bsd);
-		ck_assert_int_eq(bsm.M, bsd.M);
-		ck_assert_int_eq(bsm.spall_i, bsd.spall_ball);
-		ck_assert_int_eq(bsm.impact, bsd.impact);
+		check_segment(m, &p, &d, t, tn, td, te);
 		mpfr_set(t, tn, MPFR_RNDN);
 		td = te;
 		n++;
@@ -400,21 +408,7 @@ END_TEST
  * failing point), end 1 is s_f = Phi - Delta_f/2 at 0.9 pi. */
 static void arc_end_params(ema_params *p, ema_derived *d, int end)
 {
-	const double pi = 3.14159265358979323846, theta_pr = (end ? 0.9 : 0.7) * pi;
-	double s, k, phi;
-	char set[48];
-
-	make_params(p, d, "paper", 1);
-	s = end ? d->loaded_arc - d->span_f / 2 : d->span_f / 2;
-	k = floor(s / (2 * pi));
-	phi = (s - 2 * pi * k) - theta_pr;
-	if (phi > pi)
-		phi -= 2 * pi;
-	snprintf(set, sizeof set, "spall.crossing=%d", (int)k);
-	ck_assert_int_eq(ema_params_set(p, set, "test"), 0);
-	ck_assert_int_eq(ema_params_set_number(p, "geometry.return_tube_angle", theta_pr,
-					       "test"), 0);
-	ck_assert_int_eq(ema_params_set_number(p, "spall.angle", phi, "test"), 0);
+	ema_test_arc_end(p, (end ? 0.9 : 0.7) * 3.14159265358979323846, end, 0);
 	ck_assert_msg(ema_params_derive(p, d) == 0, "derive: %s", ema_error_message());
 }
 
@@ -443,8 +437,6 @@ START_TEST(test_arc_end_events)
 			int km;
 			double te = ema_event_next(&d, p.fault, td, &kd), tm;
 			double tol = 8 * DBL_EPSILON * (te + (d.s_f + d.loaded_arc) / d.omega_bs);
-			ema_ballset bsd;
-			ema_mp_ballset bsm;
 
 			ck_assert_int_eq(ema_mp_model_next_event(m, t, tn, &km), 0);
 			tm = mpfr_get_d(tn, MPFR_RNDN);
@@ -459,12 +451,7 @@ START_TEST(test_arc_end_events)
 			}
 			ck_assert_msg(fabs(tm - te) <= tol, "end %d: MPFR %.17g s, double %.17g s",
 				      end, tm, te);
-			ck_assert_int_eq(ema_mp_model_segment(m, t, tn), 0);
-			ema_mp_model_ballset(m, &bsm);
-			ema_ballset_at(&d, p.fault, 0.5 * (td + te), &bsd);
-			ck_assert_int_eq(bsm.M, bsd.M);
-			ck_assert_int_eq(bsm.spall_i, bsd.spall_ball);
-			ck_assert_int_eq(bsm.impact, bsd.impact);
+			check_segment(m, &p, &d, t, tn, td, te);
 			mpfr_set(t, tn, MPFR_RNDN);
 			td = te;
 			n++;
