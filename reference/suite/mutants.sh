@@ -26,9 +26,9 @@
 #   MUTANT_CASES   comma list of case ids (default: every case)
 #   MUTANT_NAMES   comma list of mutants, "none" the unmutated (default: all)
 #   MUTANT_SUITE   the suite (default: SRC/reference/suite)
-#   MUTANT_SOLVER, MUTANT_RTOL   the mutants' integrator (dop853, 5e-13: the
+#   MUTANT_SOLVER, MUTANT_RTOL   the mutants' integrator (dop853, 5e-12: the
 #                  cheapest measured that passes every case unmutated;
-#                  dop853 at 1e-12 fails two)
+#                  dop853 at 1e-11 fails one, faulty-preload-low's FFT FC)
 #   MUTANT_CHECK_SOLVER, MUTANT_CHECK_RTOL   the unmutated run with another
 #                  integrator than the references' (radau5, 1e-12; "" none)
 #   MUTANT_JOBS    parallel jobs (2)
@@ -90,7 +90,7 @@ MUTANT_CASES=${MUTANT_CASES:-}
 MUTANT_NAMES=${MUTANT_NAMES:-}
 MUTANT_SUITE=${MUTANT_SUITE:-$SRC/reference/suite}
 MUTANT_SOLVER=${MUTANT_SOLVER:-dop853}
-MUTANT_RTOL=${MUTANT_RTOL:-5e-13}
+MUTANT_RTOL=${MUTANT_RTOL:-5e-12}
 MUTANT_CHECK_SOLVER=${MUTANT_CHECK_SOLVER-radau5}
 MUTANT_CHECK_RTOL=${MUTANT_CHECK_RTOL:-1e-12}
 MUTANT_JOBS=${MUTANT_JOBS:-2}
