@@ -23,7 +23,7 @@ unset logscale
 set autoscale
 set style data lines
 set ylabel 'fraction of points'
-set xrange [-13.691724958314229:1.280239154546928]
+set xrange [-13.691725559312671:1.2802390183876184]
 set xtics mirror
 set format x ''
 unset xlabel
@@ -45,7 +45,7 @@ set autoscale
 set style data lines
 set label 'FC y\_s' at graph 0.02, graph 0.88 left front
 set ylabel 'fraction'
-set xrange [-13.691724958314229:1.280239154546928]
+set xrange [-13.691725559312671:1.2802390183876184]
 set xtics mirror
 set format x ''
 unset xlabel
@@ -67,7 +67,7 @@ set autoscale
 set style data lines
 set label 'FC theta\_m' at graph 0.02, graph 0.88 left front
 set ylabel 'fraction'
-set xrange [-13.691724958314229:1.280239154546928]
+set xrange [-13.691725559312671:1.2802390183876184]
 set xtics mirror
 set format x '%g'
 set xlabel 'FC'

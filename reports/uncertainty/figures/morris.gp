@@ -31,18 +31,18 @@ set xtics mirror
 set format x '%g'
 set xlabel 'mu*'
 set key
-set label 'geometry.conformity_screw' at first 0.32323043348980429, first 0.3850778826418258 right offset character -0.6, 0.0 noenhanced front
-set label 'geometry.conformity_nut' at first 0.34923571499900319, first 0.3505921424688922 left offset character 0.6, 0.0 noenhanced front
-set label 'geometry.return_tube_angle' at first 0.45955436772023256, first 0.57017438143487209 left offset character 0.6, 1.0 noenhanced front
-set label 'inertia.motor_inertia' at first 6.0810706189740053e-07, first 1.810131234734564e-06 left offset character 0.6, 0.0 noenhanced front
-set label 'stiffness.bearing' at first 1.80953342861917e-07, first 2.6516063735024247e-07 left offset character 0.6, 1.0 noenhanced front
-set label 'stiffness.coupling' at first 1.8589588310774506e-07, first 2.9118219321776106e-07 left offset character 0.6, -1.0 noenhanced front
-set label 'stiffness.damping_ratio' at first 0.0028439954854064986, first 0.0026485659033372863 left offset character 0.6, 0.0 noenhanced front
-set label 'material.youngs_modulus' at first 0.1103724928362864, first 0.11742176117067109 left offset character 0.6, 0.0 noenhanced front
-set label 'material.poisson_ratio' at first 0.052694991457883547, first 0.05433472522349693 left offset character 0.6, 0.0 noenhanced front
-set label 'material.ball_density' at first 4.0824163499562915e-05, first 2.9243064514855624e-05 left offset character 0.6, 0.0 noenhanced front
-set label 'spall.position' at first 2.1629263751092691, first 2.3222607258947621 left offset character 0.6, 0.0 noenhanced front
-set label 'spall.depth' at first 8.6041893451377245, first 5.2388025082300524 left offset character 0.6, 0.0 noenhanced front
-set label 'spall.impact_time' at first 6.7625165043120464e-05, first 8.8846779743842813e-05 left offset character 0.6, 0.0 noenhanced front
+set label 'geometry.conformity_screw' at first 0.32323064350496972, first 0.38507802751333503 right offset character -0.6, 0.0 noenhanced front
+set label 'geometry.conformity_nut' at first 0.34923579338376681, first 0.35059221246422334 left offset character 0.6, 0.0 noenhanced front
+set label 'geometry.return_tube_angle' at first 0.45955415790178317, first 0.57017434974401848 left offset character 0.6, 1.0 noenhanced front
+set label 'inertia.motor_inertia' at first 1.2699856735826077e-07, first 3.2626145819831107e-07 left offset character 0.6, 0.0 noenhanced front
+set label 'stiffness.bearing' at first 1.2026125553316059e-07, first 2.4460067451754567e-07 left offset character 0.6, -1.0 noenhanced front
+set label 'stiffness.coupling' at first 1.0058469992538232e-07, first 2.0118370345508536e-07 left offset character 0.6, 2.0 noenhanced front
+set label 'stiffness.damping_ratio' at first 0.002843871569826057, first 0.0026487011328900616 left offset character 0.6, 0.0 noenhanced front
+set label 'material.youngs_modulus' at first 0.11037240937431567, first 0.11742184018741429 left offset character 0.6, 0.0 noenhanced front
+set label 'material.poisson_ratio' at first 0.052694829018900727, first 0.054334660551432636 left offset character 0.6, 0.0 noenhanced front
+set label 'material.ball_density' at first 4.0885316943731906e-05, first 2.9292128206922929e-05 left offset character 0.6, 0.0 noenhanced front
+set label 'spall.position' at first 2.1629262345468874, first 2.3222605709498141 left offset character 0.6, 0.0 noenhanced front
+set label 'spall.depth' at first 8.6041895224150888, first 5.2388023592644579 left offset character 0.6, 0.0 noenhanced front
+set label 'spall.impact_time' at first 6.8049426971641608e-05, first 8.9291866739129385e-05 left offset character 0.6, 0.0 noenhanced front
 plot emaref_data index 0 using 1:2 with points pt 7 ps 0.5 notitle
 unset output

@@ -24,7 +24,7 @@ set autoscale
 set style data lines
 set ylabel 'max |d|/RMS'
 set logscale y
-set xrange [0.0024797489968477748:0.20258731299691135]
+set xrange [0.0023686019994784147:0.18947491899962188]
 set logscale x
 set xtics mirror
 set format x '%g'

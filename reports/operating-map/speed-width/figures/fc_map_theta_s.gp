@@ -2,12 +2,12 @@
 set terminal svg size 860,620 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc_map_theta_s.svg' }
 if (!exists("emaref_data")) emaref_data = 'fc_map_theta_s.dat'
-set title 'Fault characteristic FC (Eq. 34) of theta\_s (colour saturates beyond |FC| = 2.51; grey: failed point)'
+set title 'Fault characteristic FC (Eq. 34) of theta\_s (colour saturates beyond |FC| = 93.9; grey: failed point)'
 set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
 set cblabel 'FC'
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-2.5119037276315628:2.5119037276315628]
+set cbrange [-93.942447988595461:93.942447988595461]
 set datafile missing 'NaN'
 set key off
 set tics out

@@ -7,7 +7,7 @@ set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
 set cblabel 'FC'
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-3.2026358914719775:3.2026358914719775]
+set cbrange [-3.2018234841568844:3.2018234841568844]
 set datafile missing 'NaN'
 set key off
 set tics out

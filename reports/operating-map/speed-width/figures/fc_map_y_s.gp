@@ -2,12 +2,12 @@
 set terminal svg size 860,620 dynamic enhanced font 'sans,11'
 if (exists("emaref_output")) { set output emaref_output } else { set output 'fc_map_y_s.svg' }
 if (!exists("emaref_data")) emaref_data = 'fc_map_y_s.dat'
-set title 'Fault characteristic FC (Eq. 34) of y\_s (colour saturates beyond |FC| = 11.5; grey: failed point)'
+set title 'Fault characteristic FC (Eq. 34) of y\_s (colour saturates beyond |FC| = 71.6; grey: failed point)'
 set xlabel 'operation.speed\_rpm (rpm)'
 set ylabel 'spall.width (m)'
 set cblabel 'FC'
 set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')
-set cbrange [-11.490994622978985:11.490994622978985]
+set cbrange [-71.562138517181594:71.562138517181594]
 set datafile missing 'NaN'
 set key off
 set tics out
