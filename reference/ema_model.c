@@ -539,20 +539,23 @@ int ema_model_switches(ema_model *m, double t, const double *y, double *g)
 	const int isp = bs->spall_ball;
 	const double psi = m->d.omega_bs * (t - bs->t_ref);
 	const double cps = cos(psi), sps = sin(psi);
-	double dx, dy, dz, r, za, zr;
+	double dx, dy, dz, r, ba, br;
 	int all;
 
 	for (size_t k = 0; k < m->nswitch; k++)
 		g[k] = m->d.delta_p;
 	relative(m, y, &dx, &dy, &dz);
-	/* every ball in contact for sure: delta(d) grows with d, and |u| <= r
-	 * bounds each ball's projections, |delta_a| <= r sb + |dz| cb and
-	 * |delta_r| <= r cb + |dz| sb; then delta_p has their sign, and the
-	 * ball loop is not needed (the paper case at every step end) */
+	/* every ball in contact for sure: |u| <= r bounds each ball's
+	 * projections, |delta_a| <= ba = r sb + |dz| cb and |delta_r| <= br =
+	 * r cb + |dz| sb, and delta(d) grows with d while d cb > -l_p sin
+	 * alpha (D(d) is smallest there); so with both bounds in that range
+	 * and delta(-ba), delta(-br) > 0, delta_p has every ball's sign and
+	 * the ball loop is not needed (the paper case at every step end) */
 	r = hypot(dx, dy);
-	za = ema_model_delta(m, -(r * m->sb + fabs(dz) * m->cb));
-	zr = ema_model_delta(m, -(r * m->cb + fabs(dz) * m->sb));
-	all = !(za > 0 && zr > 0);
+	ba = r * m->sb + fabs(dz) * m->cb;
+	br = r * m->cb + fabs(dz) * m->sb;
+	all = !(ba * m->cb < m->A0 && br * m->cb < m->A0 &&
+		ema_model_delta(m, -ba) > 0 && ema_model_delta(m, -br) > 0);
 	if (isp < 0 && !all)
 		return EMA_OK;
 	/* the deformations exactly as forces() forms them: the spall ball in
