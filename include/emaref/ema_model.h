@@ -97,10 +97,10 @@ EMAREF_API void ema_model_residual(const ema_model *m, double *force, double *to
  * signed contact deformations delta(d) of §5 before the clip at 0:
  * g[0], g[1] the ball over the spall's, axial and radial (delta_p when no
  * ball is over it); g[2 + 2i], g[3 + 2i] loaded ball i's (s = psi +
- * i theta), each ball on its own, once any right-hand side of this model
- * has found a ball other than the spall's out of contact (before that,
- * and for i >= M, delta_p: in the paper case no ball loses contact, and
- * the ball loop is not repeated at every step end). */
+ * i theta), each ball on its own, computed where a bound on every ball's
+ * projections (|u| <= hypot(dx, dy)) cannot exclude a loss, delta_p (its
+ * sign) where it can and for i >= M: in the paper case the bound holds at
+ * every step end, and the ball loop is not repeated there. */
 EMAREF_API size_t ema_model_nswitch(const ema_model *m);
 EMAREF_API int ema_model_switches(ema_model *m, double t, const double *y, double *g);
 
